@@ -1,0 +1,11 @@
+//! One module per subcommand (or group of subcommands).
+
+pub mod bench;
+pub mod campaign;
+pub mod fuzzy;
+pub mod gui;
+pub mod pc;
+pub mod plan;
+pub mod robot;
+pub mod run;
+pub mod scenario;

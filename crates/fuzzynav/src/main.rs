@@ -1,0 +1,62 @@
+//! `fuzzynav`: the command-line front end.
+//!
+//! A thin layer: it parses arguments, wires the library crates together and
+//! prints. Each subcommand lives in its own module under `cmd/`.
+
+mod cmd;
+
+use clap::{Parser, Subcommand};
+
+/// Fuzzy-logic mobile-robot navigation (Hunt 1998, and beyond).
+#[derive(Parser)]
+#[command(name = "fuzzynav", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Fuzzy engines: evaluate, check against datasets, convert, plot.
+    #[command(subcommand)]
+    Fuzzy(cmd::fuzzy::FuzzyCommand),
+    /// Validate a scenario file and print a summary.
+    Check(cmd::scenario::CheckArgs),
+    /// Draw a scenario (SVG, or PNG from the extension).
+    Draw(cmd::scenario::DrawArgs),
+    /// Plan a path on a scenario's known map.
+    Plan(cmd::plan::PlanArgs),
+    /// Benchmarks and conformance runs.
+    #[command(subcommand)]
+    Bench(cmd::bench::BenchCommand),
+    /// Plan, then drive the simulated robot to the goal (the main job).
+    Run(cmd::run::RunArgs),
+    /// Many random scenes, run in parallel, with statistics.
+    Campaign(cmd::campaign::CampaignArgs),
+    /// The robot side: a daemon that takes paths over the link.
+    Robot(cmd::robot::RobotArgs),
+    /// The PC side: plan, download to a robot, track it.
+    Pc(cmd::pc::PcArgs),
+    /// The browser GUI: map editing, planning, live tracking.
+    Gui(cmd::gui::GuiArgs),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Fuzzy(c) => cmd::fuzzy::run(c),
+        Command::Check(a) => cmd::scenario::check(a),
+        Command::Draw(a) => cmd::scenario::draw(a),
+        Command::Plan(a) => cmd::plan::run(a),
+        Command::Bench(c) => cmd::bench::run(c),
+        Command::Run(a) => cmd::run::run(a),
+        Command::Campaign(a) => cmd::campaign::run(a),
+        Command::Robot(a) => cmd::robot::run(a),
+        Command::Pc(a) => cmd::pc::run(a),
+        Command::Gui(a) => cmd::gui::run(a),
+    };
+    if let Err(err) = result {
+        eprintln!("error: {err:#}");
+        std::process::exit(1);
+    }
+}
