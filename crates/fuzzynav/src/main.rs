@@ -4,6 +4,7 @@
 //! prints. Each subcommand lives in its own module under `cmd/`.
 
 mod cmd;
+mod figure;
 
 use clap::{Parser, Subcommand};
 
