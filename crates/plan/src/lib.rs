@@ -1,4 +1,9 @@
 //! Configuration space and path planners (Warren, visibility graph, grid A*, Theta*, potential field, quadtree).
-//!
-//! (Being built: see the crate's issue.)
 #![deny(missing_docs)]
+
+pub mod anyangle;
+pub mod budget;
+pub mod grid;
+pub mod grid_search;
+pub mod movingai;
+pub mod visgraph;
