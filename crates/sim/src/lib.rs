@@ -1,4 +1,13 @@
-//! Simulator of the thesis's Tag robot: tracked dynamics, motors, sonar/IR/tactile pods, encoders.
-//!
-//! (Being built: see the crate's issue.)
+//! Simulator of the thesis's Tag robot (work in progress).
 #![deny(missing_docs)]
+
+pub mod drive;
+pub mod encoder;
+#[allow(dead_code)] // wired into the simulator next
+mod geo;
+pub mod motor;
+#[allow(dead_code)] // wired into the simulator next
+mod scene;
+pub mod sonar;
+
+pub use scene::{ObstacleId, ObstacleKind};

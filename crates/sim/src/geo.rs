@@ -1,0 +1,336 @@
+//! The few flat-geometry kernels the simulator's inner loops need.
+//!
+//! The scene is compiled from `fuzzynav_geom` shapes into flat segments and
+//! circles (see `scene`); these functions work on that form, on plain
+//! `f64` pairs, so the hot loops stay free of allocation and dispatch.
+
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// A point or vector in the plane (world frame unless said otherwise).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct P {
+    pub x: f64,
+    pub y: f64,
+}
+
+impl P {
+    pub const fn new(x: f64, y: f64) -> P {
+        P { x, y }
+    }
+    pub fn dot(self, o: P) -> f64 {
+        self.x * o.x + self.y * o.y
+    }
+    pub fn cross(self, o: P) -> f64 {
+        self.x * o.y - self.y * o.x
+    }
+    pub fn norm2(self) -> f64 {
+        self.dot(self)
+    }
+    pub fn norm(self) -> f64 {
+        self.norm2().sqrt()
+    }
+    /// Unit vector at angle `a` from +x.
+    pub fn unit(a: f64) -> P {
+        let (s, c) = a.sin_cos();
+        P::new(c, s)
+    }
+    /// Rotate by the angle whose (cos, sin) are given.
+    pub fn rotate(self, c: f64, s: f64) -> P {
+        P::new(c * self.x - s * self.y, s * self.x + c * self.y)
+    }
+}
+
+impl Add for P {
+    type Output = P;
+    fn add(self, o: P) -> P {
+        P::new(self.x + o.x, self.y + o.y)
+    }
+}
+impl Sub for P {
+    type Output = P;
+    fn sub(self, o: P) -> P {
+        P::new(self.x - o.x, self.y - o.y)
+    }
+}
+impl Mul<f64> for P {
+    type Output = P;
+    fn mul(self, k: f64) -> P {
+        P::new(self.x * k, self.y * k)
+    }
+}
+impl Neg for P {
+    type Output = P;
+    fn neg(self) -> P {
+        P::new(-self.x, -self.y)
+    }
+}
+
+/// Axis-aligned box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Aabb {
+    pub min: P,
+    pub max: P,
+}
+
+impl Aabb {
+    pub fn around(p: P, r: f64) -> Aabb {
+        Aabb {
+            min: P::new(p.x - r, p.y - r),
+            max: P::new(p.x + r, p.y + r),
+        }
+    }
+    pub fn of_segment(a: P, b: P) -> Aabb {
+        Aabb {
+            min: P::new(a.x.min(b.x), a.y.min(b.y)),
+            max: P::new(a.x.max(b.x), a.y.max(b.y)),
+        }
+    }
+    pub fn grow_to(&mut self, p: P) {
+        self.min.x = self.min.x.min(p.x);
+        self.min.y = self.min.y.min(p.y);
+        self.max.x = self.max.x.max(p.x);
+        self.max.y = self.max.y.max(p.y);
+    }
+    pub fn union(mut self, o: Aabb) -> Aabb {
+        self.grow_to(o.min);
+        self.grow_to(o.max);
+        self
+    }
+    pub fn inflate(self, r: f64) -> Aabb {
+        Aabb {
+            min: P::new(self.min.x - r, self.min.y - r),
+            max: P::new(self.max.x + r, self.max.y + r),
+        }
+    }
+    pub fn translate(self, d: P) -> Aabb {
+        Aabb {
+            min: self.min + d,
+            max: self.max + d,
+        }
+    }
+    pub fn overlaps(&self, o: &Aabb) -> bool {
+        self.min.x <= o.max.x
+            && o.min.x <= self.max.x
+            && self.min.y <= o.max.y
+            && o.min.y <= self.max.y
+    }
+}
+
+/// Distance along the ray `o + t·d` (d unit) to segment `ab`, with the
+/// segment's unit normal facing the ray's origin; `None` if it misses or
+/// the hit is beyond `max`.
+#[inline]
+pub(crate) fn ray_segment(o: P, d: P, max: f64, a: P, b: P) -> Option<(f64, P)> {
+    let e = b - a;
+    let denom = d.cross(e);
+    if denom == 0.0 {
+        return None; // parallel: a grazing ray returns no echo
+    }
+    let ao = a - o;
+    let t = ao.cross(e) / denom;
+    if !(t >= 0.0 && t <= max) {
+        return None;
+    }
+    let u = ao.cross(d) / denom;
+    if !(0.0..=1.0).contains(&u) {
+        return None;
+    }
+    let len = e.norm();
+    let mut n = P::new(-e.y / len, e.x / len);
+    if n.dot(d) > 0.0 {
+        n = -n;
+    }
+    Some((t, n))
+}
+
+/// Distance along the ray `o + t·d` (d unit) to the circle (c, r) from
+/// outside, with the outward normal at the hit; `None` if it misses, the
+/// origin is inside, or the hit is beyond `max`.
+#[inline]
+pub(crate) fn ray_circle(o: P, d: P, max: f64, c: P, r: f64) -> Option<(f64, P)> {
+    let oc = o - c;
+    let b = oc.dot(d);
+    let cc = oc.norm2() - r * r;
+    if cc < 0.0 || b > 0.0 {
+        return None; // inside, or moving away
+    }
+    let disc = b * b - cc;
+    if disc < 0.0 {
+        return None;
+    }
+    let t = -b - disc.sqrt();
+    if t > max {
+        return None;
+    }
+    let t = t.max(0.0);
+    let hit = o + d * t;
+    let n = (hit - c) * (1.0 / r);
+    Some((t, n))
+}
+
+/// Closest point to `p` on segment `ab`.
+#[inline]
+pub(crate) fn closest_on_segment(p: P, a: P, b: P) -> P {
+    let e = b - a;
+    let l2 = e.norm2();
+    if l2 == 0.0 {
+        return a;
+    }
+    let t = ((p - a).dot(e) / l2).clamp(0.0, 1.0);
+    a + e * t
+}
+
+/// Squared distance from `p` to segment `ab`.
+#[inline]
+pub(crate) fn point_segment_dist2(p: P, a: P, b: P) -> f64 {
+    (p - closest_on_segment(p, a, b)).norm2()
+}
+
+/// Do the closed segments `ab` and `cd` intersect?
+#[inline]
+pub(crate) fn segments_intersect(a: P, b: P, c: P, d: P) -> bool {
+    let d1 = (b - a).cross(c - a);
+    let d2 = (b - a).cross(d - a);
+    let d3 = (d - c).cross(a - c);
+    let d4 = (d - c).cross(b - c);
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    // Touching or collinear cases.
+    let on = |p: P, q: P, r: P| {
+        (q - p).cross(r - p) == 0.0
+            && r.x >= p.x.min(q.x)
+            && r.x <= p.x.max(q.x)
+            && r.y >= p.y.min(q.y)
+            && r.y <= p.y.max(q.y)
+    };
+    on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b)
+}
+
+/// Distance between closed segments `ab` and `cd` (0 if they intersect).
+#[inline]
+pub(crate) fn segment_segment_dist(a: P, b: P, c: P, d: P) -> f64 {
+    if segments_intersect(a, b, c, d) {
+        return 0.0;
+    }
+    point_segment_dist2(a, c, d)
+        .min(point_segment_dist2(b, c, d))
+        .min(point_segment_dist2(c, a, b))
+        .min(point_segment_dist2(d, a, b))
+        .sqrt()
+}
+
+/// Is `p` inside the simple polygon `poly` (even–odd rule)?
+pub(crate) fn point_in_polygon(p: P, poly: &[P]) -> bool {
+    let mut inside = false;
+    let n = poly.len();
+    let mut j = n.wrapping_sub(1);
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[j]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x {
+            inside = !inside;
+        }
+        j = i;
+    }
+    inside
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ray_hits_segment_with_facing_normal() {
+        let (t, n) = ray_segment(
+            P::new(0.0, 0.0),
+            P::new(1.0, 0.0),
+            5.0,
+            P::new(2.0, -1.0),
+            P::new(2.0, 1.0),
+        )
+        .unwrap();
+        assert!((t - 2.0).abs() < 1e-12);
+        assert!((n.x + 1.0).abs() < 1e-12 && n.y.abs() < 1e-12);
+        assert!(ray_segment(
+            P::new(0.0, 0.0),
+            P::new(1.0, 0.0),
+            1.5,
+            P::new(2.0, -1.0),
+            P::new(2.0, 1.0)
+        )
+        .is_none());
+        assert!(ray_segment(
+            P::new(0.0, 0.0),
+            P::new(-1.0, 0.0),
+            5.0,
+            P::new(2.0, -1.0),
+            P::new(2.0, 1.0)
+        )
+        .is_none());
+    }
+
+    #[test]
+    fn ray_hits_circle() {
+        let (t, n) = ray_circle(
+            P::new(0.0, 0.0),
+            P::new(0.0, 1.0),
+            5.0,
+            P::new(0.0, 3.0),
+            0.5,
+        )
+        .unwrap();
+        assert!((t - 2.5).abs() < 1e-12);
+        assert!((n.y + 1.0).abs() < 1e-12);
+        assert!(ray_circle(
+            P::new(0.0, 0.0),
+            P::new(1.0, 0.0),
+            5.0,
+            P::new(0.0, 3.0),
+            0.5
+        )
+        .is_none());
+    }
+
+    #[test]
+    fn segment_distances() {
+        let d = segment_segment_dist(
+            P::new(0.0, 0.0),
+            P::new(1.0, 0.0),
+            P::new(0.5, 0.3),
+            P::new(0.5, 2.0),
+        );
+        assert!((d - 0.3).abs() < 1e-12);
+        assert_eq!(
+            segment_segment_dist(
+                P::new(0.0, 0.0),
+                P::new(1.0, 1.0),
+                P::new(0.0, 1.0),
+                P::new(1.0, 0.0)
+            ),
+            0.0
+        );
+        assert_eq!(
+            segment_segment_dist(
+                P::new(0.0, 0.0),
+                P::new(1.0, 0.0),
+                P::new(1.0, 0.0),
+                P::new(2.0, 0.0)
+            ),
+            0.0
+        );
+    }
+
+    #[test]
+    fn polygon_containment() {
+        let sq = [
+            P::new(0.0, 0.0),
+            P::new(1.0, 0.0),
+            P::new(1.0, 1.0),
+            P::new(0.0, 1.0),
+        ];
+        assert!(point_in_polygon(P::new(0.5, 0.5), &sq));
+        assert!(!point_in_polygon(P::new(1.5, 0.5), &sq));
+    }
+}
