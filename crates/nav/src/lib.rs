@@ -1,4 +1,9 @@
 //! Robot-side navigation: dead reckoning, input processing, fuzzy pilot, navigator.
 //!
-//! (Being built: see the crate's issue.)
+//! (Being built: the pilot and navigator land with the fuzzy engine.)
 #![deny(missing_docs)]
+
+mod geom_shim;
+pub mod input;
+pub mod motor;
+pub mod odometry;

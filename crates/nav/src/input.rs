@@ -1,0 +1,246 @@
+//! Processing of the pilot's input parameters (thesis ch. 5 §4.3).
+//!
+//! The tracing rule base sees the path through two numbers: **D**, the
+//! perpendicular distance of the robot centre from the current path
+//! segment's line, in centimetres clipped to ±40, positive when the robot is
+//! *left* of the path; and **A**, the robot's heading minus the segment's
+//! direction, in degrees in (−180, 180], positive when the robot is rotated
+//! *counter-clockwise* from the path. These are DESIGN.md's signs (the
+//! thesis text's); appendix C's `getangleA` uses the direction of the last
+//! motion and the opposite sign, and is not copied.
+//!
+//! The thesis finds left/right by comparing the path distance of two
+//! points half a robot width either side of the centre (Xl, Yl / Xr, Yr);
+//! the sign of the cross product used here is the same test without the
+//! detour.
+//!
+//! The avoidance and weight rule bases see the raw 8-bit sonar readings
+//! (high = near) unconverted, as the thesis insists: **DF** (front),
+//! **DL** (left), **DR** (right) and **DF2**, which is the *same front
+//! reading* given to a second fuzzy variable with its own sets, used only
+//! for the avoidance speed (appendix C passes the controller only the
+//! front, left and right readings; appendix B draws DF2's sets apart).
+
+use crate::geom_shim::{Pose, Vec2};
+use fuzzynav_hal::{PodMount, PodReading};
+
+use crate::odometry::wrap_angle;
+
+/// D is clipped to this many centimetres either side (appendix C).
+pub const D_CLIP_CM: f64 = 40.0;
+
+/// The tracing inputs: where the robot is relative to the path segment.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PathInputs {
+    /// Heading relative to the segment, degrees in (−180, 180]; + is CCW.
+    pub a_deg: f64,
+    /// Signed distance from the segment's line, cm, clipped to ±40;
+    /// + is left of the path.
+    pub d_cm: f64,
+    /// The unclipped signed distance, metres (for logs and statistics).
+    pub offset_m: f64,
+}
+
+/// Compute A and D for `pose` against the segment `from → to`.
+///
+/// A degenerate segment (`from == to`) has no direction; A is then taken
+/// against the direction from the robot to the point, and D is zero.
+pub fn path_inputs(pose: Pose, from: Vec2, to: Vec2) -> PathInputs {
+    let (dx, dy) = (to.x - from.x, to.y - from.y);
+    let len = dx.hypot(dy);
+    if len == 0.0 {
+        let bearing = (to.y - pose.y).atan2(to.x - pose.x);
+        return PathInputs {
+            a_deg: wrap_angle(pose.theta - bearing).to_degrees(),
+            d_cm: 0.0,
+            offset_m: 0.0,
+        };
+    }
+    let ang = dy.atan2(dx);
+    // Cross product of the segment direction with (robot − from): > 0 when
+    // the robot is on the left of the directed segment.
+    let offset = (dx * (pose.y - from.y) - dy * (pose.x - from.x)) / len;
+    PathInputs {
+        a_deg: wrap_angle(pose.theta - ang).to_degrees(),
+        d_cm: (offset * 100.0).clamp(-D_CLIP_CM, D_CLIP_CM),
+        offset_m: offset,
+    }
+}
+
+/// The avoidance / weight inputs: raw sonar readings (0…255, high = near).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SonarInputs {
+    /// Front reading.
+    pub df: f64,
+    /// Left reading.
+    pub dl: f64,
+    /// Right reading.
+    pub dr: f64,
+    /// The front reading again, for the avoidance speed rules.
+    pub df2: f64,
+}
+
+/// Which side of the robot a pod looks to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// Within ±30° of straight ahead.
+    Front,
+    /// Looking left (30°…150°).
+    Left,
+    /// Looking right (−150°…−30°).
+    Right,
+    /// Looking backwards: not used by the pilot.
+    Rear,
+}
+
+/// Half-width of the sector a pod must look into to count as "front".
+const FRONT_SECTOR_DEG: f64 = 30.0;
+const SIDE_SECTOR_END_DEG: f64 = 150.0;
+
+impl Side {
+    /// The side a pod looking in `direction` (radians, CCW from forward)
+    /// belongs to.
+    pub fn of(direction: f64) -> Side {
+        let d = wrap_angle(direction).to_degrees();
+        if d.abs() <= FRONT_SECTOR_DEG {
+            Side::Front
+        } else if d > FRONT_SECTOR_DEG && d <= SIDE_SECTOR_END_DEG {
+            Side::Left
+        } else if (-SIDE_SECTOR_END_DEG..-FRONT_SECTOR_DEG).contains(&d) {
+            Side::Right
+        } else {
+            Side::Rear
+        }
+    }
+}
+
+/// How the pods' readings map onto DF, DL and DR.
+///
+/// For the Tag robot (left, front, right pods) each variable is simply its
+/// pod's reading. For a ring of sonars each variable is the *highest*
+/// (nearest) reading of the pods in its sector, which keeps the rule bases'
+/// meaning ("how close is the nearest thing ahead / to the left / right").
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct SonarLayout {
+    sides: Vec<Side>,
+}
+
+impl SonarLayout {
+    /// Classify each mounted pod by the way it looks.
+    pub fn new(mounts: &[PodMount]) -> SonarLayout {
+        SonarLayout {
+            sides: mounts.iter().map(|m| Side::of(m.direction)).collect(),
+        }
+    }
+
+    /// Number of pods the layout expects.
+    pub fn len(&self) -> usize {
+        self.sides.len()
+    }
+
+    /// Whether there are no pods at all.
+    pub fn is_empty(&self) -> bool {
+        self.sides.is_empty()
+    }
+
+    /// Whether every sector the pilot needs has at least one pod.
+    pub fn covers_front_left_right(&self) -> bool {
+        [Side::Front, Side::Left, Side::Right]
+            .iter()
+            .all(|s| self.sides.contains(s))
+    }
+
+    /// Turn one read of every pod (in mount order) into the pilot's inputs.
+    /// A sector without a pod reads 0 (nothing seen).
+    pub fn inputs(&self, readings: &[PodReading]) -> SonarInputs {
+        let (mut df, mut dl, mut dr) = (0u8, 0u8, 0u8);
+        for (side, r) in self.sides.iter().zip(readings) {
+            match side {
+                Side::Front => df = df.max(r.sonar),
+                Side::Left => dl = dl.max(r.sonar),
+                Side::Right => dr = dr.max(r.sonar),
+                Side::Rear => {}
+            }
+        }
+        SonarInputs {
+            df: f64::from(df),
+            dl: f64::from(dl),
+            dr: f64::from(dr),
+            df2: f64::from(df),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+
+    fn v(x: f64, y: f64) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    #[test]
+    fn left_of_path_is_positive_d() {
+        let p = path_inputs(Pose::new(1.0, 0.1, 0.0), v(0.0, 0.0), v(2.0, 0.0));
+        assert!((p.d_cm - 10.0).abs() < 1e-9);
+        assert!(p.a_deg.abs() < 1e-12);
+        let p = path_inputs(Pose::new(1.0, -0.1, 0.0), v(0.0, 0.0), v(2.0, 0.0));
+        assert!((p.d_cm + 10.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn d_is_clipped_to_40_cm_but_offset_is_not() {
+        let p = path_inputs(Pose::new(1.0, 2.0, 0.0), v(0.0, 0.0), v(2.0, 0.0));
+        assert_eq!(p.d_cm, 40.0);
+        assert!((p.offset_m - 2.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sides_follow_the_segment_direction() {
+        // Path going north: a robot east of it (x > 0) is on its right.
+        let p = path_inputs(Pose::new(0.2, 1.0, FRAC_PI_2), v(0.0, 0.0), v(0.0, 3.0));
+        assert!((p.d_cm + 20.0).abs() < 1e-9);
+        assert!(p.a_deg.abs() < 1e-9);
+    }
+
+    #[test]
+    fn counter_clockwise_rotation_is_positive_a() {
+        let p = path_inputs(Pose::new(0.0, 0.0, 0.5), v(0.0, 0.0), v(1.0, 0.0));
+        assert!((p.a_deg - 0.5f64.to_degrees()).abs() < 1e-9);
+        // Path heading ~179°, robot heading ~−179°: only 2° apart, CCW.
+        let p = path_inputs(
+            Pose::new(0.0, 0.0, (-179f64).to_radians()),
+            v(0.0, 0.0),
+            v(-1.0, 1f64.to_radians().tan()),
+        );
+        assert!((p.a_deg - 2.0).abs() < 1e-6, "{}", p.a_deg);
+    }
+
+    #[test]
+    fn tag_pods_map_to_df_dl_dr_and_df2_is_the_front_reading() {
+        let mount = |dir: f64| PodMount {
+            x: 0.1,
+            y: 0.0,
+            direction: dir,
+            beam_width: 0.5,
+            max_range: 2.0,
+        };
+        let layout = SonarLayout::new(&[mount(FRAC_PI_2), mount(0.0), mount(-FRAC_PI_2)]);
+        assert!(layout.covers_front_left_right());
+        let r = |s| PodReading {
+            sonar: s,
+            ..Default::default()
+        };
+        let inputs = layout.inputs(&[r(10), r(200), r(90)]);
+        assert_eq!(
+            inputs,
+            SonarInputs {
+                df: 200.0,
+                dl: 10.0,
+                dr: 90.0,
+                df2: 200.0
+            }
+        );
+    }
+}
