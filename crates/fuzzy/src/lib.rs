@@ -1,4 +1,104 @@
-//! Fuzzy logic engine: sets, hedges, norms, rules, inference, defuzzification, FCL/FIS/FLL interchange.
+//! # fuzzynav-fuzzy — a complete, exact and fast fuzzy logic engine
 //!
-//! (Being built: see the crate's issue.)
+//! The engine behind fuzzynav's pilot (thesis ch. 2 and ch. 5 §4), usable on
+//! its own as a replacement for fuzzylite, scikit-fuzzy or MATLAB's Fuzzy
+//! Logic Toolbox: every membership function, hedge, T-norm/S-norm,
+//! activation method and defuzzifier of fuzzylite 6.0 plus the thesis's
+//! S- and Π-functions and centre of sums; Mamdani (max-min), Larsen
+//! (max-dot), Takagi–Sugeno, Tsukamoto and hybrid engines; rules read in
+//! the thesis/FCL and the fuzzylite styles; FLL files and FLD datasets;
+//! fuzzy relational identification (thesis ch. 2 §4).
+//!
+//! ## Key design decisions
+//!
+//! * **Enums, not objects.** [`Term`], [`TNorm`], [`SNorm`], [`Hedge`],
+//!   [`Defuzzifier`] and [`Activation`] are plain enums dispatched by
+//!   `match`: static, exhaustive, inlinable. Term constructors validate
+//!   their parameters (vertices in order, positive widths) and return a
+//!   typed [`TermError`] instead of silently accepting nonsense.
+//! * **One name registry.** Every kind is known by exactly one canonical
+//!   (fuzzylite) name plus aliases in [`registry`]; the FLL, FCL and FIS
+//!   readers and writers all look names up there, so a name means the same
+//!   thing in every format.
+//! * **Compile once, evaluate without allocating.** [`Engine::build`] (or
+//!   the first evaluation) flattens the rules into a postfix program over
+//!   precomputed input memberships and sizes every buffer; after that
+//!   [`Engine::evaluate`] performs no heap allocation.
+//! * **Exact where possible, bit-compatible where asked.** Integral
+//!   defuzzifiers take a [`Resolution`]: `Samples(n)` reproduces fuzzylite
+//!   6.0's midpoint sampling (and its 1e-6 tolerant comparisons) so its
+//!   published datasets match to 1e-6; `Exact` integrates the clipped or
+//!   scaled piecewise-linear sets analytically, with no sampling error.
+//!
+//! ## Semantics worth knowing
+//!
+//! * A rule fires only if its activation degree (weight × antecedent)
+//!   exceeds 0 by more than 1e-6 (fuzzylite). `and` binds tighter than `or`.
+//! * **NaN in, NaN out**: if any enabled input is NaN, every output of that
+//!   evaluation is NaN and no state changes.
+//! * `lock_range` clamps inputs when set and outputs after defuzzification;
+//!   `lock_previous` keeps an output's last finite value when no rule fires,
+//!   otherwise the output's `default_value` (often NaN) is used.
+//! * Rules may read outputs (`if Power is LOW then …`): the degree is that of
+//!   the output's fuzzy result built so far (chaining inside one engine).
+//! * The thesis's S-function is implemented in the standard Zadeh form (the
+//!   printed third branch has a typo), see [`Term::SFunction`].
+//!
+//! ## Example
+//!
+//! ```
+//! use fuzzynav_fuzzy::{Engine, InputVariable, OutputVariable, RuleBlock, Term};
+//!
+//! let mut engine = Engine::new("tracing")
+//!     .with_input(
+//!         InputVariable::new("D", -40.0, 40.0)
+//!             .with_term("NB", Term::ramp(0.0, -40.0)?)
+//!             .with_term("ZZ", Term::triangle(-20.0, 0.0, 20.0)?)
+//!             .with_term("PB", Term::ramp(0.0, 40.0)?),
+//!     )
+//!     .with_output(
+//!         OutputVariable::new("St", -85.0, 85.0)
+//!             .with_term("NM", Term::triangle(-85.0, -42.5, 0.0)?)
+//!             .with_term("ZZ", Term::triangle(-42.5, 0.0, 42.5)?)
+//!             .with_term("PM", Term::triangle(0.0, 42.5, 85.0)?),
+//!     )
+//!     .with_rule_block(
+//!         RuleBlock::mamdani("rules")
+//!             .with_rule("IF (D is NB) THEN (St is PM)")?
+//!             .with_rule("IF (D is ZZ) THEN (St is ZZ)")?
+//!             .with_rule("if D is PB then St is NM")?,
+//!     );
+//! engine.validate()?;
+//! let mut steer = [0.0];
+//! engine.evaluate(&[30.0], &mut steer)?; // left of the path: steer right
+//! assert!(steer[0] < -20.0);
+//! engine.evaluate(&[0.0], &mut steer)?; // on the path: straight on
+//! assert!(steer[0].abs() < 1e-9);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 #![deny(missing_docs)]
+
+mod activation;
+mod defuzz;
+mod engine;
+pub mod function;
+mod hedge;
+mod integrate;
+mod norm;
+pub mod op;
+mod program;
+pub mod registry;
+pub mod rule;
+mod term;
+mod variable;
+
+pub use activation::{Activation, Comparison};
+pub use defuzz::{Defuzzifier, Resolution, WeightedKind, DEFAULT_RESOLUTION};
+pub use engine::{Engine, EngineError, EngineKind, RuleBlock};
+pub use function::{Formula, FormulaError};
+pub use hedge::Hedge;
+pub use norm::{SNorm, TNorm};
+pub use registry::{ActivationKind, DefuzzifierKind, TermKind};
+pub use rule::{Conclusion, Expression, Proposition, Rule, RuleParseError};
+pub use term::{Term, TermError};
+pub use variable::{InputVariable, NamedTerm, OutputVariable};

@@ -1,0 +1,511 @@
+//! Integral defuzzification: fuzzylite-exact midpoint sampling, and exact
+//! analytic integration of piecewise-linear aggregated sets.
+//!
+//! Exact method: every activated term that is piecewise linear (triangle,
+//! trapezoid, rectangle, ramp, binary, discrete) stays piecewise linear after
+//! clipping (`Minimum` implication, Mamdani) or scaling (`AlgebraicProduct`,
+//! Larsen). The output range is cut at every vertex and every clip crossing;
+//! on each cut the aggregated set (`Maximum`) is the upper envelope of lines,
+//! found by a sweep over slopes, and its area, first moment, half-area point
+//! and maxima follow in closed form. Sets with curved terms or other
+//! operators fall back to adaptive Simpson quadrature (tolerance 1e-10).
+//! All buffers are sized when the engine is built: no allocation here.
+
+use crate::defuzz::{Defuzzifier, Resolution};
+use crate::norm::{SNorm, TNorm};
+use crate::op;
+use crate::program::OTerm;
+
+/// A term activated by a rule: which term, to what degree, how implied.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Activated {
+    pub(crate) term: u32,
+    pub(crate) degree: f64,
+    pub(crate) implication: Option<TNorm>,
+}
+
+/// Preallocated buffers for exact integration.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Scratch {
+    xs: Vec<f64>,
+    lines: Vec<(f64, f64)>,
+}
+
+impl Scratch {
+    pub(crate) fn with_capacity(activations: usize, max_points: usize) -> Scratch {
+        Scratch {
+            xs: Vec::with_capacity(activations * (2 * max_points + 2) + 4),
+            lines: Vec::with_capacity(activations + 1),
+        }
+    }
+}
+
+#[inline]
+fn activated_membership(terms: &[OTerm], a: &Activated, x: f64) -> f64 {
+    let t = &terms[a.term as usize];
+    let m = t.height * t.term.membership(x);
+    match a.implication {
+        Some(imp) => imp.compute(m, a.degree),
+        None => f64::NAN,
+    }
+}
+
+#[inline]
+fn aggregated(terms: &[OTerm], act: &[Activated], agg: SNorm, x: f64) -> f64 {
+    let mut mu = 0.0;
+    for a in act {
+        mu = agg.compute(mu, activated_membership(terms, a, x));
+    }
+    mu
+}
+
+#[inline]
+fn summed(terms: &[OTerm], act: &[Activated], x: f64) -> f64 {
+    act.iter().map(|a| activated_membership(terms, a, x)).sum()
+}
+
+/// Defuzzifies the activated terms of one output over `[min, max]`.
+pub(crate) fn defuzzify(
+    d: Defuzzifier,
+    terms: &[OTerm],
+    act: &[Activated],
+    agg: Option<SNorm>,
+    min: f64,
+    max: f64,
+    scratch: &mut Scratch,
+) -> f64 {
+    if !(min + max).is_finite() {
+        return f64::NAN;
+    }
+    let agg = agg.unwrap_or(SNorm::Maximum);
+    let res = d.resolution().unwrap_or_default();
+    match res {
+        Resolution::Samples(n) => sampled(d, n as usize, terms, act, agg, min, max),
+        Resolution::Exact => {
+            let pl = act.iter().all(|a| {
+                terms[a.term as usize].pl.is_some()
+                    && matches!(
+                        a.implication,
+                        Some(TNorm::Minimum) | Some(TNorm::AlgebraicProduct)
+                    )
+            });
+            if matches!(d, Defuzzifier::CenterOfSums(_)) {
+                if pl {
+                    let (mut area, mut moment) = (0.0, 0.0);
+                    for a in act {
+                        sweep(
+                            terms,
+                            std::slice::from_ref(a),
+                            min,
+                            max,
+                            scratch,
+                            &mut |xa, xb, ya, yb| {
+                                let (ar, mo) = piece_integrals(xa, xb, ya, yb);
+                                area += ar;
+                                moment += mo;
+                                true
+                            },
+                        );
+                    }
+                    moment / area
+                } else {
+                    let area = simpson(&|x| summed(terms, act, x), min, max);
+                    let moment = simpson(&|x| x * summed(terms, act, x), min, max);
+                    moment / area
+                }
+            } else if pl && agg == SNorm::Maximum {
+                exact_envelope(d, terms, act, min, max, scratch)
+            } else {
+                let f = |x: f64| aggregated(terms, act, agg, x);
+                match d {
+                    Defuzzifier::Centroid(_) => {
+                        simpson(&|x| x * f(x), min, max) / simpson(&f, min, max)
+                    }
+                    Defuzzifier::Bisector(_) => {
+                        let total = simpson(&f, min, max);
+                        let (mut lo, mut hi) = (min, max);
+                        for _ in 0..60 {
+                            let mid = 0.5 * (lo + hi);
+                            if simpson(&f, min, mid) < 0.5 * total {
+                                lo = mid;
+                            } else {
+                                hi = mid;
+                            }
+                        }
+                        0.5 * (lo + hi)
+                    }
+                    _ => sampled(d, 100_000, terms, act, agg, min, max),
+                }
+            }
+        }
+    }
+}
+
+/// fuzzylite 6.0's integral defuzzifiers, sample for sample.
+fn sampled(
+    d: Defuzzifier,
+    n: usize,
+    terms: &[OTerm],
+    act: &[Activated],
+    agg: SNorm,
+    min: f64,
+    max: f64,
+) -> f64 {
+    let dx = (max - min) / n as f64;
+    let f = |x: f64| aggregated(terms, act, agg, x);
+    match d {
+        Defuzzifier::Centroid(_) => {
+            let (mut area, mut xc) = (0.0, 0.0);
+            for i in 0..n {
+                let x = min + (i as f64 + 0.5) * dx;
+                let y = f(x);
+                xc += y * x;
+                area += y;
+            }
+            xc / area
+        }
+        Defuzzifier::CenterOfSums(_) => {
+            let (mut area, mut xc) = (0.0, 0.0);
+            for i in 0..n {
+                let x = min + (i as f64 + 0.5) * dx;
+                let y = summed(terms, act, x);
+                xc += y * x;
+                area += y;
+            }
+            xc / area
+        }
+        Defuzzifier::Bisector(_) => {
+            let mut counter = n;
+            let (mut left, mut right) = (0usize, 0usize);
+            let (mut la, mut ra) = (0.0, 0.0);
+            let (mut xl, mut xr) = (min, max);
+            while counter > 0 {
+                counter -= 1;
+                if op::is_le(la, ra) {
+                    xl = min + (left as f64 + 0.5) * dx;
+                    la += f(xl);
+                    left += 1;
+                } else {
+                    xr = max - (right as f64 + 0.5) * dx;
+                    ra += f(xr);
+                    right += 1;
+                }
+            }
+            (la * xr + ra * xl) / (la + ra)
+        }
+        Defuzzifier::SmallestOfMaximum(_) => {
+            let (mut ymax, mut xs) = (-1.0, min);
+            for i in 0..n {
+                let x = min + (i as f64 + 0.5) * dx;
+                let y = f(x);
+                if op::is_gt(y, ymax) {
+                    ymax = y;
+                    xs = x;
+                }
+            }
+            xs
+        }
+        Defuzzifier::LargestOfMaximum(_) => {
+            let (mut ymax, mut xl) = (-1.0, max);
+            for i in 0..n {
+                let x = min + (i as f64 + 0.5) * dx;
+                let y = f(x);
+                if op::is_ge(y, ymax) {
+                    ymax = y;
+                    xl = x;
+                }
+            }
+            xl
+        }
+        Defuzzifier::MeanOfMaximum(_) => {
+            let (mut ymax, mut xs, mut xl) = (-1.0, min, max);
+            let mut same = false;
+            for i in 0..n {
+                let x = min + (i as f64 + 0.5) * dx;
+                let y = f(x);
+                if op::is_gt(y, ymax) {
+                    ymax = y;
+                    xs = x;
+                    xl = x;
+                    same = true;
+                } else if same && op::is_eq(y, ymax) {
+                    xl = x;
+                } else if op::is_lt(y, ymax) {
+                    same = false;
+                }
+            }
+            0.5 * (xs + xl)
+        }
+        Defuzzifier::WeightedAverage(_) | Defuzzifier::WeightedSum(_) => f64::NAN,
+    }
+}
+
+/// Area and first moment of the linear piece through `(xa, ya)`, `(xb, yb)`.
+#[inline]
+fn piece_integrals(xa: f64, xb: f64, ya: f64, yb: f64) -> (f64, f64) {
+    let h = xb - xa;
+    (
+        0.5 * h * (ya + yb),
+        h * (ya * (2.0 * xa + xb) + yb * (xa + 2.0 * xb)) / 6.0,
+    )
+}
+
+/// The line `(slope, intercept)` of an activated piecewise-linear term on
+/// the open cut containing `m` (no vertex or clip crossing inside the cut).
+#[inline]
+fn line_at(t: &OTerm, a: &Activated, m: f64) -> (f64, f64) {
+    let (pts, left, right) = t.pl.as_ref().expect("piecewise linear");
+    let (s, b) = if m < pts[0].0 {
+        (0.0, *left)
+    } else if m > pts[pts.len() - 1].0 {
+        (0.0, *right)
+    } else {
+        let j = pts.partition_point(|p| p.0 <= m).clamp(1, pts.len() - 1);
+        let (x0, y0) = pts[j - 1];
+        let (x1, y1) = pts[j];
+        if x1 > x0 {
+            let s = (y1 - y0) / (x1 - x0);
+            (s, y0 - s * x0)
+        } else {
+            (0.0, y1)
+        }
+    };
+    match a.implication {
+        Some(TNorm::AlgebraicProduct) => (s * a.degree, b * a.degree),
+        _ => {
+            if s * m + b > a.degree {
+                (0.0, a.degree)
+            } else {
+                (s, b)
+            }
+        }
+    }
+}
+
+/// Cuts `[min, max]` at every vertex and clip crossing of `act`, then calls
+/// `piece(xa, xb, ya, yb)` for each linear piece of the upper envelope (with
+/// the zero line) in increasing x. `piece` returns false to stop.
+fn sweep(
+    terms: &[OTerm],
+    act: &[Activated],
+    min: f64,
+    max: f64,
+    scratch: &mut Scratch,
+    piece: &mut dyn FnMut(f64, f64, f64, f64) -> bool,
+) {
+    let xs = &mut scratch.xs;
+    xs.clear();
+    xs.push(min);
+    xs.push(max);
+    for a in act {
+        let (pts, _, _) = terms[a.term as usize]
+            .pl
+            .as_ref()
+            .expect("piecewise linear");
+        for (k, &(x, y)) in pts.iter().enumerate() {
+            if x > min && x < max {
+                xs.push(x);
+            }
+            if a.implication == Some(TNorm::Minimum) && k + 1 < pts.len() {
+                let (x1, y1) = pts[k + 1];
+                if x1 > x && (y - a.degree) * (y1 - a.degree) < 0.0 {
+                    let xc = x + (a.degree - y) * (x1 - x) / (y1 - y);
+                    if xc > min && xc < max {
+                        xs.push(xc);
+                    }
+                }
+            }
+        }
+    }
+    xs.sort_unstable_by(|a, b| a.total_cmp(b));
+    let n = xs.len();
+    let lines = &mut scratch.lines;
+    for k in 0..n - 1 {
+        let (x0, x1) = (xs[k], xs[k + 1]);
+        if x1 <= x0 {
+            continue;
+        }
+        let m = 0.5 * (x0 + x1);
+        lines.clear();
+        lines.push((0.0, 0.0));
+        for a in act {
+            lines.push(line_at(&terms[a.term as usize], a, m));
+        }
+        // Upper envelope of lines on [x0, x1] by slope sweep.
+        let at = |l: (f64, f64), x: f64| l.0 * x + l.1;
+        let mut cur = 0;
+        for (j, &l) in lines.iter().enumerate() {
+            let (vj, vc) = (at(l, x0), at(lines[cur], x0));
+            if vj > vc || (vj == vc && l.0 > lines[cur].0) {
+                cur = j;
+            }
+        }
+        let mut x = x0;
+        loop {
+            let c = lines[cur];
+            let mut next: Option<(f64, usize)> = None;
+            for (j, &l) in lines.iter().enumerate() {
+                if l.0 > c.0 {
+                    let xc = (c.1 - l.1) / (l.0 - c.0);
+                    if xc > x && xc < x1 {
+                        let better = match next {
+                            None => true,
+                            Some((bx, bj)) => xc < bx || (xc == bx && l.0 > lines[bj].0),
+                        };
+                        if better {
+                            next = Some((xc, j));
+                        }
+                    }
+                }
+            }
+            match next {
+                Some((xc, j)) => {
+                    if !piece(x, xc, at(c, x), at(c, xc)) {
+                        return;
+                    }
+                    x = xc;
+                    cur = j;
+                }
+                None => {
+                    if !piece(x, x1, at(c, x), at(c, x1)) {
+                        return;
+                    }
+                    break;
+                }
+            }
+        }
+    }
+}
+
+fn exact_envelope(
+    d: Defuzzifier,
+    terms: &[OTerm],
+    act: &[Activated],
+    min: f64,
+    max: f64,
+    scratch: &mut Scratch,
+) -> f64 {
+    match d {
+        Defuzzifier::Centroid(_) => {
+            let (mut area, mut moment) = (0.0, 0.0);
+            sweep(terms, act, min, max, scratch, &mut |xa, xb, ya, yb| {
+                let (a, m) = piece_integrals(xa, xb, ya, yb);
+                area += a;
+                moment += m;
+                true
+            });
+            moment / area
+        }
+        Defuzzifier::Bisector(_) => {
+            let mut total = 0.0;
+            sweep(terms, act, min, max, scratch, &mut |xa, xb, ya, yb| {
+                total += piece_integrals(xa, xb, ya, yb).0;
+                true
+            });
+            if total.is_nan() || total <= 0.0 {
+                return f64::NAN;
+            }
+            let mut remaining = 0.5 * total;
+            let mut result = f64::NAN;
+            sweep(terms, act, min, max, scratch, &mut |xa, xb, ya, yb| {
+                let a = piece_integrals(xa, xb, ya, yb).0;
+                if a < remaining {
+                    remaining -= a;
+                    return true;
+                }
+                // Solve ya·u + s·u²/2 = remaining for u in [0, xb − xa].
+                let s = (yb - ya) / (xb - xa);
+                let disc = (ya * ya + 2.0 * s * remaining).max(0.0);
+                let denom = ya + disc.sqrt();
+                let u = if denom > 0.0 {
+                    2.0 * remaining / denom
+                } else {
+                    0.0
+                };
+                result = xa + u.min(xb - xa);
+                false
+            });
+            result
+        }
+        Defuzzifier::SmallestOfMaximum(_)
+        | Defuzzifier::LargestOfMaximum(_)
+        | Defuzzifier::MeanOfMaximum(_) => {
+            let mut ymax = f64::NEG_INFINITY;
+            sweep(terms, act, min, max, scratch, &mut |_, _, ya, yb| {
+                ymax = ymax.max(ya).max(yb);
+                true
+            });
+            let tol = 1e-12 * ymax.abs().max(1.0);
+            let (mut first, mut last, mut plateau_end) = (f64::NAN, f64::NAN, f64::NAN);
+            let mut on_plateau = false;
+            let mut plateau_done = false;
+            sweep(terms, act, min, max, scratch, &mut |xa, xb, ya, yb| {
+                let (ha, hb) = (ya >= ymax - tol, yb >= ymax - tol);
+                if first.is_nan() && (ha || hb) {
+                    first = if ha { xa } else { xb };
+                    plateau_end = first;
+                    on_plateau = true;
+                }
+                if on_plateau && !plateau_done {
+                    if ha && hb {
+                        plateau_end = xb;
+                    } else if first != xb {
+                        plateau_done = true;
+                    }
+                }
+                if hb {
+                    last = xb;
+                } else if ha {
+                    last = xa;
+                }
+                true
+            });
+            match d {
+                Defuzzifier::SmallestOfMaximum(_) => first,
+                Defuzzifier::LargestOfMaximum(_) => last,
+                _ => 0.5 * (first + plateau_end),
+            }
+        }
+        _ => f64::NAN,
+    }
+}
+
+/// Adaptive Simpson quadrature to about 1e-10 (fallback for curved sets).
+fn simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    #[allow(clippy::too_many_arguments)]
+    fn rec(
+        f: &dyn Fn(f64) -> f64,
+        a: f64,
+        b: f64,
+        fa: f64,
+        fm: f64,
+        fb: f64,
+        whole: f64,
+        eps: f64,
+        depth: u32,
+    ) -> f64 {
+        let m = 0.5 * (a + b);
+        let (lm, rm) = (0.5 * (a + m), 0.5 * (m + b));
+        let (flm, frm) = (f(lm), f(rm));
+        let left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
+        let right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
+        let delta = left + right - whole;
+        if depth == 0 || delta.abs() <= 15.0 * eps {
+            left + right + delta / 15.0
+        } else {
+            rec(f, a, m, fa, flm, fm, left, 0.5 * eps, depth - 1)
+                + rec(f, m, b, fm, frm, fb, right, 0.5 * eps, depth - 1)
+        }
+    }
+    // Start from 64 panels so narrow features are not missed.
+    let panels = 64;
+    let h = (b - a) / panels as f64;
+    let mut total = 0.0;
+    for i in 0..panels {
+        let (pa, pb) = (a + i as f64 * h, a + (i + 1) as f64 * h);
+        let (fa, fm, fb) = (f(pa), f(0.5 * (pa + pb)), f(pb));
+        let whole = (pb - pa) / 6.0 * (fa + 4.0 * fm + fb);
+        total += rec(f, pa, pb, fa, fm, fb, whole, 1e-12, 30);
+    }
+    total
+}
