@@ -81,6 +81,8 @@
 mod activation;
 mod defuzz;
 mod engine;
+pub mod fld;
+pub mod fll;
 pub mod function;
 mod hedge;
 mod integrate;

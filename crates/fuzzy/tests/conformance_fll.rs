@@ -1,0 +1,127 @@
+//! Conformance with fuzzylite 6.0: every engine under
+//! `$FUZZYNAV_CONFORMANCE/fuzzylite`, loaded from `.fll`, reproduces its
+//! `.fld` on every row within 1e-6·max(1, |ref|); and survives an FLL
+//! write → read round trip with identical outputs.
+
+use fuzzynav_fuzzy::{fld, fll};
+use std::path::{Path, PathBuf};
+
+const TOLERANCE: f64 = 1e-6;
+
+fn conformance_dir() -> PathBuf {
+    let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../../shared/conformance"
+            ))
+        });
+    let dir = root.join("fuzzylite");
+    assert!(
+        dir.is_dir(),
+        "conformance data missing: {} does not exist (set FUZZYNAV_CONFORMANCE to the folder holding fuzzylite/)",
+        dir.display()
+    );
+    dir
+}
+
+fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+    let mut entries: Vec<_> = std::fs::read_dir(dir)
+        .expect("readable")
+        .map(|e| e.expect("entry").path())
+        .collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            walk(&p, out);
+        } else if p.extension().is_some_and(|e| e == "fll") {
+            out.push(p);
+        }
+    }
+}
+
+fn engines() -> Vec<(PathBuf, PathBuf)> {
+    let mut flls = Vec::new();
+    walk(&conformance_dir(), &mut flls);
+    assert!(
+        flls.len() >= 20,
+        "expected the fuzzylite engines, found {}",
+        flls.len()
+    );
+    flls.into_iter()
+        .map(|p| {
+            let d = p.with_extension("fld");
+            assert!(d.is_file(), "{} has no .fld", p.display());
+            (p, d)
+        })
+        .collect()
+}
+
+#[test]
+fn every_engine_reproduces_its_dataset() {
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for (fll_path, fld_path) in engines() {
+        let mut engine = fll::read_file(&fll_path).unwrap_or_else(|e| panic!("{e}"));
+        let data = fld::read_file(&fld_path).unwrap_or_else(|e| panic!("{e}"));
+        let report = fld::check(&mut engine, &data).unwrap_or_else(|e| panic!("{e}"));
+        assert!(report.rows > 0 && !report.outputs.is_empty());
+        checked += report.rows;
+        eprintln!(
+            "{}: worst error {:e} over {} rows",
+            fll_path.display(),
+            report.worst(),
+            report.rows
+        );
+        for (k, name) in report.outputs.iter().enumerate() {
+            if report.max_error[k].is_nan() || report.max_error[k] > TOLERANCE {
+                failures.push(format!(
+                    "{}: output {name}: error {:e} at row {}",
+                    fll_path.display(),
+                    report.max_error[k],
+                    report.worst_row[k] + 1
+                ));
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+    assert!(checked > 20_000);
+}
+
+#[test]
+fn fll_round_trip_gives_identical_outputs() {
+    for (fll_path, fld_path) in engines() {
+        let mut original = fll::read_file(&fll_path).unwrap_or_else(|e| panic!("{e}"));
+        let text = fll::write(&original);
+        let mut reread = fll::parse(&text).unwrap_or_else(|e| {
+            panic!("{}: rereading written FLL: {e}\n{text}", fll_path.display())
+        });
+        assert_eq!(
+            fll::write(&reread),
+            text,
+            "{}: writer not stable",
+            fll_path.display()
+        );
+        let data = fld::read_file(&fld_path).unwrap();
+        let n_in = original.inputs().len();
+        let mut a = vec![0.0; original.outputs().len()];
+        let mut b = a.clone();
+        for row in &data.rows {
+            original.evaluate(&row[..n_in], &mut a).unwrap();
+            reread.evaluate(&row[..n_in], &mut b).unwrap();
+            for (x, y) in a.iter().zip(&b) {
+                assert!(
+                    x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan()),
+                    "{}: {x} vs {y}",
+                    fll_path.display()
+                );
+            }
+        }
+    }
+}
