@@ -2,3 +2,7 @@
 //!
 //! (Being built: see the crate's issue.)
 #![deny(missing_docs)]
+
+pub mod fcl;
+pub mod syntax;
+pub mod fis;

@@ -5,6 +5,7 @@
 
 mod cmd;
 mod figure;
+mod fuzzy_plot;
 
 use clap::{Parser, Subcommand};
 

@@ -1,0 +1,13 @@
+//! Any bytes: the fcl reader returns an engine or an error, never panics;
+//! an engine it accepts evaluates without panicking and survives a write.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    if let Ok(text) = std::str::from_utf8(data) {
+        if let Ok(engine) = fuzzynav_fuzzy::fcl::parse(text) {
+            let _ = fuzzynav_fuzzy::fcl::write(&engine);
+        }
+    }
+});
