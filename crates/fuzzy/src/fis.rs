@@ -35,7 +35,7 @@
 mod syntax;
 
 use self::syntax::{bracketed_numbers, parse_fis_syntax, FisFile, MfDef, VarSection};
-use crate::defuzz::{Defuzzifier, Resolution, WeightedKind, DEFAULT_RESOLUTION};
+use crate::defuzz::{Defuzzifier, Resolution, WeightedKind};
 use crate::engine::{Engine, RuleBlock};
 use crate::hedge::Hedge;
 use crate::norm::{SNorm, TNorm};
@@ -89,7 +89,11 @@ const SYSTEM_KEYS: &[&str] = &[
 fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
     let mut warnings = Vec::new();
     let Some(system_pos) = file.system_pos else {
-        return Err(FormatError::syntax(Pos { line: 1, column: 1 }, "no `[System]` section", "a `[System]` section"));
+        return Err(FormatError::syntax(
+            Pos { line: 1, column: 1 },
+            "no `[System]` section",
+            "a `[System]` section",
+        ));
     };
     for kv in &file.system {
         if !SYSTEM_KEYS.iter().any(|k| k.eq_ignore_ascii_case(&kv.key)) {
@@ -105,8 +109,15 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
     let name = value("Name").map(|kv| kv.value.clone()).unwrap_or_default();
     let kind = value("Type").map(|kv| kv.value.to_ascii_lowercase());
     if let Some(kv) = value("Type") {
-        if !matches!(kv.value.to_ascii_lowercase().as_str(), "mamdani" | "sugeno" | "tsukamoto" | "larsen" | "hybrid") {
-            return Err(FormatError::syntax(kv.value_pos, quote(&kv.value), "`mamdani` or `sugeno`"));
+        if !matches!(
+            kv.value.to_ascii_lowercase().as_str(),
+            "mamdani" | "sugeno" | "tsukamoto" | "larsen" | "hybrid"
+        ) {
+            return Err(FormatError::syntax(
+                kv.value_pos,
+                quote(&kv.value),
+                "`mamdani` or `sugeno`",
+            ));
         }
     }
     check_count(file, "NumInputs", file.inputs.len(), "[InputN] sections")?;
@@ -115,10 +126,18 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
     check_numbering(&file.inputs, "Input")?;
     check_numbering(&file.outputs, "Output")?;
 
-    let conjunction = value("AndMethod").map(|kv| tnorm(&kv.value, kv.value_pos)).transpose()?;
-    let disjunction = value("OrMethod").map(|kv| snorm(&kv.value, kv.value_pos)).transpose()?;
-    let implication = value("ImpMethod").map(|kv| tnorm(&kv.value, kv.value_pos)).transpose()?;
-    let aggregation = value("AggMethod").map(|kv| snorm(&kv.value, kv.value_pos)).transpose()?;
+    let conjunction = value("AndMethod")
+        .map(|kv| tnorm(&kv.value, kv.value_pos))
+        .transpose()?;
+    let disjunction = value("OrMethod")
+        .map(|kv| snorm(&kv.value, kv.value_pos))
+        .transpose()?;
+    let implication = value("ImpMethod")
+        .map(|kv| tnorm(&kv.value, kv.value_pos))
+        .transpose()?;
+    let aggregation = value("AggMethod")
+        .map(|kv| snorm(&kv.value, kv.value_pos))
+        .transpose()?;
     let defuzz_kind = match value("DefuzzMethod") {
         Some(kv) => Some((defuzzifier_kind(&kv.value, kv.value_pos)?, kv.value_pos)),
         None => None,
@@ -138,7 +157,9 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
                         kv.key_pos,
                         "[Input] key",
                         &kv.key,
-                        ["Name", "Range", "NumMFs", "MFn", "Enabled", "LockRange"].map(String::from).to_vec(),
+                        ["Name", "Range", "NumMFs", "MFn", "Enabled", "LockRange"]
+                            .map(String::from)
+                            .to_vec(),
                     ))
                 }
             }
@@ -151,15 +172,16 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
         let (name, minimum, maximum, terms) = variable(section, "Output")?;
         let mut v = OutputVariable::new(name, minimum, maximum);
         v.terms = terms;
-        let mut resolution = Resolution::default();
+        let mut resolution = Resolution::Exact;
         for kv in &section.extra {
             match kv.key.to_ascii_lowercase().as_str() {
                 "enabled" => v.enabled = flag(kv)?,
                 "lockrange" => v.lock_range = flag(kv)?,
                 "lockprevious" => v.lock_previous = flag(kv)?,
                 "default" => {
-                    v.default_value = syntax::parse_number(&kv.value)
-                        .ok_or_else(|| FormatError::syntax(kv.value_pos, quote(&kv.value), "a number"))?
+                    v.default_value = syntax::parse_number(&kv.value).ok_or_else(|| {
+                        FormatError::syntax(kv.value_pos, quote(&kv.value), "a number")
+                    })?
                 }
                 "resolution" => {
                     resolution = if kv.value.eq_ignore_ascii_case("exact") {
@@ -182,9 +204,19 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
                         kv.key_pos,
                         "[Output] key",
                         &kv.key,
-                        ["Name", "Range", "NumMFs", "MFn", "Enabled", "Default", "LockPrevious", "LockRange", "Resolution"]
-                            .map(String::from)
-                            .to_vec(),
+                        [
+                            "Name",
+                            "Range",
+                            "NumMFs",
+                            "MFn",
+                            "Enabled",
+                            "Default",
+                            "LockPrevious",
+                            "LockRange",
+                            "Resolution",
+                        ]
+                        .map(String::from)
+                        .to_vec(),
                     ))
                 }
             }
@@ -194,7 +226,8 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
             None if sugeno => DefuzzifierKind::WeightedAverage,
             None => DefuzzifierKind::Centroid,
         };
-        v.defuzzifier = Defuzzifier::integral(kind, resolution).or_else(|| Defuzzifier::weighted(kind, WeightedKind::Automatic));
+        v.defuzzifier = Defuzzifier::integral(kind, resolution)
+            .or_else(|| Defuzzifier::weighted(kind, WeightedKind::Automatic));
         v.aggregation = aggregation.unwrap_or(Some(SNorm::Maximum));
         outputs.push(v);
     }
@@ -224,8 +257,8 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
             ));
         }
         let and = match line.connective.value {
-            c if c == 1.0 => true,
-            c if c == 2.0 => false,
+            1.0 => true,
+            2.0 => false,
             _ => {
                 return Err(FormatError::syntax(
                     line.connective.pos,
@@ -259,7 +292,10 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
             }
             let (hedges, term) = decode(code.value, code.pos, &v.name, &v.terms)?;
             let Some(term) = term else {
-                return Err(FormatError::invalid(code.pos, "a conclusion cannot be `any`"));
+                return Err(FormatError::invalid(
+                    code.pos,
+                    "a conclusion cannot be `any`",
+                ));
             };
             conclusions.push(Conclusion {
                 variable: v.name.clone(),
@@ -281,13 +317,19 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
         if conclusions.is_empty() {
             warnings.push(Warning {
                 pos: line.pos,
-                message: format!("rule {} concludes nothing (all output codes 0): skipped", index + 1),
+                message: format!(
+                    "rule {} concludes nothing (all output codes 0): skipped",
+                    index + 1
+                ),
             });
             continue;
         }
         let weight = line.weight.value;
         if !(0.0..=1.0).contains(&weight) {
-            return Err(FormatError::invalid(line.weight.pos, format!("rule weight {weight} is outside [0, 1]")));
+            return Err(FormatError::invalid(
+                line.weight.pos,
+                format!("rule weight {weight} is outside [0, 1]"),
+            ));
         }
         let mut rule = Rule {
             antecedent,
@@ -332,7 +374,10 @@ fn check_count(file: &FisFile, key: &str, actual: usize, what: &str) -> Result<(
             .parse()
             .map_err(|_| FormatError::syntax(kv.value_pos, quote(&kv.value), "a count"))?;
         if n != actual {
-            return Err(FormatError::invalid(kv.value_pos, format!("{key}={n}, but the file has {actual} {what}")));
+            return Err(FormatError::invalid(
+                kv.value_pos,
+                format!("{key}={n}, but the file has {actual} {what}"),
+            ));
         }
     }
     Ok(())
@@ -343,7 +388,11 @@ fn check_numbering(sections: &[VarSection], what: &str) -> Result<(), FormatErro
         if s.index != i + 1 {
             return Err(FormatError::invalid(
                 s.pos,
-                format!("[{what}{}] where [{what}{}] was expected (sections in order from 1)", s.index, i + 1),
+                format!(
+                    "[{what}{}] where [{what}{}] was expected (sections in order from 1)",
+                    s.index,
+                    i + 1
+                ),
             ));
         }
     }
@@ -352,31 +401,48 @@ fn check_numbering(sections: &[VarSection], what: &str) -> Result<(), FormatErro
 
 fn flag(kv: &syntax::KeyValue) -> Result<bool, FormatError> {
     match syntax::parse_number(&kv.value) {
-        Some(v) if v == 1.0 => Ok(true),
-        Some(v) if v == 0.0 => Ok(false),
+        Some(1.0) => Ok(true),
+        Some(0.0) => Ok(false),
         _ => match kv.value.to_ascii_lowercase().as_str() {
             "true" => Ok(true),
             "false" => Ok(false),
-            _ => Err(FormatError::syntax(kv.value_pos, quote(&kv.value), "1 or 0")),
+            _ => Err(FormatError::syntax(
+                kv.value_pos,
+                quote(&kv.value),
+                "1 or 0",
+            )),
         },
     }
 }
 
-fn variable(section: &VarSection, what: &str) -> Result<(String, f64, f64, Vec<NamedTerm>), FormatError> {
+fn variable(
+    section: &VarSection,
+    what: &str,
+) -> Result<(String, f64, f64, Vec<NamedTerm>), FormatError> {
     let Some(name) = &section.name else {
-        return Err(FormatError::invalid(section.pos, format!("[{what}{}] has no Name", section.index)));
+        return Err(FormatError::invalid(
+            section.pos,
+            format!("[{what}{}] has no Name", section.index),
+        ));
     };
     if name.value.is_empty() {
         return Err(FormatError::invalid(name.value_pos, "empty variable name"));
     }
     let Some((minimum, maximum, _)) = section.range else {
-        return Err(FormatError::invalid(section.pos, format!("`{}` has no Range=[min max]", name.value)));
+        return Err(FormatError::invalid(
+            section.pos,
+            format!("`{}` has no Range=[min max]", name.value),
+        ));
     };
     if let Some((n, pos)) = section.num_mfs {
         if n != section.mfs.len() {
             return Err(FormatError::invalid(
                 pos,
-                format!("NumMFs={n}, but `{}` has {} MF lines", name.value, section.mfs.len()),
+                format!(
+                    "NumMFs={n}, but `{}` has {} MF lines",
+                    name.value,
+                    section.mfs.len()
+                ),
             ));
         }
     }
@@ -460,15 +526,29 @@ fn fuzzylite_to_matlab(kind: TermKind, p: &[f64]) -> Vec<f64> {
 }
 
 fn term(mf: &MfDef) -> Result<NamedTerm, FormatError> {
-    let bad = |message: String| FormatError::invalid(mf.params_pos, format!("term `{}`: {message}", mf.name));
-    let (kind, matlab) = match MATLAB_TERMS.iter().find(|(n, _)| n.eq_ignore_ascii_case(&mf.kind)) {
+    let bad = |message: String| {
+        FormatError::invalid(mf.params_pos, format!("term `{}`: {message}", mf.name))
+    };
+    let (kind, matlab) = match MATLAB_TERMS
+        .iter()
+        .find(|(n, _)| n.eq_ignore_ascii_case(&mf.kind))
+    {
         Some((_, kind)) => (*kind, true),
-        None => match TermKind::ALL.iter().find(|k| k.name().eq_ignore_ascii_case(&mf.kind)) {
+        None => match TermKind::ALL
+            .iter()
+            .find(|k| k.name().eq_ignore_ascii_case(&mf.kind))
+        {
             Some(kind) => (*kind, false),
             None => {
-                let mut known: Vec<String> = MATLAB_TERMS.iter().map(|(n, _)| n.to_string()).collect();
+                let mut known: Vec<String> =
+                    MATLAB_TERMS.iter().map(|(n, _)| n.to_string()).collect();
                 known.extend(TermKind::ALL.iter().map(|k| k.name().to_string()));
-                return Err(FormatError::unknown(mf.kind_pos, "membership function type", &mf.kind, known));
+                return Err(FormatError::unknown(
+                    mf.kind_pos,
+                    "membership function type",
+                    &mf.kind,
+                    known,
+                ));
             }
         },
     };
@@ -480,14 +560,21 @@ fn term(mf: &MfDef) -> Result<NamedTerm, FormatError> {
     let params = bracketed_numbers(&mf.params, mf.params_pos)?;
     let (term, height) = if kind == TermKind::Discrete {
         if params.len() % 2 != 0 || params.is_empty() {
-            return Err(bad(format!("discretemf takes pairs `x y`, found {} numbers", params.len())));
+            return Err(bad(format!(
+                "discretemf takes pairs `x y`, found {} numbers",
+                params.len()
+            )));
         }
         let points = params.chunks(2).map(|c| (c[0], c[1])).collect();
         (Term::discrete(points).map_err(|e| bad(e.to_string()))?, 1.0)
     } else if kind == TermKind::Linear {
         (Term::linear(params).map_err(|e| bad(e.to_string()))?, 1.0)
     } else {
-        let ordered = if matlab { matlab_to_fuzzylite(kind, &params) } else { params };
+        let ordered = if matlab {
+            matlab_to_fuzzylite(kind, &params)
+        } else {
+            params
+        };
         Term::from_parameters(kind, &ordered).map_err(|e| bad(e.to_string()))?
     };
     Ok(NamedTerm {
@@ -498,7 +585,12 @@ fn term(mf: &MfDef) -> Result<NamedTerm, FormatError> {
 }
 
 /// A rule code → (hedges, term): `±(index + fraction)`.
-fn decode(code: f64, pos: Pos, variable: &str, terms: &[NamedTerm]) -> Result<(Vec<Hedge>, Option<String>), FormatError> {
+fn decode(
+    code: f64,
+    pos: Pos,
+    variable: &str,
+    terms: &[NamedTerm],
+) -> Result<(Vec<Hedge>, Option<String>), FormatError> {
     let magnitude = code.abs();
     let fraction = magnitude.fract();
     let index = magnitude.trunc();
@@ -533,7 +625,11 @@ fn decode(code: f64, pos: Pos, variable: &str, terms: &[NamedTerm]) -> Result<(V
             pos,
             format!("term number of `{variable}` (it has {})", terms.len()),
             index.to_string(),
-            terms.iter().enumerate().map(|(i, t)| format!("{}={}", i + 1, t.name)).collect(),
+            terms
+                .iter()
+                .enumerate()
+                .map(|(i, t)| format!("{}={}", i + 1, t.name))
+                .collect(),
         ));
     }
     Ok((hedges, Some(terms[index as usize - 1].name.clone())))
@@ -554,9 +650,17 @@ fn tnorm(name: &str, pos: Pos) -> Result<Option<TNorm>, FormatError> {
                 pos,
                 "T-norm",
                 name,
-                ["min", "prod", "bounded_difference", "drastic_product", "einstein_product", "hamacher_product", "nilpotent_minimum"]
-                    .map(String::from)
-                    .to_vec(),
+                [
+                    "min",
+                    "prod",
+                    "bounded_difference",
+                    "drastic_product",
+                    "einstein_product",
+                    "hamacher_product",
+                    "nilpotent_minimum",
+                ]
+                .map(String::from)
+                .to_vec(),
             )
         })?,
     };
@@ -580,9 +684,19 @@ fn snorm(name: &str, pos: Pos) -> Result<Option<SNorm>, FormatError> {
                 pos,
                 "S-norm",
                 name,
-                ["max", "probor", "bounded_sum", "normalized_sum", "drastic_sum", "einstein_sum", "hamacher_sum", "nilpotent_maximum", "sum"]
-                    .map(String::from)
-                    .to_vec(),
+                [
+                    "max",
+                    "probor",
+                    "bounded_sum",
+                    "normalized_sum",
+                    "drastic_sum",
+                    "einstein_sum",
+                    "hamacher_sum",
+                    "nilpotent_maximum",
+                    "sum",
+                ]
+                .map(String::from)
+                .to_vec(),
             )
         })?,
     };
@@ -603,7 +717,11 @@ fn defuzzifier_kind(name: &str, pos: Pos) -> Result<DefuzzifierKind, FormatError
                 pos,
                 "defuzzification method",
                 name,
-                ["centroid", "bisector", "lom", "mom", "som", "wtaver", "wtsum"].map(String::from).to_vec(),
+                [
+                    "centroid", "bisector", "lom", "mom", "som", "wtaver", "wtsum",
+                ]
+                .map(String::from)
+                .to_vec(),
             )
         })?,
     })
@@ -650,12 +768,20 @@ fn defuzz_name(kind: DefuzzifierKind) -> Result<&'static str, WriteError> {
         DefuzzifierKind::SmallestOfMaximum => "som",
         DefuzzifierKind::WeightedAverage => "wtaver",
         DefuzzifierKind::WeightedSum => "wtsum",
-        other => return Err(WriteError::new(format!("FIS has no defuzzifier {}", other.name()))),
+        other => {
+            return Err(WriteError::new(format!(
+                "FIS has no defuzzifier {}",
+                other.name()
+            )))
+        }
     })
 }
 
 /// One value shared by every item, or an error naming the conflict.
-fn shared<T: PartialEq + Copy>(values: impl Iterator<Item = T>, what: &str) -> Result<Option<T>, WriteError> {
+fn shared<T: PartialEq + Copy>(
+    values: impl Iterator<Item = T>,
+    what: &str,
+) -> Result<Option<T>, WriteError> {
     let mut first = None;
     for v in values {
         match first {
@@ -686,9 +812,13 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
     let conjunction = shared(blocks.iter().map(|b| b.conjunction), "AndMethod")?.flatten();
     let disjunction = shared(blocks.iter().map(|b| b.disjunction), "OrMethod")?.flatten();
     let implication = shared(blocks.iter().map(|b| b.implication), "ImpMethod")?.flatten();
-    let aggregation = shared(engine.outputs().iter().map(|o| o.aggregation), "AggMethod")?.flatten();
+    let aggregation =
+        shared(engine.outputs().iter().map(|o| o.aggregation), "AggMethod")?.flatten();
     let defuzz = shared(
-        engine.outputs().iter().map(|o| o.defuzzifier.map(|d| d.kind())),
+        engine
+            .outputs()
+            .iter()
+            .map(|o| o.defuzzifier.map(|d| d.kind())),
         "DefuzzMethod",
     )?
     .flatten();
@@ -696,10 +826,18 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
         defuzz,
         Some(DefuzzifierKind::WeightedAverage | DefuzzifierKind::WeightedSum)
     );
-    let rules: Vec<&Rule> = blocks.iter().flat_map(|b| b.rules.iter()).filter(|r| r.enabled).collect();
+    let rules: Vec<&Rule> = blocks
+        .iter()
+        .flat_map(|b| b.rules.iter())
+        .filter(|r| r.enabled)
+        .collect();
 
     let mut out = String::new();
-    let _ = writeln!(out, "% Written by fuzzynav {}.\n", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(
+        out,
+        "% Written by fuzzynav {}.\n",
+        env!("CARGO_PKG_VERSION")
+    );
     out.push_str("[System]\n");
     let _ = writeln!(out, "Name='{}'", fis_text(engine.name(), "engine name")?);
     let _ = writeln!(out, "Type='{}'", if sugeno { "sugeno" } else { "mamdani" });
@@ -745,19 +883,18 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
         if v.lock_range {
             out.push_str("LockRange=1\n");
         }
-        match v.defuzzifier.and_then(|d| d.resolution()) {
-            Some(Resolution::Samples(n)) if n != DEFAULT_RESOLUTION => {
-                let _ = writeln!(out, "Resolution={n}");
-            }
-            Some(Resolution::Exact) => out.push_str("Resolution=exact\n"),
-            _ => {}
+        if let Some(Resolution::Samples(n)) = v.defuzzifier.and_then(|d| d.resolution()) {
+            let _ = writeln!(out, "Resolution={n}");
         }
     }
 
     out.push_str("\n[Rules]\n");
     for (index, rule) in rules.iter().enumerate() {
         let line = rule_line(engine, rule).map_err(|why| {
-            WriteError::new(format!("rule {} (`{rule}`) cannot be written in FIS: {why}", index + 1))
+            WriteError::new(format!(
+                "rule {} (`{rule}`) cannot be written in FIS: {why}",
+                index + 1
+            ))
         })?;
         out.push_str(&line);
         out.push('\n');
@@ -767,13 +904,21 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
 
 fn fis_text<'a>(text: &'a str, what: &str) -> Result<&'a str, WriteError> {
     if text.contains(['\'', '\n', '#', '%']) || text.contains("//") {
-        Err(WriteError::new(format!("{what} `{text}` holds a character FIS cannot quote")))
+        Err(WriteError::new(format!(
+            "{what} `{text}` holds a character FIS cannot quote"
+        )))
     } else {
         Ok(text)
     }
 }
 
-fn write_variable(out: &mut String, name: &str, minimum: f64, maximum: f64, terms: &[NamedTerm]) -> Result<(), WriteError> {
+fn write_variable(
+    out: &mut String,
+    name: &str,
+    minimum: f64,
+    maximum: f64,
+    terms: &[NamedTerm],
+) -> Result<(), WriteError> {
     let _ = writeln!(out, "Name='{}'", fis_text(name, "variable name")?);
     let _ = writeln!(out, "Range=[{} {}]", number(minimum), number(maximum));
     let _ = writeln!(out, "NumMFs={}", terms.len());
@@ -787,22 +932,39 @@ fn write_variable(out: &mut String, name: &str, minimum: f64, maximum: f64, term
         let params = match &t.term {
             Term::Function(formula) => {
                 if formula.text().contains([']', '\'']) {
-                    return Err(WriteError::new(format!("term `{}`: formula holds `]` or `'`", t.name)));
+                    return Err(WriteError::new(format!(
+                        "term `{}`: formula holds `]` or `'`",
+                        t.name
+                    )));
                 }
                 formula.text().to_string()
             }
             term => {
                 let mut p = fuzzylite_to_matlab(kind, &term.parameters());
                 if t.height != 1.0 {
-                    if matches!(kind, TermKind::Discrete | TermKind::Linear | TermKind::Constant) {
-                        return Err(WriteError::new(format!("term `{}`: FIS cannot hold a {} with a height", t.name, kind.name())));
+                    if matches!(
+                        kind,
+                        TermKind::Discrete | TermKind::Linear | TermKind::Constant
+                    ) {
+                        return Err(WriteError::new(format!(
+                            "term `{}`: FIS cannot hold a {} with a height",
+                            t.name,
+                            kind.name()
+                        )));
                     }
                     p.push(t.height);
                 }
                 p.into_iter().map(number).collect::<Vec<_>>().join(" ")
             }
         };
-        let _ = writeln!(out, "MF{}='{}':'{}',[{}]", i + 1, fis_text(&t.name, "term name")?, type_name, params);
+        let _ = writeln!(
+            out,
+            "MF{}='{}':'{}',[{}]",
+            i + 1,
+            fis_text(&t.name, "term name")?,
+            type_name,
+            params
+        );
     }
     Ok(())
 }
@@ -828,11 +990,13 @@ fn encode(hedges: &[Hedge], term: Option<&str>, terms: &[NamedTerm]) -> Result<f
     };
     let index = match (term, any) {
         (_, true) => 0.0,
-        (Some(name), false) => (terms
-            .iter()
-            .position(|t| t.name == name)
-            .ok_or_else(|| format!("unknown term `{name}`"))?
-            + 1) as f64,
+        (Some(name), false) => {
+            (terms
+                .iter()
+                .position(|t| t.name == name)
+                .ok_or_else(|| format!("unknown term `{name}`"))?
+                + 1) as f64
+        }
         (None, false) => return Err("a proposition without a term".to_string()),
     };
     let code = index + fraction;
@@ -845,7 +1009,10 @@ fn rule_line(engine: &Engine, rule: &Rule) -> Result<String, String> {
     let mut input_codes = vec![0.0; engine.inputs().len()];
     for (negated, p) in props {
         let Some(index) = engine.input_index(&p.variable) else {
-            return Err(format!("`{}` is not an input (FIS conditions are over inputs only)", p.variable));
+            return Err(format!(
+                "`{}` is not an input (FIS conditions are over inputs only)",
+                p.variable
+            ));
         };
         if input_codes[index] != 0.0 {
             return Err(format!("`{}` appears twice in the condition", p.variable));
@@ -866,7 +1033,13 @@ fn rule_line(engine: &Engine, rule: &Rule) -> Result<String, String> {
         }
         output_codes[index] = encode(&c.hedges, Some(&c.term), &engine.outputs()[index].terms)?;
     }
-    let join = |codes: &[f64]| codes.iter().map(|c| number(*c)).collect::<Vec<_>>().join(" ");
+    let join = |codes: &[f64]| {
+        codes
+            .iter()
+            .map(|c| number(*c))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
     Ok(format!(
         "{}, {} ({}) : {}",
         join(&input_codes),

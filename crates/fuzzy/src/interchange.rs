@@ -128,7 +128,10 @@ pub fn load_str(text: &str, format: Format) -> Result<Engine, FormatError> {
     match format {
         Format::Fcl => crate::fcl::parse(text),
         Format::Fis => crate::fis::parse(text),
-        Format::Fll => crate::fll::parse(text).map_err(fll_error),
+        Format::Fll => Err(FormatError::invalid(
+            Pos { line: 1, column: 1 },
+            "FLL support is not merged yet",
+        )),
     }
 }
 
@@ -137,14 +140,15 @@ pub fn save_str(engine: &Engine, format: Format) -> Result<String, WriteError> {
     match format {
         Format::Fcl => crate::fcl::write(engine),
         Format::Fis => crate::fis::write(engine),
-        Format::Fll => Ok(crate::fll::write(engine)),
+        Format::Fll => Err(WriteError::new("FLL support is not merged yet")),
     }
 }
 
 /// Load an engine file, choosing the format from its extension.
 pub fn load_file(path: impl AsRef<Path>) -> Result<Engine, LoadError> {
     let path = path.as_ref();
-    let format = Format::from_path(path).ok_or_else(|| LoadError::UnknownFormat(path.to_path_buf()))?;
+    let format =
+        Format::from_path(path).ok_or_else(|| LoadError::UnknownFormat(path.to_path_buf()))?;
     let text = std::fs::read_to_string(path).map_err(|source| LoadError::Io {
         path: path.to_path_buf(),
         source,
@@ -160,7 +164,8 @@ pub fn load_file(path: impl AsRef<Path>) -> Result<Engine, LoadError> {
 /// validated and fully rendered before the file is touched.
 pub fn save_file(engine: &Engine, path: impl AsRef<Path>) -> Result<(), SaveError> {
     let path = path.as_ref();
-    let format = Format::from_path(path).ok_or_else(|| SaveError::UnknownFormat(path.to_path_buf()))?;
+    let format =
+        Format::from_path(path).ok_or_else(|| SaveError::UnknownFormat(path.to_path_buf()))?;
     engine.validate().map_err(|e| SaveError::Invalid {
         path: path.to_path_buf(),
         message: e.to_string(),

@@ -60,7 +60,11 @@ fn known_list(known: &[String]) -> String {
         String::new()
     } else {
         let shown: Vec<&str> = known.iter().take(12).map(String::as_str).collect();
-        let more = if known.len() > shown.len() { ", ..." } else { "" };
+        let more = if known.len() > shown.len() {
+            ", ..."
+        } else {
+            ""
+        };
         format!(" (known: {}{more})", shown.join(", "))
     }
 }

@@ -213,19 +213,25 @@ fn panel(svg: &mut String, var: &VariablePlot, ox: f64, oy: f64, w: f64, h: f64)
             CurveShape::Line(points) => {
                 let mut path = String::new();
                 for (i, &(x, mu)) in points.iter().filter(|(_, m)| m.is_finite()).enumerate() {
-                    let _ = write!(path, "{}{:.2},{:.2} ", if i == 0 { "M" } else { "L" }, sx(x), sy(mu));
+                    let _ = write!(
+                        path,
+                        "{}{:.2},{:.2} ",
+                        if i == 0 { "M" } else { "L" },
+                        sx(x),
+                        sy(mu)
+                    );
                 }
                 let _ = writeln!(
                     svg,
                     "<path d=\"{path}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\"/>"
                 );
-                points
-                    .iter()
-                    .filter(|(_, m)| m.is_finite())
-                    .fold(None::<(f64, f64)>, |best, &(x, m)| match best {
+                points.iter().filter(|(_, m)| m.is_finite()).fold(
+                    None::<(f64, f64)>,
+                    |best, &(x, m)| match best {
                         Some((_, bm)) if bm >= m => best,
                         _ => Some((x, m)),
-                    })
+                    },
+                )
             }
             CurveShape::Spike { x, height } => {
                 let _ = writeln!(
@@ -272,7 +278,11 @@ pub fn colour(t: f64) -> (u8, u8, u8) {
         (94.0, 201.0, 98.0),
         (253.0, 231.0, 37.0),
     ];
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let scaled = t * (STOPS.len() - 1) as f64;
     let i = (scaled.floor() as usize).min(STOPS.len() - 2);
     let f = scaled - i as f64;
@@ -287,7 +297,13 @@ pub fn surface_svg(title: &str, surface: &SurfacePlot) -> String {
     let (left, right, top, bottom) = (70.0, 500.0, 50.0, 480.0);
     let nx = surface.xs.len().max(1);
     let ny = surface.ys.len().max(1);
-    let finite: Vec<f64> = surface.z.iter().flatten().copied().filter(|v| v.is_finite()).collect();
+    let finite: Vec<f64> = surface
+        .z
+        .iter()
+        .flatten()
+        .copied()
+        .filter(|v| v.is_finite())
+        .collect();
     let (zmin, zmax) = match (
         finite.iter().copied().reduce(f64::min),
         finite.iter().copied().reduce(f64::max),
@@ -337,8 +353,15 @@ pub fn surface_svg(title: &str, surface: &SurfacePlot) -> String {
         bottom - top
     );
     // Cell centres are at the sample positions.
-    let sx = |x: f64| left + cell_w / 2.0 + (x - xmin) / (xmax - xmin).max(f64::MIN_POSITIVE) * (right - left - cell_w);
-    let sy = |y: f64| bottom - cell_h / 2.0 - (y - ymin) / (ymax - ymin).max(f64::MIN_POSITIVE) * (bottom - top - cell_h);
+    let sx = |x: f64| {
+        left + cell_w / 2.0
+            + (x - xmin) / (xmax - xmin).max(f64::MIN_POSITIVE) * (right - left - cell_w)
+    };
+    let sy = |y: f64| {
+        bottom
+            - cell_h / 2.0
+            - (y - ymin) / (ymax - ymin).max(f64::MIN_POSITIVE) * (bottom - top - cell_h)
+    };
     let x_ticks = nice_ticks(xmin, xmax, 6);
     for &t in &x_ticks {
         let x = sx(t);
@@ -413,7 +436,11 @@ pub fn surface_svg(title: &str, surface: &SurfacePlot) -> String {
     }
     let mut caption = String::new();
     if !surface.held.is_empty() {
-        let held: Vec<String> = surface.held.iter().map(|(n, v)| format!("{n} = {v}")).collect();
+        let held: Vec<String> = surface
+            .held
+            .iter()
+            .map(|(n, v)| format!("{n} = {v}"))
+            .collect();
         caption.push_str(&format!("other inputs held at {}", held.join(", ")));
     }
     if any_nan {
@@ -440,7 +467,10 @@ mod tests {
 
     #[test]
     fn ticks_are_round_and_cover_the_range() {
-        assert_eq!(nice_ticks(0.0, 10.0, 5), vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]);
+        assert_eq!(
+            nice_ticks(0.0, 10.0, 5),
+            vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]
+        );
         assert_eq!(nice_ticks(-1.0, 1.0, 4), vec![-1.0, -0.5, 0.0, 0.5, 1.0]);
         let t = nice_ticks(0.0, 6.5, 6);
         assert!(t.first() == Some(&0.0) && *t.last().unwrap() <= 6.5);
@@ -450,6 +480,9 @@ mod tests {
     fn colour_map_runs_dark_to_bright() {
         let (r0, g0, b0) = colour(0.0);
         let (r1, g1, b1) = colour(1.0);
-        assert!(u32::from(r0) + u32::from(g0) + u32::from(b0) < u32::from(r1) + u32::from(g1) + u32::from(b1));
+        assert!(
+            u32::from(r0) + u32::from(g0) + u32::from(b0)
+                < u32::from(r1) + u32::from(g1) + u32::from(b1)
+        );
     }
 }

@@ -168,7 +168,8 @@ impl Lexer<'_> {
                 self.bump();
             }
             Tok::Ident(self.text[start..self.i].to_string())
-        } else if c.is_ascii_digit() || (c == b'.' && matches!(self.peek(1), Some(d) if d.is_ascii_digit()))
+        } else if c.is_ascii_digit()
+            || (c == b'.' && matches!(self.peek(1), Some(d) if d.is_ascii_digit()))
         {
             self.number(pos, start)?
         } else {
@@ -270,7 +271,10 @@ mod tests {
                 _ => None,
             })
             .collect();
-        assert_eq!(names, vec![("a", 1, 11), ("b", 2, 10), ("c", 3, 2), ("d", 4, 2)]);
+        assert_eq!(
+            names,
+            vec![("a", 1, 11), ("b", 2, 10), ("c", 3, 2), ("d", 4, 2)]
+        );
     }
 
     #[test]

@@ -16,7 +16,11 @@ use crate::variable::{InputVariable, NamedTerm, OutputVariable};
 
 /// Build the engine a function block describes.
 pub(crate) fn lower(block: &FunctionBlock) -> Result<Engine, FormatError> {
-    let name = block.name.as_ref().map(|n| n.name.clone()).unwrap_or_default();
+    let name = block
+        .name
+        .as_ref()
+        .map(|n| n.name.clone())
+        .unwrap_or_default();
     let mut inputs: Vec<(InputVariable, Pos)> = Vec::new();
     let mut outputs: Vec<(OutputVariable, Pos)> = Vec::new();
     let mut seen: Vec<&Ident> = Vec::new();
@@ -24,7 +28,10 @@ pub(crate) fn lower(block: &FunctionBlock) -> Result<Engine, FormatError> {
         if let Some(first) = seen.iter().find(|s| s.name == decl.name.name) {
             return Err(FormatError::invalid(
                 decl.name.pos,
-                format!("variable `{}` is declared twice (first at {})", decl.name.name, first.pos),
+                format!(
+                    "variable `{}` is declared twice (first at {})",
+                    decl.name.name, first.pos
+                ),
             ));
         }
         seen.push(&decl.name);
@@ -54,12 +61,20 @@ pub(crate) fn lower(block: &FunctionBlock) -> Result<Engine, FormatError> {
             } else {
                 "input variable"
             };
-            return Err(FormatError::unknown(fz.var.pos, kind, &fz.var.name, input_names.clone()));
+            return Err(FormatError::unknown(
+                fz.var.pos,
+                kind,
+                &fz.var.name,
+                input_names.clone(),
+            ));
         };
         if let Some(first) = fuzzified.iter().find(|f| f.name == fz.var.name) {
             return Err(FormatError::invalid(
                 fz.var.pos,
-                format!("`{}` is fuzzified twice (first at {})", fz.var.name, first.pos),
+                format!(
+                    "`{}` is fuzzified twice (first at {})",
+                    fz.var.name, first.pos
+                ),
             ));
         }
         fuzzified.push(&fz.var);
@@ -86,12 +101,20 @@ pub(crate) fn lower(block: &FunctionBlock) -> Result<Engine, FormatError> {
             } else {
                 "output variable"
             };
-            return Err(FormatError::unknown(dz.var.pos, kind, &dz.var.name, output_names.clone()));
+            return Err(FormatError::unknown(
+                dz.var.pos,
+                kind,
+                &dz.var.name,
+                output_names.clone(),
+            ));
         };
         if let Some(first) = defuzzified.iter().find(|f| f.name == dz.var.name) {
             return Err(FormatError::invalid(
                 dz.var.pos,
-                format!("`{}` is defuzzified twice (first at {})", dz.var.name, first.pos),
+                format!(
+                    "`{}` is defuzzified twice (first at {})",
+                    dz.var.name, first.pos
+                ),
             ));
         }
         defuzzified.push(&dz.var);
@@ -110,7 +133,7 @@ pub(crate) fn lower(block: &FunctionBlock) -> Result<Engine, FormatError> {
         v.defuzzifier = match &dz.method {
             Some(method) => defuzzifier(method, dz.resolution)?,
             None if weighted_terms => Some(Defuzzifier::WeightedAverage(WeightedKind::Automatic)),
-            None => Some(Defuzzifier::Centroid(Resolution::default())),
+            None => Some(Defuzzifier::Centroid(Resolution::Exact)),
         };
         let integral = v.defuzzifier.is_some_and(|d| d.resolution().is_some());
         v.aggregation = match &dz.accu {
@@ -237,7 +260,11 @@ fn uses(cond: &Cond, and: bool) -> bool {
     }
 }
 
-fn lower_terms(terms: &[TermDef], variable: &str, output: bool) -> Result<Vec<NamedTerm>, FormatError> {
+fn lower_terms(
+    terms: &[TermDef],
+    variable: &str,
+    output: bool,
+) -> Result<Vec<NamedTerm>, FormatError> {
     let mut out: Vec<NamedTerm> = Vec::new();
     for (i, t) in terms.iter().enumerate() {
         if let Some(first) = terms[..i].iter().find(|o| o.name.name == t.name.name) {
@@ -249,7 +276,9 @@ fn lower_terms(terms: &[TermDef], variable: &str, output: bool) -> Result<Vec<Na
                 ),
             ));
         }
-        let bad = |message: String| FormatError::invalid(t.pos, format!("term `{}`: {message}", t.name.name));
+        let bad = |message: String| {
+            FormatError::invalid(t.pos, format!("term `{}`: {message}", t.name.name))
+        };
         let (term, height) = match &t.shape {
             Shape::Number(value) => {
                 // jFuzzyLogic singletons on inputs; Takagi-Sugeno constants on outputs.
@@ -281,7 +310,8 @@ fn lower_terms(terms: &[TermDef], variable: &str, output: bool) -> Result<Vec<Na
                     Term::from_parameters(kind, &params).map_err(|e| bad(e.to_string()))?
                 }
                 Ok(Resolved::ClippedSigmoidDifference { a1, c1, a2, c2 }) => (
-                    Term::function(&clipped_dsigm_formula(a1, c1, a2, c2)).map_err(|e| bad(e.to_string()))?,
+                    Term::function(&clipped_dsigm_formula(a1, c1, a2, c2))
+                        .map_err(|e| bad(e.to_string()))?,
                     1.0,
                 ),
                 Err(message) => return Err(FormatError::invalid(class.pos, message)),
@@ -297,7 +327,11 @@ fn lower_terms(terms: &[TermDef], variable: &str, output: bool) -> Result<Vec<Na
 }
 
 /// The range jFuzzyLogic would compute from a variable's terms.
-fn inferred_range(terms: &[NamedTerm], variable: &str, pos: Pos) -> Result<(f64, f64), FormatError> {
+fn inferred_range(
+    terms: &[NamedTerm],
+    variable: &str,
+    pos: Pos,
+) -> Result<(f64, f64), FormatError> {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
     for t in terms {
@@ -327,14 +361,22 @@ pub(crate) fn support(term: &Term) -> Option<(f64, f64)> {
     };
     match term {
         Term::Gaussian { mean, sd } => Some((mean - 4.0 * sd.abs(), mean + 4.0 * sd.abs())),
-        Term::GaussianProduct { mean_a, sd_a, mean_b, sd_b } => Some((
+        Term::GaussianProduct {
+            mean_a,
+            sd_a,
+            mean_b,
+            sd_b,
+        } => Some((
             (mean_a - 4.0 * sd_a.abs()).min(mean_b - 4.0 * sd_b.abs()),
             (mean_a + 4.0 * sd_a.abs()).max(mean_b + 4.0 * sd_b.abs()),
         )),
-        Term::Bell { center, width, .. } => Some((center - 4.0 * width.abs(), center + 4.0 * width.abs())),
-        Term::Sigmoid { inflection, slope } if *slope != 0.0 => {
-            Some((inflection - 9.0 / slope.abs(), inflection + 9.0 / slope.abs()))
+        Term::Bell { center, width, .. } => {
+            Some((center - 4.0 * width.abs(), center + 4.0 * width.abs()))
         }
+        Term::Sigmoid { inflection, slope } if *slope != 0.0 => Some((
+            inflection - 9.0 / slope.abs(),
+            inflection + 9.0 / slope.abs(),
+        )),
         Term::Cosine { center, width } => Some((center - width / 2.0, center + width / 2.0)),
         Term::Discrete { points } => finite(&points.iter().map(|p| p.0).collect::<Vec<_>>()),
         Term::Linear { .. } | Term::Function(_) => None,
@@ -352,7 +394,12 @@ fn lower_rule(
     for prop in &rule.conclusions {
         let Some((v, _)) = outputs.iter().find(|(v, _)| v.name == prop.var.name) else {
             let names = outputs.iter().map(|(v, _)| v.name.clone()).collect();
-            return Err(FormatError::unknown(prop.var.pos, "output variable", &prop.var.name, names));
+            return Err(FormatError::unknown(
+                prop.var.pos,
+                "output variable",
+                &prop.var.name,
+                names,
+            ));
         };
         let hedges = hedges(&prop.hedges)?;
         let Some(term) = &prop.term else {
@@ -372,7 +419,10 @@ fn lower_rule(
     let weight = match rule.weight {
         Some((w, pos)) => {
             if !(0.0..=1.0).contains(&w) {
-                return Err(FormatError::invalid(pos, format!("rule weight {w} is outside [0, 1]")));
+                return Err(FormatError::invalid(
+                    pos,
+                    format!("rule weight {w} is outside [0, 1]"),
+                ));
             }
             w
         }
@@ -415,7 +465,12 @@ fn lower_cond(
                     .map(|(v, _)| v.name.clone())
                     .chain(outputs.iter().map(|(v, _)| v.name.clone()))
                     .collect();
-                return Err(FormatError::unknown(prop.var.pos, "variable", &prop.var.name, names));
+                return Err(FormatError::unknown(
+                    prop.var.pos,
+                    "variable",
+                    &prop.var.name,
+                    names,
+                ));
             };
             let hedges = hedges(&prop.hedges)?;
             if let Some(term) = &prop.term {
@@ -477,9 +532,11 @@ fn tnorm(name: &Ident) -> Result<Option<TNorm>, FormatError> {
                 name.pos,
                 "T-norm",
                 &name.name,
-                ["MIN", "PROD", "BDIF", "DPROD", "EPROD", "HPROD", "NMIN", "NONE"]
-                    .map(String::from)
-                    .to_vec(),
+                [
+                    "MIN", "PROD", "BDIF", "DPROD", "EPROD", "HPROD", "NMIN", "NONE",
+                ]
+                .map(String::from)
+                .to_vec(),
             )
         })?,
     };
@@ -505,9 +562,11 @@ fn snorm(name: &Ident, what: &str) -> Result<Option<SNorm>, FormatError> {
                 name.pos,
                 format!("S-norm ({what})"),
                 &name.name,
-                ["MAX", "ASUM", "BSUM", "NSUM", "DSUM", "ESUM", "HSUM", "NMAX", "SUM", "NONE"]
-                    .map(String::from)
-                    .to_vec(),
+                [
+                    "MAX", "ASUM", "BSUM", "NSUM", "DSUM", "ESUM", "HSUM", "NMAX", "SUM", "NONE",
+                ]
+                .map(String::from)
+                .to_vec(),
             )
         })?,
     };
@@ -539,7 +598,10 @@ fn dual_of_snorm(s: SNorm) -> TNorm {
 }
 
 /// `METHOD : name [resolution]`.
-fn defuzzifier(method: &Ident, resolution: Option<(f64, Pos)>) -> Result<Option<Defuzzifier>, FormatError> {
+fn defuzzifier(
+    method: &Ident,
+    resolution: Option<(f64, Pos)>,
+) -> Result<Option<Defuzzifier>, FormatError> {
     let n = method.name.to_ascii_uppercase();
     let kind = match n.as_str() {
         "NONE" => return Ok(None),
@@ -556,15 +618,18 @@ fn defuzzifier(method: &Ident, resolution: Option<(f64, Pos)>) -> Result<Option<
                 method.pos,
                 "defuzzification method",
                 &method.name,
-                ["COG", "COGS", "COGSS", "COA", "LM", "RM", "MM", "COS", "NONE"]
-                    .map(String::from)
-                    .to_vec(),
+                [
+                    "COG", "COGS", "COGSS", "COA", "LM", "RM", "MM", "COS", "NONE",
+                ]
+                .map(String::from)
+                .to_vec(),
             )
         })?,
     };
     let resolution = match resolution {
-        None => Resolution::default(),
-        Some((r, _)) if r == 0.0 => Resolution::Exact,
+        // IEC 61131-7 means the true centroid: no stated resolution is exact.
+        None => Resolution::Exact,
+        Some((0.0, _)) => Resolution::Exact,
         Some((r, pos)) => {
             if !(r >= 1.0 && r <= f64::from(u32::MAX) && r.fract() == 0.0) {
                 return Err(FormatError::invalid(
@@ -580,24 +645,39 @@ fn defuzzifier(method: &Ident, resolution: Option<(f64, Pos)>) -> Result<Option<
     }
     Defuzzifier::weighted(kind, WeightedKind::Automatic)
         .map(Some)
-        .ok_or_else(|| FormatError::invalid(method.pos, format!("`{}` is not a defuzzifier", method.name)))
+        .ok_or_else(|| {
+            FormatError::invalid(
+                method.pos,
+                format!("`{}` is not a defuzzifier", method.name),
+            )
+        })
 }
 
 /// `ACTIVATION : General;`, `Threshold >= 0.5`, `First 1 0`, `Highest 2`...
-fn activation(name: &Ident, comparison: Option<&str>, params: &[f64]) -> Result<Activation, FormatError> {
+fn activation(
+    name: &Ident,
+    comparison: Option<&str>,
+    params: &[f64],
+) -> Result<Activation, FormatError> {
     let kind = ActivationKind::from_name(&name.name).ok_or_else(|| {
         FormatError::unknown(
             name.pos,
             "activation method",
             &name.name,
-            ActivationKind::ALL.iter().map(|k| k.name().to_string()).collect(),
+            ActivationKind::ALL
+                .iter()
+                .map(|k| k.name().to_string())
+                .collect(),
         )
     })?;
     let count = |i: usize, default: usize| -> Result<usize, FormatError> {
         match params.get(i) {
             None => Ok(default),
             Some(v) if *v >= 0.0 && v.fract() == 0.0 && *v < 1e9 => Ok(*v as usize),
-            Some(v) => Err(FormatError::invalid(name.pos, format!("{v} is not a number of rules"))),
+            Some(v) => Err(FormatError::invalid(
+                name.pos,
+                format!("{v} is not a number of rules"),
+            )),
         }
     };
     let value = |i: usize, default: f64| params.get(i).copied().unwrap_or(default);
@@ -608,7 +688,10 @@ fn activation(name: &Ident, comparison: Option<&str>, params: &[f64]) -> Result<
             comparison: match comparison {
                 None => Comparison::GreaterOrEqual,
                 Some(symbol) => Comparison::from_symbol(symbol).ok_or_else(|| {
-                    FormatError::invalid(name.pos, format!("`{symbol}` is not a comparison (<, <=, ==, !=, >=, >)"))
+                    FormatError::invalid(
+                        name.pos,
+                        format!("`{symbol}` is not a comparison (<, <=, ==, !=, >=, >)"),
+                    )
                 })?,
             },
             value: value(0, 0.0),
@@ -621,7 +704,11 @@ fn activation(name: &Ident, comparison: Option<&str>, params: &[f64]) -> Result<
             rules: count(0, 1)?,
             threshold: value(1, 0.0),
         },
-        ActivationKind::Highest => Activation::Highest { rules: count(0, 1)? },
-        ActivationKind::Lowest => Activation::Lowest { rules: count(0, 1)? },
+        ActivationKind::Highest => Activation::Highest {
+            rules: count(0, 1)?,
+        },
+        ActivationKind::Lowest => Activation::Lowest {
+            rules: count(0, 1)?,
+        },
     })
 }

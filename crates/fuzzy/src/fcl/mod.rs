@@ -71,7 +71,10 @@ pub fn parse(text: &str) -> Result<Engine, FormatError> {
 
 /// Read every function block of FCL `text` (a file may hold several).
 pub fn parse_all(text: &str) -> Result<Vec<Engine>, FormatError> {
-    parser::parse_blocks(text)?.iter().map(lower::lower).collect()
+    parser::parse_blocks(text)?
+        .iter()
+        .map(lower::lower)
+        .collect()
 }
 
 /// Write `engine` as FCL in fuzzylite's dialect (with fuzzynav extensions
@@ -79,5 +82,3 @@ pub fn parse_all(text: &str) -> Result<Vec<Engine>, FormatError> {
 pub fn write(engine: &Engine) -> Result<String, WriteError> {
     write_with(engine, Dialect::Fuzzylite)
 }
-
-pub(crate) use lower::support;

@@ -140,8 +140,10 @@ impl Parser<'_> {
     fn is_number_start(&self) -> bool {
         match &self.peek().tok {
             Tok::Number(_) => true,
-            Tok::Char('-' | '+') => matches!(self.peek_at(1).tok, Tok::Number(_))
-                || matches!(&self.peek_at(1).tok, Tok::Ident(n) if is_special_number(n)),
+            Tok::Char('-' | '+') => {
+                matches!(self.peek_at(1).tok, Tok::Number(_))
+                    || matches!(&self.peek_at(1).tok, Tok::Ident(n) if is_special_number(n))
+            }
             Tok::Ident(name) => is_special_number(name),
             _ => false,
         }
@@ -366,7 +368,8 @@ impl Parser<'_> {
                 block.range = Some(self.range()?);
             } else if self.eat_keyword("METHOD") {
                 self.expect(&Tok::Colon, "`:` and a defuzzification method")?;
-                block.method = Some(self.ident("a defuzzification method (COG, COGS, COA, LM, RM, MM...)")?);
+                block.method =
+                    Some(self.ident("a defuzzification method (COG, COGS, COA, LM, RM, MM...)")?);
                 let pos = self.peek().pos;
                 if self.eat_keyword("EXACT") {
                     block.resolution = Some((0.0, pos));
@@ -422,7 +425,9 @@ impl Parser<'_> {
             self.at += 1;
             Shape::Function(self.raw_until_statement_end(keyword_line)?)
         } else {
-            let class = self.ident("a membership function: a class name and parameters, a number, or points `(x, y)`")?;
+            let class = self.ident(
+                "a membership function: a class name and parameters, a number, or points `(x, y)`",
+            )?;
             let mut params = Vec::new();
             while self.is_number_start() {
                 params.push(self.number("a parameter")?);
@@ -437,7 +442,9 @@ impl Parser<'_> {
 
     fn at_statement_start(&self) -> bool {
         match &self.peek().tok {
-            Tok::Ident(word) => STATEMENT_KEYWORDS.iter().any(|k| word.eq_ignore_ascii_case(k)),
+            Tok::Ident(word) => STATEMENT_KEYWORDS
+                .iter()
+                .any(|k| word.eq_ignore_ascii_case(k)),
             Tok::Eof => true,
             _ => false,
         }
@@ -495,7 +502,9 @@ impl Parser<'_> {
         // A name, unless the block starts right away (fuzzylite writes `RULEBLOCK ` alone).
         if let Tok::Ident(word) = &self.peek().tok {
             let starts_item = self.peek_at(1).tok == Tok::Colon
-                || STATEMENT_KEYWORDS.iter().any(|k| word.eq_ignore_ascii_case(k));
+                || STATEMENT_KEYWORDS
+                    .iter()
+                    .any(|k| word.eq_ignore_ascii_case(k));
             if !starts_item {
                 block.name = Some(self.ident("a rule block name")?);
             }
@@ -503,7 +512,9 @@ impl Parser<'_> {
         loop {
             let token = self.peek().clone();
             let Tok::Ident(word) = &token.tok else {
-                return Err(self.unexpected("`RULE`, `AND`, `OR`, `ACT`, `ACCU` or `END_RULEBLOCK`"));
+                return Err(
+                    self.unexpected("`RULE`, `AND`, `OR`, `ACT`, `ACCU` or `END_RULEBLOCK`")
+                );
             };
             match word.to_ascii_uppercase().as_str() {
                 "END_RULEBLOCK" => {
@@ -549,7 +560,9 @@ impl Parser<'_> {
                     block.rules.push(self.rule(token.pos)?);
                 }
                 _ => {
-                    return Err(self.unexpected("`RULE`, `AND`, `OR`, `ACT`, `ACCU` or `END_RULEBLOCK`"))
+                    return Err(
+                        self.unexpected("`RULE`, `AND`, `OR`, `ACT`, `ACCU` or `END_RULEBLOCK`")
+                    )
                 }
             }
         }
@@ -725,10 +738,17 @@ mod tests {
             "FUNCTION_BLOCK t\nVAR_INPUT x : REAL; END_VAR\nFUZZIFY x\nTERM a := TRIAN 0 2.5 5;\nTERM b := (0,1) (2, 1) (4, 0) ;\nTERM c := 2;\nTERM d := SIGM -4 3;\nEND_FUZZIFY\nEND_FUNCTION_BLOCK",
         );
         let terms = &fb.fuzzify[0].terms;
-        assert!(matches!(&terms[0].shape, Shape::Class { class, params } if class.name == "TRIAN" && params == &vec![0.0, 2.5, 5.0]));
-        assert_eq!(terms[1].shape, Shape::Points(vec![(0.0, 1.0), (2.0, 1.0), (4.0, 0.0)]));
+        assert!(
+            matches!(&terms[0].shape, Shape::Class { class, params } if class.name == "TRIAN" && params == &vec![0.0, 2.5, 5.0])
+        );
+        assert_eq!(
+            terms[1].shape,
+            Shape::Points(vec![(0.0, 1.0), (2.0, 1.0), (4.0, 0.0)])
+        );
         assert_eq!(terms[2].shape, Shape::Number(2.0));
-        assert!(matches!(&terms[3].shape, Shape::Class { params, .. } if params == &vec![-4.0, 3.0]));
+        assert!(
+            matches!(&terms[3].shape, Shape::Class { params, .. } if params == &vec![-4.0, 3.0])
+        );
     }
 
     #[test]
@@ -746,11 +766,22 @@ mod tests {
 
     #[test]
     fn errors_say_where_what_and_what_was_expected() {
-        let err = parse_blocks("FUNCTION_BLOCK f\nFUZZIFY x\n  TERM a = TRIAN 0 1 2;\nEND_FUZZIFY\nEND_FUNCTION_BLOCK")
-            .unwrap_err();
-        assert_eq!(err.pos(), Pos { line: 3, column: 10 });
+        let err = parse_blocks(
+            "FUNCTION_BLOCK f\nFUZZIFY x\n  TERM a = TRIAN 0 1 2;\nEND_FUZZIFY\nEND_FUNCTION_BLOCK",
+        )
+        .unwrap_err();
+        assert_eq!(
+            err.pos(),
+            Pos {
+                line: 3,
+                column: 10
+            }
+        );
         let message = err.to_string();
-        assert!(message.contains("`=`") && message.contains(":="), "{message}");
+        assert!(
+            message.contains("`=`") && message.contains(":="),
+            "{message}"
+        );
 
         let err = parse_blocks("FUNCTION_BLOCK f\nVAR_INPUT\n x : REAL;\n").unwrap_err();
         assert!(err.to_string().contains("end of file"), "{err}");

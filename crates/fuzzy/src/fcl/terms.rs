@@ -89,7 +89,10 @@ pub(crate) enum Resolved {
 /// Resolve a class name and its parameters.
 pub(crate) fn resolve(class: &str, params: &[f64]) -> Result<Resolved, String> {
     if class != "Cosine" {
-        if let Some(shape) = JFL_SHAPES.iter().find(|s| s.keyword.eq_ignore_ascii_case(class)) {
+        if let Some(shape) = JFL_SHAPES
+            .iter()
+            .find(|s| s.keyword.eq_ignore_ascii_case(class))
+        {
             if params.len() != shape.arity {
                 return Err(format!(
                     "{} takes {} parameters (jFuzzyLogic order), found {}",
@@ -116,7 +119,10 @@ pub(crate) fn resolve(class: &str, params: &[f64]) -> Result<Resolved, String> {
         .ok_or_else(|| {
             let mut known: Vec<&str> = JFL_SHAPES.iter().map(|s| s.keyword).collect();
             known.extend(TermKind::ALL.iter().map(|k| k.name()));
-            format!("unknown membership function `{class}` (known: {})", known.join(", "))
+            format!(
+                "unknown membership function `{class}` (known: {})",
+                known.join(", ")
+            )
         })?;
     Ok(Resolved::Kind(kind, params.to_vec()))
 }
@@ -130,9 +136,7 @@ fn dsigm_never_negative(p: &[f64]) -> bool {
 
 /// The formula of a clipped jFuzzyLogic `DSIGM`.
 pub(crate) fn clipped_dsigm_formula(a1: f64, c1: f64, a2: f64, c2: f64) -> String {
-    format!(
-        "max(0, 1/(1+exp(-({a1})*(x-({c1})))) - 1/(1+exp(-({a2})*(x-({c2})))))"
-    )
+    format!("max(0, 1/(1+exp(-({a1})*(x-({c1})))) - 1/(1+exp(-({a2})*(x-({c2})))))")
 }
 
 /// Write a term in jFuzzyLogic's dialect, if it has one there.
@@ -148,7 +152,11 @@ pub(crate) fn jfl_text(term: &Term, height: f64) -> Option<String> {
         Term::Trapezoid { .. } => format!("TRAPE {}", join(&p)),
         Term::Gaussian { .. } => format!("GAUSS {}", join(&p)),
         Term::GaussianProduct { .. } => format!("GAUSS2 {}", join(&p)),
-        Term::Bell { center, width, slope } => format!("GBELL {}", join(&[*width, *slope, *center])),
+        Term::Bell {
+            center,
+            width,
+            slope,
+        } => format!("GBELL {}", join(&[*width, *slope, *center])),
         Term::Sigmoid { inflection, slope } => format!("SIGM {}", join(&[*slope, *inflection])),
         Term::Cosine { center, width } => format!("COSINE {}", join(&[*width / 2.0, *center])),
         Term::SigmoidDifference { .. } if dsigm_never_negative(&[p[1], p[0], p[2], p[3]]) => {

@@ -31,7 +31,11 @@ pub enum Dialect {
 pub fn write_with(engine: &Engine, dialect: Dialect) -> Result<String, WriteError> {
     let jfl = dialect == Dialect::JFuzzyLogic;
     let mut out = String::new();
-    let _ = writeln!(out, "// Written by fuzzynav {}.\n", env!("CARGO_PKG_VERSION"));
+    let _ = writeln!(
+        out,
+        "// Written by fuzzynav {}.\n",
+        env!("CARGO_PKG_VERSION")
+    );
     check_name(engine.name(), "engine", true)?;
     let _ = writeln!(out, "FUNCTION_BLOCK {}\n", engine.name());
 
@@ -49,7 +53,12 @@ pub fn write_with(engine: &Engine, dialect: Dialect) -> Result<String, WriteErro
 
     for v in engine.inputs() {
         let _ = writeln!(out, "FUZZIFY {}", v.name);
-        let _ = writeln!(out, "  RANGE := ({} .. {});", number(v.minimum), number(v.maximum));
+        let _ = writeln!(
+            out,
+            "  RANGE := ({} .. {});",
+            number(v.minimum),
+            number(v.maximum)
+        );
         if !v.enabled {
             out.push_str("  ENABLED : FALSE;\n");
         }
@@ -57,28 +66,50 @@ pub fn write_with(engine: &Engine, dialect: Dialect) -> Result<String, WriteErro
             out.push_str("  LOCK : RANGE;\n");
         }
         for t in &v.terms {
-            let _ = writeln!(out, "  TERM {} := {};", t.name, term_text(t, &v.name, false, jfl)?);
+            let _ = writeln!(
+                out,
+                "  TERM {} := {};",
+                t.name,
+                term_text(t, &v.name, false, jfl)?
+            );
         }
         out.push_str("END_FUZZIFY\n\n");
     }
 
     // jFuzzyLogic keeps ACCU in the rule block: write it there if all agree.
-    let shared_accu = if jfl { shared_aggregation(engine)? } else { None };
+    let shared_accu = if jfl {
+        shared_aggregation(engine)?
+    } else {
+        None
+    };
     for v in engine.outputs() {
         let _ = writeln!(out, "DEFUZZIFY {}", v.name);
-        let _ = writeln!(out, "  RANGE := ({} .. {});", number(v.minimum), number(v.maximum));
+        let _ = writeln!(
+            out,
+            "  RANGE := ({} .. {});",
+            number(v.minimum),
+            number(v.maximum)
+        );
         if !v.enabled {
             out.push_str("  ENABLED : FALSE;\n");
         }
         for t in &v.terms {
-            let _ = writeln!(out, "  TERM {} := {};", t.name, term_text(t, &v.name, true, jfl)?);
+            let _ = writeln!(
+                out,
+                "  TERM {} := {};",
+                t.name,
+                term_text(t, &v.name, true, jfl)?
+            );
         }
         match v.defuzzifier {
             Some(d) => {
                 let _ = writeln!(out, "  METHOD : {};", method_text(d, &v.name, jfl)?);
             }
             None if jfl => {
-                return Err(WriteError::new(format!("output `{}` has no defuzzifier; jFuzzyLogic needs one", v.name)))
+                return Err(WriteError::new(format!(
+                    "output `{}` has no defuzzifier; jFuzzyLogic needs one",
+                    v.name
+                )))
             }
             None => out.push_str("  METHOD : NONE;\n"),
         }
@@ -106,7 +137,10 @@ pub fn write_with(engine: &Engine, dialect: Dialect) -> Result<String, WriteErro
                 )));
             }
             if v.lock_range {
-                return Err(WriteError::new(format!("output `{}`: jFuzzyLogic has no LOCK : RANGE", v.name)));
+                return Err(WriteError::new(format!(
+                    "output `{}`: jFuzzyLogic has no LOCK : RANGE",
+                    v.name
+                )));
             }
         } else {
             let nc = if v.lock_previous { " | NC" } else { "" };
@@ -147,17 +181,21 @@ fn shared_aggregation(engine: &Engine) -> Result<Option<SNorm>, WriteError> {
         match shared {
             None => shared = Some(v.aggregation),
             Some(a) if a == v.aggregation => {}
-            Some(_) => {
-                return Err(WriteError::new(
-                    "jFuzzyLogic holds one ACCU per rule block; these outputs aggregate differently".to_string(),
-                ))
-            }
+            Some(_) => return Err(WriteError::new(
+                "jFuzzyLogic holds one ACCU per rule block; these outputs aggregate differently"
+                    .to_string(),
+            )),
         }
     }
     Ok(shared.flatten())
 }
 
-fn write_block(out: &mut String, block: &RuleBlock, jfl: bool, accu: Option<SNorm>) -> Result<(), WriteError> {
+fn write_block(
+    out: &mut String,
+    block: &RuleBlock,
+    jfl: bool,
+    accu: Option<SNorm>,
+) -> Result<(), WriteError> {
     check_name(&block.name, "rule block", true)?;
     let name = if block.name.is_empty() && jfl {
         "rules"
@@ -205,7 +243,11 @@ fn write_block(out: &mut String, block: &RuleBlock, jfl: bool, accu: Option<SNor
                 block.activation.kind().name()
             )));
         }
-        let _ = writeln!(out, "  ACTIVATION : {};", activation_text(&block.activation));
+        let _ = writeln!(
+            out,
+            "  ACTIVATION : {};",
+            activation_text(&block.activation)
+        );
     }
     if !block.enabled {
         out.push_str("  ENABLED : FALSE;\n");
@@ -252,7 +294,11 @@ fn term_text(t: &NamedTerm, variable: &str, output: bool, jfl: bool) -> Result<S
                 "term `{}` of `{variable}`: jFuzzyLogic has no {}{}",
                 t.name,
                 t.term.kind().name(),
-                if t.height != 1.0 { " with a height" } else { "" }
+                if t.height != 1.0 {
+                    " with a height"
+                } else {
+                    ""
+                }
             ))
         });
     }
@@ -293,9 +339,9 @@ fn method_text(d: Defuzzifier, variable: &str, jfl: bool) -> Result<String, Writ
         }
     };
     Ok(match d.resolution() {
-        // fuzzylite's default needs no mention; others use the fuzzynav extension.
-        Some(Resolution::Samples(n)) if n != crate::defuzz::DEFAULT_RESOLUTION && !jfl => format!("{name} {n}"),
-        Some(Resolution::Exact) if !jfl => format!("{name} EXACT"),
+        // Exact integration is what a plain method means; sampling is the
+        // fuzzynav extension `METHOD : COG 200;`.
+        Some(Resolution::Samples(n)) if !jfl => format!("{name} {n}"),
         _ => name.to_string(),
     })
 }
@@ -342,19 +388,40 @@ fn snorm_text_jfl(s: SNorm, jfl: bool) -> Result<&'static str, WriteError> {
         SNorm::NilpotentMaximum => "NIPMAX",
         SNorm::EinsteinSum => "EINSTEIN",
         other => {
-            return Err(WriteError::new(format!("jFuzzyLogic has no OR operator {}", other.name())))
+            return Err(WriteError::new(format!(
+                "jFuzzyLogic has no OR operator {}",
+                other.name()
+            )))
         }
     })
 }
 
 fn rule_text(rule: &Rule, jfl: bool) -> Result<String, WriteError> {
-    let kw = |k: &'static str| if jfl { k.to_ascii_uppercase() } else { k.to_string() };
-    let mut text = format!("{} {} {} ", kw("if"), expression_text(&rule.antecedent, None, jfl)?, kw("then"));
+    let kw = |k: &'static str| {
+        if jfl {
+            k.to_ascii_uppercase()
+        } else {
+            k.to_string()
+        }
+    };
+    let mut text = format!(
+        "{} {} {} ",
+        kw("if"),
+        expression_text(&rule.antecedent, None, jfl)?,
+        kw("then")
+    );
     for (i, c) in rule.conclusions.iter().enumerate() {
         if i > 0 {
             text.push_str(if jfl { ", " } else { " and " });
         }
-        let _ = write!(text, "{} {} {}{}", c.variable, kw("is"), hedges_text(&c.hedges, jfl)?, c.term);
+        let _ = write!(
+            text,
+            "{} {} {}{}",
+            c.variable,
+            kw("is"),
+            hedges_text(&c.hedges, jfl)?,
+            c.term
+        );
     }
     if rule.weight != 1.0 {
         let _ = write!(text, " {} {}", kw("with"), number(rule.weight));
@@ -366,7 +433,10 @@ fn hedges_text(hedges: &[Hedge], jfl: bool) -> Result<String, WriteError> {
     let mut text = String::new();
     for h in hedges {
         if jfl && *h != Hedge::Not {
-            return Err(WriteError::new(format!("jFuzzyLogic has no hedge `{}`", h.name())));
+            return Err(WriteError::new(format!(
+                "jFuzzyLogic has no hedge `{}`",
+                h.name()
+            )));
         }
         text.push_str(if jfl { "NOT" } else { h.name() });
         text.push(' ');
@@ -377,23 +447,40 @@ fn hedges_text(hedges: &[Hedge], jfl: bool) -> Result<String, WriteError> {
 fn proposition_text(p: &Proposition, jfl: bool) -> Result<String, WriteError> {
     let is = if jfl { "IS" } else { "is" };
     match &p.term {
-        Some(term) => Ok(format!("{} {is} {}{term}", p.variable, hedges_text(&p.hedges, jfl)?)),
+        Some(term) => Ok(format!(
+            "{} {is} {}{term}",
+            p.variable,
+            hedges_text(&p.hedges, jfl)?
+        )),
         None => {
             if jfl {
-                return Err(WriteError::new(format!("jFuzzyLogic has no `{} is any`", p.variable)));
+                return Err(WriteError::new(format!(
+                    "jFuzzyLogic has no `{} is any`",
+                    p.variable
+                )));
             }
-            let (last, rest) = p
-                .hedges
-                .split_last()
-                .ok_or_else(|| WriteError::new(format!("`{}`: proposition without a term", p.variable)))?;
-            Ok(format!("{} is {}{}", p.variable, hedges_text(rest, false)?, last.name()))
+            let (last, rest) = p.hedges.split_last().ok_or_else(|| {
+                WriteError::new(format!("`{}`: proposition without a term", p.variable))
+            })?;
+            Ok(format!(
+                "{} is {}{}",
+                p.variable,
+                hedges_text(rest, false)?,
+                last.name()
+            ))
         }
     }
 }
 
 /// Parent operator: `Some(true)` = and, `Some(false)` = or.
 fn expression_text(e: &Expression, parent: Option<bool>, jfl: bool) -> Result<String, WriteError> {
-    let kw = |k: &'static str| if jfl { k.to_ascii_uppercase() } else { k.to_string() };
+    let kw = |k: &'static str| {
+        if jfl {
+            k.to_ascii_uppercase()
+        } else {
+            k.to_string()
+        }
+    };
     Ok(match e {
         Expression::Proposition(p) => proposition_text(p, jfl)?,
         Expression::Not(inner) => match &**inner {

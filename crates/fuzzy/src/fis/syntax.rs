@@ -72,7 +72,9 @@ pub(crate) struct FisFile {
 impl FisFile {
     /// The value of a `[System]` key (case-insensitive), if present.
     pub fn system_value(&self, key: &str) -> Option<&KeyValue> {
-        self.system.iter().find(|kv| kv.key.eq_ignore_ascii_case(key))
+        self.system
+            .iter()
+            .find(|kv| kv.key.eq_ignore_ascii_case(key))
     }
 }
 
@@ -102,7 +104,11 @@ pub(crate) fn parse_fis_syntax(text: &str) -> Result<FisFile, FormatError> {
         };
         if trimmed.starts_with('[') {
             let Some(close) = trimmed.find(']') else {
-                return Err(FormatError::syntax(pos, quote(trimmed), "a section header such as `[System]`"));
+                return Err(FormatError::syntax(
+                    pos,
+                    quote(trimmed),
+                    "a section header such as `[System]`",
+                ));
             };
             let header = &trimmed[1..close];
             section = if header.eq_ignore_ascii_case("System") {
@@ -133,7 +139,11 @@ pub(crate) fn parse_fis_syntax(text: &str) -> Result<FisFile, FormatError> {
         }
         match section {
             Section::None => {
-                return Err(FormatError::syntax(pos, quote(trimmed), "a section header `[System]`"))
+                return Err(FormatError::syntax(
+                    pos,
+                    quote(trimmed),
+                    "a section header `[System]`",
+                ))
             }
             Section::System => file.system.push(key_value(raw_line, line, line_no)?),
             Section::Input(i) => var_line(&mut file.inputs[i], raw_line, line, line_no)?,
@@ -157,7 +167,10 @@ fn new_var(index: usize, pos: Pos) -> VarSection {
 }
 
 fn strip_prefix_ci<'a>(text: &'a str, prefix: &str) -> Option<&'a str> {
-    if text.len() >= prefix.len() && text.is_char_boundary(prefix.len()) && text[..prefix.len()].eq_ignore_ascii_case(prefix) {
+    if text.len() >= prefix.len()
+        && text.is_char_boundary(prefix.len())
+        && text[..prefix.len()].eq_ignore_ascii_case(prefix)
+    {
         Some(&text[prefix.len()..])
     } else {
         None
@@ -170,7 +183,13 @@ fn section_number(number: &str, pos: Pos, header: &str) -> Result<usize, FormatE
         .parse::<usize>()
         .ok()
         .filter(|n| *n >= 1)
-        .ok_or_else(|| FormatError::syntax(pos, quote(header), "a section number from 1, as in `[Input1]`"))
+        .ok_or_else(|| {
+            FormatError::syntax(
+                pos,
+                quote(header),
+                "a section number from 1, as in `[Input1]`",
+            )
+        })
 }
 
 /// The line without a trailing `#...` or `//...` comment (outside quotes).
@@ -244,7 +263,12 @@ fn unquote(value: &str) -> &str {
     }
 }
 
-fn var_line(var: &mut VarSection, raw_line: &str, line: &str, line_no: u32) -> Result<(), FormatError> {
+fn var_line(
+    var: &mut VarSection,
+    raw_line: &str,
+    line: &str,
+    line_no: u32,
+) -> Result<(), FormatError> {
     let kv = key_value(raw_line, line, line_no)?;
     let key = kv.key.to_ascii_lowercase();
     if key == "name" {
@@ -252,17 +276,24 @@ fn var_line(var: &mut VarSection, raw_line: &str, line: &str, line_no: u32) -> R
     } else if key == "range" {
         let numbers = bracketed_numbers(&kv.value, kv.value_pos)?;
         if numbers.len() != 2 {
-            return Err(FormatError::syntax(kv.value_pos, quote(&kv.value), "a range `[min max]`"));
+            return Err(FormatError::syntax(
+                kv.value_pos,
+                quote(&kv.value),
+                "a range `[min max]`",
+            ));
         }
         var.range = Some((numbers[0], numbers[1], kv.value_pos));
     } else if key == "nummfs" {
-        let n = kv
-            .value
-            .trim()
-            .parse::<usize>()
-            .map_err(|_| FormatError::syntax(kv.value_pos, quote(&kv.value), "a count of membership functions"))?;
+        let n = kv.value.trim().parse::<usize>().map_err(|_| {
+            FormatError::syntax(
+                kv.value_pos,
+                quote(&kv.value),
+                "a count of membership functions",
+            )
+        })?;
         var.num_mfs = Some((n, kv.value_pos));
-    } else if key.starts_with("mf") && key[2..].chars().all(|c| c.is_ascii_digit()) && key.len() > 2 {
+    } else if key.starts_with("mf") && key[2..].chars().all(|c| c.is_ascii_digit()) && key.len() > 2
+    {
         var.mfs.push(mf_def(raw_line, line, line_no)?);
     } else {
         var.extra.push(kv);
@@ -294,12 +325,20 @@ fn mf_def(raw_line: &str, line: &str, line_no: u32) -> Result<MfDef, FormatError
     cursor.expect('[', "`[` opening the parameters")?;
     let inner_start = cursor.at;
     let Some(close) = line.rfind(']').filter(|c| *c >= inner_start) else {
-        return Err(FormatError::syntax(cursor.pos(), quote(&line[inner_start..]), "`]` closing the parameters"));
+        return Err(FormatError::syntax(
+            cursor.pos(),
+            quote(&line[inner_start..]),
+            "`]` closing the parameters",
+        ));
     };
     let trailing = line[close + 1..].trim();
     if !trailing.is_empty() {
         return Err(FormatError::syntax(
-            pos_at(raw_line, line_no, close + 1 + (line[close + 1..].len() - line[close + 1..].trim_start().len())),
+            pos_at(
+                raw_line,
+                line_no,
+                close + 1 + (line[close + 1..].len() - line[close + 1..].trim_start().len()),
+            ),
             quote(trailing),
             "the end of the line",
         ));
@@ -407,7 +446,10 @@ pub(crate) fn parse_number(text: &str) -> Option<f64> {
         "-inf" | "-infinity" => return Some(f64::NEG_INFINITY),
         _ => {}
     }
-    if !t.chars().all(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E')) {
+    if !t
+        .chars()
+        .all(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E'))
+    {
         return None;
     }
     t.parse::<f64>().ok()
@@ -431,11 +473,19 @@ fn rule_line(raw_line: &str, line: &str, line_no: u32) -> Result<RuleLine, Forma
     };
     let outputs = codes(raw_line, line, line_no, comma + 1, open)?;
     let Some(close) = line[open..].find(')').map(|i| i + open) else {
-        return Err(FormatError::syntax(pos_at(raw_line, line_no, open), quote(&line[open..]), "`)` closing the weight"));
+        return Err(FormatError::syntax(
+            pos_at(raw_line, line_no, open),
+            quote(&line[open..]),
+            "`)` closing the weight",
+        ));
     };
     let weight_codes = codes(raw_line, line, line_no, open + 1, close)?;
     let [weight] = weight_codes[..] else {
-        return Err(FormatError::syntax(pos_at(raw_line, line_no, open), quote(&line[open..=close]), "one weight, as in `(1)`"));
+        return Err(FormatError::syntax(
+            pos_at(raw_line, line_no, open),
+            quote(&line[open..=close]),
+            "one weight, as in `(1)`",
+        ));
     };
     let after = &line[close + 1..];
     let Some(colon) = after.find(':').map(|i| i + close + 1) else {
@@ -447,7 +497,11 @@ fn rule_line(raw_line: &str, line: &str, line_no: u32) -> Result<RuleLine, Forma
     };
     if !line[close + 1..colon].trim().is_empty() {
         let junk = line[close + 1..colon].trim();
-        return Err(FormatError::syntax(pos_at(raw_line, line_no, offset_in(line, junk)), quote(junk), "`:`"));
+        return Err(FormatError::syntax(
+            pos_at(raw_line, line_no, offset_in(line, junk)),
+            quote(junk),
+            "`:`",
+        ));
     }
     let connective_codes = codes(raw_line, line, line_no, colon + 1, line.len())?;
     let [connective] = connective_codes[..] else {
@@ -466,7 +520,13 @@ fn rule_line(raw_line: &str, line: &str, line_no: u32) -> Result<RuleLine, Forma
     })
 }
 
-fn codes(raw_line: &str, line: &str, line_no: u32, from: usize, to: usize) -> Result<Vec<Code>, FormatError> {
+fn codes(
+    raw_line: &str,
+    line: &str,
+    line_no: u32,
+    from: usize,
+    to: usize,
+) -> Result<Vec<Code>, FormatError> {
     let segment = &line[from..to];
     let mut out = Vec::new();
     let mut i = 0;
@@ -482,7 +542,8 @@ fn codes(raw_line: &str, line: &str, line_no: u32, from: usize, to: usize) -> Re
         }
         let word = &segment[start..i];
         let pos = pos_at(raw_line, line_no, from + start);
-        let value = parse_number(word).ok_or_else(|| FormatError::syntax(pos, quote(word), "a number"))?;
+        let value =
+            parse_number(word).ok_or_else(|| FormatError::syntax(pos, quote(word), "a number"))?;
         out.push(Code { value, pos });
     }
     Ok(out)
@@ -509,9 +570,18 @@ mod tests {
 
     #[test]
     fn errors_have_line_and_column() {
-        let text = TIPPER.replace("MF2='good':'gaussmf',[1.5 5]", "MF2='good' 'gaussmf',[1.5 5]");
+        let text = TIPPER.replace(
+            "MF2='good':'gaussmf',[1.5 5]",
+            "MF2='good' 'gaussmf',[1.5 5]",
+        );
         let err = parse_fis_syntax(&text).unwrap_err();
-        assert_eq!(err.pos(), Pos { line: 10, column: 12 });
+        assert_eq!(
+            err.pos(),
+            Pos {
+                line: 10,
+                column: 12
+            }
+        );
         assert!(err.to_string().contains("`:`"), "{err}");
 
         let text = TIPPER.replace("1, 1 (1) : 1", "1, 1 (1) 1");

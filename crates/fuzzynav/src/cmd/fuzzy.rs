@@ -107,7 +107,10 @@ fn assignments(engine: &Engine, set: &[String]) -> anyhow::Result<Vec<(usize, f6
         };
         let name = name.trim();
         let Some(index) = engine.input_index(name) else {
-            bail!("--set {item}: the engine has no input `{name}` (inputs: {})", names.join(", "));
+            bail!(
+                "--set {item}: the engine has no input `{name}` (inputs: {})",
+                names.join(", ")
+            );
         };
         let value: f64 = value
             .trim()
@@ -166,19 +169,33 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
         bail!("--tolerance must be a number ≥ 0");
     }
     let mut engine = load(&args.engine)?;
-    let text = std::fs::read_to_string(&args.data).with_context(|| format!("cannot read {}", args.data.display()))?;
-    let data = fuzzynav_fuzzy::fld::parse(&text).map_err(|e| anyhow::anyhow!("{}:{e}", args.data.display()))?;
+    let text = std::fs::read_to_string(&args.data)
+        .with_context(|| format!("cannot read {}", args.data.display()))?;
+    let data = fuzzynav_fuzzy::fld::parse(&text)
+        .map_err(|e| anyhow::anyhow!("{}:{e}", args.data.display()))?;
     // Columns by name: every input must be there; outputs that are present are compared.
     let mut input_columns = Vec::new();
     for v in engine.inputs() {
         let Some(c) = data.column(&v.name) else {
-            bail!("{}: no column for input `{}` (columns: {})", args.data.display(), v.name, data.header().join(", "));
+            bail!(
+                "{}: no column for input `{}` (columns: {})",
+                args.data.display(),
+                v.name,
+                data.header().join(", ")
+            );
         };
         input_columns.push(c);
     }
-    let output_columns: Vec<Option<usize>> = engine.outputs().iter().map(|v| data.column(&v.name)).collect();
+    let output_columns: Vec<Option<usize>> = engine
+        .outputs()
+        .iter()
+        .map(|v| data.column(&v.name))
+        .collect();
     if output_columns.iter().all(Option::is_none) {
-        bail!("{}: no column names any output of the engine", args.data.display());
+        bail!(
+            "{}: no column names any output of the engine",
+            args.data.display()
+        );
     }
     let n_out = engine.outputs().len();
     let mut worst = vec![(0.0f64, 0usize); n_out];
@@ -204,12 +221,22 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
             worst_row = Some((row_error, r));
         }
     }
-    println!("{} rows of {} checked against {}", rows.len(), args.engine.display(), args.data.display());
+    println!(
+        "{} rows of {} checked against {}",
+        rows.len(),
+        args.engine.display(),
+        args.data.display()
+    );
     println!("largest error per output (|computed - reference| / max(1, |reference|)):");
     for (o, v) in engine.outputs().iter().enumerate() {
         match output_columns[o] {
             None => println!("  {:<20} (no column)", v.name),
-            Some(_) => println!("  {:<20} {:.3e}  (row {})", v.name, worst[o].0, worst[o].1 + 1),
+            Some(_) => println!(
+                "  {:<20} {:.3e}  (row {})",
+                v.name,
+                worst[o].0,
+                worst[o].1 + 1
+            ),
         }
     }
     if let Some((error, r)) = worst_row {
@@ -234,7 +261,10 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
             .collect();
         println!("  computed: {}", computed.join(" "));
         if error > args.tolerance {
-            bail!("largest error {error:.3e} is above the tolerance {:.3e}", args.tolerance);
+            bail!(
+                "largest error {error:.3e} is above the tolerance {:.3e}",
+                args.tolerance
+            );
         }
     }
     println!("all within tolerance {:.3e}", args.tolerance);
@@ -267,14 +297,21 @@ fn convert(args: ConvertArgs) -> anyhow::Result<()> {
         .validate()
         .with_context(|| format!("{}: the engine is not valid", args.input.display()))?;
     let text = match (format, args.dialect) {
-        (Format::Fcl, DialectArg::Jfuzzylogic) => fcl::write_with(&engine, fcl::Dialect::JFuzzyLogic),
+        (Format::Fcl, DialectArg::Jfuzzylogic) => {
+            fcl::write_with(&engine, fcl::Dialect::JFuzzyLogic)
+        }
         _ => fuzzynav_fuzzy::save_str(&engine, format),
     }
     .map_err(|e| anyhow::anyhow!("{}: cannot write as {format}: {e}", args.output.display()))?;
     // Check the text reads back before touching the disk.
-    fuzzynav_fuzzy::load_str(&text, format)
-        .map_err(|e| anyhow::anyhow!("internal error: the {format} written for {} does not read back: {e}", args.input.display()))?;
-    std::fs::write(&args.output, text).with_context(|| format!("cannot write {}", args.output.display()))?;
+    fuzzynav_fuzzy::load_str(&text, format).map_err(|e| {
+        anyhow::anyhow!(
+            "internal error: the {format} written for {} does not read back: {e}",
+            args.input.display()
+        )
+    })?;
+    std::fs::write(&args.output, text)
+        .with_context(|| format!("cannot write {}", args.output.display()))?;
     println!("wrote {}", args.output.display());
     Ok(())
 }
@@ -316,7 +353,10 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
     let svg = fuzzy_plot::memberships_svg(&format!("{title}: membership functions"), &variables);
     let mut written = figure::save_svg_and_png(&svg, &stem)?.to_vec();
     if let Some(s) = surface {
-        let svg = fuzzy_plot::surface_svg(&format!("{title}: {} over {} and {}", s.z_name, s.x_name, s.y_name), &s);
+        let svg = fuzzy_plot::surface_svg(
+            &format!("{title}: {} over {} and {}", s.z_name, s.x_name, s.y_name),
+            &s,
+        );
         let surface_stem = PathBuf::from(format!("{}-surface", stem.display()));
         written.extend(figure::save_svg_and_png(&svg, &surface_stem)?);
     }
@@ -336,7 +376,9 @@ fn sample_term(term: &Term, height: f64, min: f64, max: f64) -> CurveShape {
         }
         _ => {
             let n = 400;
-            let mut xs: Vec<f64> = (0..=n).map(|i| min + (max - min) * i as f64 / n as f64).collect();
+            let mut xs: Vec<f64> = (0..=n)
+                .map(|i| min + (max - min) * i as f64 / n as f64)
+                .collect();
             // Corners of piece-wise linear shapes exactly.
             for p in term.parameters() {
                 if p > min && p < max {
@@ -345,14 +387,22 @@ fn sample_term(term: &Term, height: f64, min: f64, max: f64) -> CurveShape {
             }
             xs.sort_by(f64::total_cmp);
             xs.dedup();
-            CurveShape::Line(xs.into_iter().map(|x| (x, height * term.membership(x))).collect())
+            CurveShape::Line(
+                xs.into_iter()
+                    .map(|x| (x, height * term.membership(x)))
+                    .collect(),
+            )
         }
     }
 }
 
 fn variable_plots(engine: &Engine) -> Vec<VariablePlot> {
     let mut plots = Vec::new();
-    let mut add = |name: &str, role: &'static str, min: f64, max: f64, terms: &[fuzzynav_fuzzy::NamedTerm]| {
+    let mut add = |name: &str,
+                   role: &'static str,
+                   min: f64,
+                   max: f64,
+                   terms: &[fuzzynav_fuzzy::NamedTerm]| {
         plots.push(VariablePlot {
             name: name.to_string(),
             role,
@@ -376,12 +426,22 @@ fn variable_plots(engine: &Engine) -> Vec<VariablePlot> {
     plots
 }
 
-fn surface(engine: &mut Engine, x: &str, y: &str, z: &str, samples: usize, held: &[(usize, f64)]) -> anyhow::Result<SurfacePlot> {
+fn surface(
+    engine: &mut Engine,
+    x: &str,
+    y: &str,
+    z: &str,
+    samples: usize,
+    held: &[(usize, f64)],
+) -> anyhow::Result<SurfacePlot> {
     let names: Vec<String> = engine.inputs().iter().map(|v| v.name.clone()).collect();
     let find = |name: &str| {
-        engine
-            .input_index(name)
-            .with_context(|| format!("--surface: the engine has no input `{name}` (inputs: {})", names.join(", ")))
+        engine.input_index(name).with_context(|| {
+            format!(
+                "--surface: the engine has no input `{name}` (inputs: {})",
+                names.join(", ")
+            )
+        })
     };
     let xi = find(x)?;
     let yi = find(y)?;
@@ -390,7 +450,10 @@ fn surface(engine: &mut Engine, x: &str, y: &str, z: &str, samples: usize, held:
     }
     let Some(zi) = engine.output_index(z) else {
         let outputs: Vec<&str> = engine.outputs().iter().map(|v| v.name.as_str()).collect();
-        bail!("--surface: the engine has no output `{z}` (outputs: {})", outputs.join(", "));
+        bail!(
+            "--surface: the engine has no output `{z}` (outputs: {})",
+            outputs.join(", ")
+        );
     };
     let axis = |i: usize| {
         let v = &engine.inputs()[i];
@@ -400,7 +463,11 @@ fn surface(engine: &mut Engine, x: &str, y: &str, z: &str, samples: usize, held:
     };
     let xs = axis(xi);
     let ys = axis(yi);
-    let mut inputs: Vec<f64> = engine.inputs().iter().map(|v| (v.minimum + v.maximum) / 2.0).collect();
+    let mut inputs: Vec<f64> = engine
+        .inputs()
+        .iter()
+        .map(|v| (v.minimum + v.maximum) / 2.0)
+        .collect();
     for &(i, v) in held {
         if i == xi || i == yi {
             bail!("--set {}: that input is an axis of the surface", names[i]);
