@@ -1,0 +1,849 @@
+//! From the file's text to a validated [`Scenario`], naming every problem.
+
+use crate::error::{Location, Problem, ScenarioError};
+use crate::model::*;
+use crate::pods;
+use crate::raw::*;
+use crate::spans::Spans;
+use fuzzynav_geom::{Circle, GeomError, Polygon, Pose, Rect, Shape, ShapeQuery, Vec2};
+use std::collections::HashMap;
+
+/// Tolerance for "on the footprint" checks of pods placed on its outline.
+const ON_OUTLINE: f64 = 1e-9;
+
+pub(crate) fn load(text: &str, source: &str) -> Result<Scenario, ScenarioError> {
+    let invalid = |problems| ScenarioError::Invalid {
+        source_name: source.to_string(),
+        problems,
+    };
+    let spans = Spans::parse(text).map_err(|e| {
+        invalid(vec![Problem {
+            path: String::new(),
+            location: e.span().map(|s| Location::of_offset(text, s.start)),
+            message: first_line(e.message()),
+            hint: Some("the file is not valid TOML; see docs/scenario.md".into()),
+        }])
+    })?;
+    let mut v = Validator {
+        spans: &spans,
+        problems: Vec::new(),
+    };
+    for path in spans.non_finite() {
+        v.problem(
+            &path,
+            "NaN or infinite numbers are not allowed".into(),
+            "give a finite number (metres, degrees or seconds)",
+        );
+    }
+    if !v.problems.is_empty() {
+        return Err(invalid(v.finish()));
+    }
+    let raw: RawScenario = toml::from_str(text).map_err(|e| {
+        let message = first_line(e.message());
+        let hint = if message.contains("unknown field") {
+            "check the spelling; docs/scenario.md lists every key"
+        } else if message.contains("missing field") {
+            "add the key; docs/scenario.md lists the required keys"
+        } else {
+            "see docs/scenario.md for the expected type"
+        };
+        invalid(vec![Problem {
+            path: String::new(),
+            location: e.span().map(|s| Location::of_offset(text, s.start)),
+            message,
+            hint: Some(hint.into()),
+        }])
+    })?;
+    let scenario = v.build(raw, source);
+    match scenario {
+        Some(s) if v.problems.is_empty() => Ok(s),
+        _ => Err(invalid(v.finish())),
+    }
+}
+
+fn first_line(s: &str) -> String {
+    s.trim().lines().next().unwrap_or("").trim().to_string()
+}
+
+struct Validator<'s, 'a> {
+    spans: &'s Spans<'a>,
+    problems: Vec<Problem>,
+}
+
+impl Validator<'_, '_> {
+    fn problem(&mut self, path: &str, message: String, hint: &str) {
+        self.problems.push(Problem {
+            path: path.to_string(),
+            location: self.spans.locate(path),
+            message,
+            hint: (!hint.is_empty()).then(|| hint.to_string()),
+        });
+    }
+
+    fn finish(&mut self) -> Vec<Problem> {
+        let mut p = std::mem::take(&mut self.problems);
+        p.sort_by_key(|p| p.location.map(|l| (l.line, l.column)));
+        p
+    }
+
+    /// `value > 0` or a problem at `path`.
+    fn positive(&mut self, path: &str, what: &str, value: f64, hint: &str) -> bool {
+        if value > 0.0 {
+            true
+        } else {
+            self.problem(path, format!("{what} must be positive, got {value}"), hint);
+            false
+        }
+    }
+
+    fn build(&mut self, raw: RawScenario, source: &str) -> Option<Scenario> {
+        let arena = self.arena(&raw.arena);
+        let mut ids: HashMap<String, String> = HashMap::new();
+        let known = self.obstacles("known", &raw.known, &mut ids, arena.as_ref());
+        let unmapped = self.obstacles("unmapped", &raw.unmapped, &mut ids, arena.as_ref());
+        let moving = self.moving(&raw.moving, &mut ids);
+        let robot = self.robot(&raw.robot);
+        let planner = self.planner(&raw.planner);
+        for (field, message, hint) in raw.sim.check() {
+            self.problem(&format!("sim.{field}"), message, hint);
+        }
+        let waypoints = self.waypoints(&raw);
+
+        let (arena, robot, planner) = (arena?, robot?, planner?);
+        let growth = robot.radius + planner.margin;
+        let places = Places {
+            arena: &arena,
+            known: &known,
+            unmapped: &unmapped,
+            moving: &moving,
+            growth,
+            radius: robot.radius,
+        };
+        self.check_start(&places, &robot.start);
+        for (path, p) in &waypoints {
+            self.check_waypoint(&places, path, *p);
+        }
+        if waypoints.is_empty() {
+            return None;
+        }
+        let name = raw.name.unwrap_or_else(|| {
+            std::path::Path::new(source)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| source.to_string())
+        });
+        Some(Scenario {
+            source: source.to_string(),
+            name,
+            description: raw.description.unwrap_or_default(),
+            seed: raw.seed,
+            arena,
+            known,
+            unmapped,
+            moving,
+            robot,
+            waypoints: waypoints.into_iter().map(|(_, p)| p).collect(),
+            planner,
+            sim: raw.sim,
+        })
+    }
+
+    fn arena(&mut self, a: &RawArena) -> Option<Arena> {
+        let hint = "the arena spans [0, width] × [0, height] metres";
+        let w = self.positive("arena.width", "arena width", a.width, hint);
+        let h = self.positive("arena.height", "arena height", a.height, hint);
+        (w && h).then_some(Arena {
+            width: a.width,
+            height: a.height,
+            walls: a.walls,
+        })
+    }
+
+    /// The one shape of an obstacle entry, or a problem.
+    fn shape(
+        &mut self,
+        path: &str,
+        polygon: &Option<Vec<Pt>>,
+        circle: &Option<RawCircle>,
+        rectangle: &Option<RawRect>,
+    ) -> Option<Shape> {
+        let given = polygon.is_some() as u8 + circle.is_some() as u8 + rectangle.is_some() as u8;
+        if given != 1 {
+            self.problem(
+                path,
+                if given == 0 {
+                    "no shape given".into()
+                } else {
+                    "more than one shape given".into()
+                },
+                "give exactly one of `polygon = [[x, y], …]`, `circle = { center = [x, y], radius = r }` or `rectangle = { center = [x, y], size = [w, h], angle = deg }`",
+            );
+            return None;
+        }
+        if let Some(pts) = polygon {
+            return self
+                .polygon(&format!("{path}.polygon"), pts)
+                .map(Shape::Polygon);
+        }
+        if let Some(c) = circle {
+            let p = format!("{path}.circle.radius");
+            if !self.positive(&p, "circle radius", c.radius, "the radius is in metres") {
+                return None;
+            }
+            return Circle::new(c.center.into(), c.radius)
+                .ok()
+                .map(Shape::Circle);
+        }
+        let r = rectangle.as_ref()?;
+        let p = format!("{path}.rectangle.size");
+        if !(r.size[0] > 0.0 && r.size[1] > 0.0) {
+            self.problem(
+                &p,
+                format!(
+                    "rectangle size [{}, {}] must be positive",
+                    r.size[0], r.size[1]
+                ),
+                "size = [width, height] in metres, before rotation",
+            );
+            return None;
+        }
+        let rect = Rect::from_center_size(r.center.into(), r.size[0], r.size[1]).ok()?;
+        if r.angle.rem_euclid(360.0) == 0.0 {
+            Some(Shape::Rect(rect))
+        } else {
+            Polygon::from_rect(&rect)
+                .ok()
+                .map(|p| Shape::Polygon(p.rotated_about(rect.center(), r.angle.to_radians())))
+        }
+    }
+
+    fn polygon(&mut self, path: &str, pts: &[Pt]) -> Option<Polygon> {
+        let vertices: Vec<Vec2> = pts.iter().map(|&p| p.into()).collect();
+        match Polygon::new(vertices) {
+            Ok(p) => Some(p),
+            Err(e) => {
+                let (at, hint) = match &e {
+                    GeomError::TooFewVertices { .. } => (
+                        path.to_string(),
+                        "a polygon needs at least 3 [x, y] points",
+                    ),
+                    GeomError::DuplicateVertex { next, .. } => (
+                        format!("{path}[{next}]"),
+                        "remove the repeated point",
+                    ),
+                    GeomError::ZeroArea => (
+                        path.to_string(),
+                        "the points lie on one line; give the outline of an area",
+                    ),
+                    GeomError::SelfIntersection { edge_b, .. } => (
+                        format!("{path}[{edge_b}]"),
+                        "list the vertices in order around the outline (either direction) so that no edges cross",
+                    ),
+                    _ => (path.to_string(), "give finite coordinates in metres"),
+                };
+                self.problem(&at, format!("invalid polygon: {e}"), hint);
+                None
+            }
+        }
+    }
+
+    fn claim_id(&mut self, ids: &mut HashMap<String, String>, id: &str, path: &str) {
+        let id_path = format!("{path}.id");
+        if id.trim().is_empty() {
+            self.problem(
+                &id_path,
+                "empty id".into(),
+                "give every obstacle a unique name",
+            );
+        } else if let Some(first) = ids.get(id) {
+            let msg = format!("duplicate id `{id}` (already used by {first})");
+            self.problem(
+                &id_path,
+                msg,
+                "ids must be unique across known, unmapped and moving obstacles",
+            );
+        } else {
+            ids.insert(id.to_string(), path.to_string());
+        }
+    }
+
+    fn obstacles(
+        &mut self,
+        table: &str,
+        raw: &[RawObstacle],
+        ids: &mut HashMap<String, String>,
+        arena: Option<&Arena>,
+    ) -> Vec<Obstacle> {
+        let mut out = Vec::new();
+        for (i, o) in raw.iter().enumerate() {
+            let path = format!("{table}[{i}]");
+            self.claim_id(ids, &o.id, &path);
+            let Some(shape) = self.shape(&path, &o.polygon, &o.circle, &o.rectangle) else {
+                continue;
+            };
+            if let Some(a) = arena {
+                if !shape.bounding_box().intersects(&a.bounds()) {
+                    self.problem(
+                        &path,
+                        format!(
+                            "obstacle `{}` lies entirely outside the {} × {} m arena",
+                            o.id, a.width, a.height
+                        ),
+                        "coordinates are metres from the arena's south-west corner",
+                    );
+                }
+            }
+            out.push(Obstacle {
+                id: o.id.clone(),
+                shape,
+            });
+        }
+        out
+    }
+
+    fn moving(
+        &mut self,
+        raw: &[RawMoving],
+        ids: &mut HashMap<String, String>,
+    ) -> Vec<MovingObstacle> {
+        let mut out = Vec::new();
+        for (i, m) in raw.iter().enumerate() {
+            let path = format!("moving[{i}]");
+            self.claim_id(ids, &m.id, &path);
+            let shape = self.shape(&path, &m.polygon, &m.circle, &m.rectangle);
+            let motion = match (&m.velocity, &m.waypoints) {
+                (Some(v), None) => {
+                    if m.speed.is_some() || m.repeat.is_some() {
+                        self.problem(
+                            &path,
+                            "`speed` and `repeat` go with `waypoints`, not `velocity`".into(),
+                            "remove them, or give way-points instead of a velocity",
+                        );
+                    }
+                    Some(Motion::Constant {
+                        velocity: (*v).into(),
+                    })
+                }
+                (None, Some(points)) => {
+                    let speed = m.speed.unwrap_or(0.0);
+                    let ok_pts = if points.is_empty() {
+                        self.problem(
+                            &format!("{path}.waypoints"),
+                            "no way-points given".into(),
+                            "list at least one [x, y] point",
+                        );
+                        false
+                    } else {
+                        true
+                    };
+                    let ok_speed = self.positive(
+                        &format!("{path}.speed"),
+                        "way-point speed",
+                        speed,
+                        "give `speed = …` in m/s",
+                    );
+                    (ok_pts && ok_speed).then(|| Motion::Waypoints {
+                        points: points.iter().map(|&p| p.into()).collect(),
+                        speed,
+                        repeat: match m.repeat.unwrap_or(RawRepeat::Stop) {
+                            RawRepeat::Stop => Repeat::Stop,
+                            RawRepeat::Loop => Repeat::Loop,
+                            RawRepeat::Reverse => Repeat::Reverse,
+                        },
+                    })
+                }
+                _ => {
+                    self.problem(
+                        &path,
+                        "a moving obstacle needs exactly one of `velocity` or `waypoints`".into(),
+                        "e.g. `velocity = [0.1, 0.0]` (m/s) or `waypoints = [[x, y], …]` with `speed`",
+                    );
+                    None
+                }
+            };
+            if let (Some(shape), Some(motion)) = (shape, motion) {
+                out.push(MovingObstacle {
+                    id: m.id.clone(),
+                    shape,
+                    motion,
+                });
+            }
+        }
+        out
+    }
+
+    fn robot(&mut self, r: &RawRobot) -> Option<Robot> {
+        let mut ok = true;
+        let footprint = match &r.footprint {
+            None => Some(pods::tag_footprint()),
+            Some(f) => match (&f.polygon, f.length, f.width) {
+                (Some(pts), None, None) => self.polygon("robot.footprint.polygon", pts),
+                (None, Some(l), Some(w)) => {
+                    let a = self.positive(
+                        "robot.footprint.length",
+                        "footprint length",
+                        l,
+                        "metres, along the heading",
+                    );
+                    let b = self.positive(
+                        "robot.footprint.width",
+                        "footprint width",
+                        w,
+                        "metres, across the heading",
+                    );
+                    if a && b {
+                        Rect::from_center_size(Vec2::ZERO, l, w)
+                            .ok()
+                            .and_then(|r| Polygon::from_rect(&r).ok())
+                    } else {
+                        None
+                    }
+                }
+                _ => {
+                    self.problem(
+                        "robot.footprint",
+                        "give either `length` and `width`, or `polygon`".into(),
+                        "e.g. footprint = { length = 0.30, width = 0.26 } (metres, centred on the robot)",
+                    );
+                    None
+                }
+            },
+        };
+        if let Some(f) = &footprint {
+            if !f.contains(Vec2::ZERO) {
+                self.problem(
+                    "robot.footprint",
+                    "the footprint does not contain the robot centre (0, 0)".into(),
+                    "footprint coordinates are in the robot frame: x forward, y left, from the point midway between the tracks",
+                );
+                ok = false;
+            }
+        }
+        let track_width = r.track_width.unwrap_or(pods::TAG_TRACK_WIDTH);
+        ok &= self.positive(
+            "robot.track_width",
+            "track width",
+            track_width,
+            "the distance between the track centre lines, metres (Tag robot: 0.205)",
+        );
+        if let Some(f) = &footprint {
+            let bb = f.bounding_box();
+            if track_width > bb.height() + ON_OUTLINE {
+                self.problem(
+                    "robot.track_width",
+                    format!(
+                        "track width {track_width} m is wider than the footprint ({:.3} m)",
+                        bb.height()
+                    ),
+                    "the tracks must lie within the footprint",
+                );
+                ok = false;
+            }
+        }
+        let max_speed = r.max_speed.unwrap_or(pods::TAG_MAX_SPEED);
+        ok &= self.positive(
+            "robot.max_speed",
+            "top speed",
+            max_speed,
+            "m/s (Tag robot: 0.28)",
+        );
+        let max_turn_rate = match r.max_turn_rate {
+            Some(d) => {
+                ok &= self.positive(
+                    "robot.max_turn_rate",
+                    "top turning rate",
+                    d,
+                    "degrees per second",
+                );
+                d.to_radians()
+            }
+            None => 2.0 * max_speed / track_width,
+        };
+        let reach = footprint.as_ref().map_or(0.0, |f| {
+            f.vertices().iter().map(|v| v.length()).fold(0.0, f64::max)
+        });
+        let radius = match r.radius {
+            Some(rad) => {
+                if self.positive("robot.radius", "robot radius", rad, "metres")
+                    && rad + ON_OUTLINE < reach
+                {
+                    self.problem(
+                        "robot.radius",
+                        format!(
+                            "radius {rad} m does not enclose the footprint (it reaches {reach:.3} m from the centre)"
+                        ),
+                        "leave `radius` out to use the enclosing radius, or enlarge it",
+                    );
+                    ok = false;
+                }
+                rad
+            }
+            None => reach,
+        };
+        let heading = r.start.heading.to_radians();
+        let start = Pose::new(
+            r.start.x,
+            r.start.y,
+            fuzzynav_geom::normalize_angle(heading),
+        );
+        let footprint = footprint?;
+        let pods = self.pods(&r.pods, &footprint)?;
+        (ok && radius > 0.0).then_some(Robot {
+            start,
+            footprint,
+            track_width,
+            max_speed,
+            max_turn_rate,
+            radius,
+            pods,
+        })
+    }
+
+    fn pods(&mut self, raw: &Option<RawPods>, footprint: &Polygon) -> Option<Vec<SensorPod>> {
+        let pods = match raw {
+            None => pods::tag_pods(footprint),
+            Some(RawPods::Preset(name)) if name == "tag" => pods::tag_pods(footprint),
+            Some(RawPods::Preset(name)) => {
+                self.problem(
+                    "robot.pods",
+                    format!("unknown pod preset `{name}`"),
+                    "use \"tag\" (the thesis robot's three pods), `{ ring = 16 }`, or a list of [[robot.pods]] tables",
+                );
+                return None;
+            }
+            Some(RawPods::Table(v)) => match v.clone().try_into::<RawRing>() {
+                Ok(ring) => {
+                    if !(1..=64).contains(&ring.ring) {
+                        self.problem(
+                            "robot.pods.ring",
+                            format!("a ring of {} pods", ring.ring),
+                            "use 1 … 64 pods (12–16 is common)",
+                        );
+                        return None;
+                    }
+                    pods::ring(
+                        footprint,
+                        ring.ring,
+                        ring.beam_width.map(f64::to_radians),
+                        ring.range,
+                        ring.infrared_range,
+                    )
+                }
+                Err(e) => {
+                    self.problem(
+                        "robot.pods",
+                        first_line(e.message()),
+                        "a ring is `pods = { ring = 16, beam_width = 30, range = 2.0, infrared_range = 0.35 }`",
+                    );
+                    return None;
+                }
+            },
+            Some(RawPods::List(list)) => {
+                let mut out = Vec::new();
+                for (i, v) in list.iter().enumerate() {
+                    match v.clone().try_into::<RawPod>() {
+                        Ok(p) => out.push(SensorPod {
+                            name: p.name.unwrap_or_else(|| format!("pod{i}")),
+                            position: Vec2::new(p.x, p.y),
+                            direction: p.direction.to_radians(),
+                            beam_width: p
+                                .beam_width
+                                .unwrap_or(pods::TAG_BEAM_WIDTH_DEG)
+                                .to_radians(),
+                            range: p.range.unwrap_or(pods::TAG_SONAR_RANGE),
+                            infrared_range: p.infrared_range.unwrap_or(pods::TAG_INFRARED_RANGE),
+                        }),
+                        Err(e) => {
+                            self.problem(
+                                &format!("robot.pods[{i}]"),
+                                first_line(e.message()),
+                                "a pod has x, y (metres, robot frame), direction (degrees) and optional beam_width, range, infrared_range, name",
+                            );
+                        }
+                    }
+                }
+                out
+            }
+        };
+        let mut ok = true;
+        let many = matches!(raw, Some(RawPods::List(_)));
+        for (i, p) in pods.iter().enumerate() {
+            let at = |k: &str| {
+                if many {
+                    format!("robot.pods[{i}].{k}")
+                } else {
+                    "robot.pods".to_string()
+                }
+            };
+            let bw = p.beam_width.to_degrees();
+            if !(bw > 0.0 && bw < 360.0) {
+                self.problem(
+                    &at("beam_width"),
+                    format!(
+                        "pod `{}`: beam width {bw}° must be between 0° and 360°",
+                        p.name
+                    ),
+                    "the full width of the sonar cone, degrees (typically 15–30)",
+                );
+                ok = false;
+            }
+            ok &= self.positive(
+                &at("range"),
+                &format!("pod `{}`: sonar range", p.name),
+                p.range,
+                "metres (Tag robot: 2.0)",
+            );
+            if p.infrared_range < 0.0 {
+                self.problem(
+                    &at("infrared_range"),
+                    format!(
+                        "pod `{}`: infrared range {} m is negative",
+                        p.name, p.infrared_range
+                    ),
+                    "metres; 0 means no infrared detector",
+                );
+                ok = false;
+            }
+            if footprint.distance_to_point(p.position) > ON_OUTLINE {
+                self.problem(
+                    &at("x"),
+                    format!(
+                        "pod `{}` at ({}, {}) lies outside the robot's footprint",
+                        p.name, p.position.x, p.position.y
+                    ),
+                    "pod positions are in the robot frame (x forward, y left, metres) and must be on or inside the footprint",
+                );
+                ok = false;
+            }
+        }
+        ok.then_some(pods)
+    }
+
+    fn planner(&mut self, p: &RawPlanner) -> Option<PlannerSettings> {
+        let name = match p.name.as_deref() {
+            None => PlannerKind::Warren,
+            Some(n) => match PlannerKind::from_name(n) {
+                Some(k) => k,
+                None => {
+                    let names: Vec<&str> = PlannerKind::ALL.iter().map(|k| k.name()).collect();
+                    self.problem(
+                        "planner.name",
+                        format!("unknown planner `{n}`"),
+                        &format!("use one of: {}", names.join(", ")),
+                    );
+                    return None;
+                }
+            },
+        };
+        let mut s = PlannerSettings::new(name);
+        let mut ok = true;
+        if let Some(m) = p.margin {
+            if m < 0.0 {
+                self.problem(
+                    "planner.margin",
+                    format!("margin {m} m is negative"),
+                    "the safety margin added to the robot radius, metres",
+                );
+                ok = false;
+            }
+            s.margin = m;
+        }
+        if let Some(e) = p.epsilon {
+            if e < 0.0 {
+                self.problem(
+                    "planner.epsilon",
+                    format!("epsilon {e} m is negative"),
+                    "how far past an obstacle intermediate goals are pushed, metres",
+                );
+                ok = false;
+            }
+            s.epsilon = e;
+            s.merge_gap = e;
+        }
+        if let Some(g) = p.merge_gap {
+            if g < 0.0 {
+                self.problem(
+                    "planner.merge_gap",
+                    format!("merge gap {g} m is negative"),
+                    "grown obstacles closer than this are merged; 0 merges only overlapping ones",
+                );
+                ok = false;
+            }
+            s.merge_gap = g;
+        }
+        if let Some(r) = p.resolution {
+            ok &= self.positive(
+                "planner.resolution",
+                "resolution",
+                r,
+                "grid cell size, metres",
+            );
+            s.resolution = r;
+        }
+        if let Some(c) = p.chord_error {
+            ok &= self.positive(
+                "planner.chord_error",
+                "chord error",
+                c,
+                "how far rounded corners may be off, metres (e.g. 0.005)",
+            );
+            s.chord_error = c;
+        }
+        match p.circle_growth.as_deref() {
+            None | Some("round") => {}
+            Some("eight-point") => s.circle_growth = CircleGrowth::EightPoint,
+            Some(other) => {
+                self.problem(
+                    "planner.circle_growth",
+                    format!("unknown circle growth `{other}`"),
+                    "use \"round\" (true offset) or \"eight-point\" (the thesis's octagon)",
+                );
+                ok = false;
+            }
+        }
+        s.options = p.options.clone();
+        ok.then_some(s)
+    }
+
+    fn waypoints(&mut self, raw: &RawScenario) -> Vec<(String, Vec2)> {
+        match (&raw.goal, &raw.waypoints) {
+            (Some(g), None) => vec![("goal".to_string(), (*g).into())],
+            (None, Some(w)) if !w.is_empty() => w
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| (format!("waypoints[{i}]"), p.into()))
+                .collect(),
+            (None, Some(_)) => {
+                self.problem(
+                    "waypoints",
+                    "no way-points given".into(),
+                    "list at least one [x, y] point; the last is the goal",
+                );
+                Vec::new()
+            }
+            (None, None) => {
+                self.problem(
+                    "",
+                    "no goal given".into(),
+                    "add `goal = [x, y]` or `waypoints = [[x, y], …]` at the top of the file",
+                );
+                Vec::new()
+            }
+            (Some(_), Some(_)) => {
+                self.problem(
+                    "waypoints",
+                    "both `goal` and `waypoints` given".into(),
+                    "use one: the last way-point is the goal",
+                );
+                Vec::new()
+            }
+        }
+    }
+
+    fn check_start(&mut self, pl: &Places, start: &Pose) {
+        let path = "robot.start";
+        let p = start.position();
+        if !pl.arena.contains(p) {
+            self.problem(
+                path,
+                format!("start ({}, {}) is outside the arena", p.x, p.y),
+                "coordinates are metres from the arena's south-west corner",
+            );
+            return;
+        }
+        if pl.arena.walls && pl.arena.distance_to_wall(p) < pl.growth {
+            self.problem(
+                path,
+                format!("start is {:.3} m from the arena wall, inside the grown wall (robot radius + margin = {:.3} m)", pl.arena.distance_to_wall(p), pl.growth),
+                "move the start away from the wall",
+            );
+        }
+        for o in pl.known {
+            self.near_known(path, "start", p, o, pl.growth);
+        }
+        for o in pl.unmapped {
+            let d = o.shape.distance_to_point(p);
+            if d == 0.0 {
+                self.problem(
+                    path,
+                    format!("start lies inside unmapped obstacle `{}`", o.id),
+                    "move the start or the obstacle",
+                );
+            } else if d < pl.radius {
+                self.problem(path, format!("the robot would start overlapping unmapped obstacle `{}` ({d:.3} m away, robot radius {:.3} m)", o.id, pl.radius), "move the start or the obstacle");
+            }
+        }
+        for m in pl.moving {
+            if m.shape.distance_to_point(p) < pl.radius {
+                self.problem(
+                    path,
+                    format!(
+                        "the robot would start overlapping moving obstacle `{}`",
+                        m.id
+                    ),
+                    "move the start or the obstacle's t = 0 place",
+                );
+            }
+        }
+    }
+
+    fn near_known(&mut self, path: &str, what: &str, p: Vec2, o: &Obstacle, growth: f64) {
+        let d = o.shape.distance_to_point(p);
+        if d == 0.0 {
+            self.problem(
+                path,
+                format!("{what} lies inside known obstacle `{}`", o.id),
+                &format!("move the {what} out of the obstacle"),
+            );
+        } else if d < growth {
+            self.problem(
+                path,
+                format!("{what} lies inside the grown obstacle `{}`: {d:.3} m from it, closer than robot radius + margin ({growth:.3} m)", o.id),
+                &format!("move the {what} away, or lower planner.margin"),
+            );
+        }
+    }
+
+    fn check_waypoint(&mut self, pl: &Places, path: &str, p: Vec2) {
+        let what = if path == "goal" { "goal" } else { "way-point" };
+        if !pl.arena.contains(p) {
+            self.problem(
+                path,
+                format!(
+                    "{what} ({}, {}) is outside the {} × {} m arena",
+                    p.x, p.y, pl.arena.width, pl.arena.height
+                ),
+                "coordinates are metres from the arena's south-west corner",
+            );
+            return;
+        }
+        if pl.arena.walls && pl.arena.distance_to_wall(p) < pl.growth {
+            self.problem(
+                path,
+                format!("{what} is {:.3} m from the arena wall, inside the grown wall (robot radius + margin = {:.3} m)", pl.arena.distance_to_wall(p), pl.growth),
+                &format!("move the {what} away from the wall"),
+            );
+        }
+        for o in pl.known {
+            self.near_known(path, what, p, o, pl.growth);
+        }
+        for o in pl.unmapped {
+            if o.shape.contains_point(p) {
+                self.problem(
+                    path,
+                    format!("{what} lies inside unmapped obstacle `{}`", o.id),
+                    &format!("move the {what} or the obstacle"),
+                );
+            }
+        }
+    }
+}
+
+struct Places<'a> {
+    arena: &'a Arena,
+    known: &'a [Obstacle],
+    unmapped: &'a [Obstacle],
+    moving: &'a [MovingObstacle],
+    growth: f64,
+    radius: f64,
+}

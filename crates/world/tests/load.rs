@@ -1,0 +1,251 @@
+//! Loading scenario files: the example, and every kind of bad input.
+
+use fuzzynav_world::{Location, Motion, PlannerKind, Scenario};
+
+const BASE: &str = r#"
+goal = [4.0, 3.0]
+[arena]
+width = 5.0
+height = 4.0
+[robot]
+start = { x = 1.0, y = 1.0, heading = 0 }
+"#;
+
+fn load(text: &str) -> Result<Scenario, fuzzynav_world::ScenarioError> {
+    Scenario::from_toml_str(text, "t.toml")
+}
+
+/// The single problem's message, with its location.
+fn one_problem(text: &str) -> (String, Option<Location>) {
+    let err = load(text).expect_err("should be rejected");
+    let p = err.problems();
+    assert_eq!(p.len(), 1, "expected one problem, got: {err}");
+    (err.to_string(), p[0].location)
+}
+
+fn line_of(text: &str, needle: &str) -> usize {
+    text.lines()
+        .position(|l| l.contains(needle))
+        .expect("needle in text")
+        + 1
+}
+
+#[test]
+fn the_example_scenario_loads() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/example.toml");
+    let s = Scenario::load(path).unwrap();
+    assert_eq!(s.name, "example");
+    assert_eq!(s.known.len(), 3);
+    assert_eq!(s.unmapped.len(), 1);
+    assert_eq!(s.moving.len(), 1);
+    assert_eq!(s.planner.name, PlannerKind::Warren);
+    assert_eq!(
+        s.robot
+            .pods
+            .iter()
+            .map(|p| p.name.as_str())
+            .collect::<Vec<_>>(),
+        ["left", "front", "right"]
+    );
+    assert!((s.robot.start.theta - 30f64.to_radians()).abs() < 1e-12);
+    assert!((s.sim.specular_angle - 30f64.to_radians()).abs() < 1e-12);
+    assert!(matches!(s.moving[0].motion, Motion::Waypoints { .. }));
+}
+
+#[test]
+fn defaults_are_the_tag_robot() {
+    let s = load(BASE).unwrap();
+    assert_eq!(s.robot.track_width, 0.205);
+    assert_eq!(s.robot.max_speed, 0.28);
+    assert!((s.robot.radius - (0.15f64.hypot(0.13))).abs() < 1e-12);
+    let front = &s.robot.pods[1];
+    assert_eq!(front.position, fuzzynav_geom::Vec2::new(0.15, 0.0));
+    assert_eq!(s.goal(), fuzzynav_geom::Vec2::new(4.0, 3.0));
+}
+
+#[test]
+fn a_ring_of_sixteen_pods_sits_on_the_footprint() {
+    let s = load(&BASE.replace(
+        "heading = 0 }",
+        "heading = 0 }\npods = { ring = 16, range = 3.0 }",
+    ))
+    .unwrap();
+    assert_eq!(s.robot.pods.len(), 16);
+    for p in &s.robot.pods {
+        assert!(s.robot.footprint.distance_to_boundary(p.position) < 1e-9);
+        assert_eq!(p.range, 3.0);
+    }
+}
+
+#[test]
+fn unknown_keys_are_rejected_with_their_line() {
+    let text = BASE.replace("height = 4.0", "height = 4.0\nhieght = 4.0");
+    let (msg, loc) = one_problem(&text);
+    assert!(msg.contains("unknown field `hieght`"), "{msg}");
+    assert_eq!(loc.unwrap().line, line_of(&text, "hieght"));
+}
+
+#[test]
+fn self_intersecting_polygon_names_the_vertex() {
+    let text =
+        format!("{BASE}[[known]]\nid = \"bow\"\npolygon = [[2, 2], [3, 3], [3, 2], [2, 3]]\n");
+    let (msg, loc) = one_problem(&text);
+    assert!(msg.contains("known[0].polygon[2]"), "{msg}");
+    assert!(msg.contains("crosses itself"), "{msg}");
+    assert!(msg.contains("hint:"), "{msg}");
+    assert_eq!(loc.unwrap().line, line_of(&text, "polygon ="));
+}
+
+#[test]
+fn degenerate_and_short_polygons() {
+    let (msg, _) = one_problem(&format!(
+        "{BASE}[[known]]\nid = \"a\"\npolygon = [[2, 2], [3, 3]]\n"
+    ));
+    assert!(msg.contains("at least 3 vertices"), "{msg}");
+    let (msg, _) = one_problem(&format!(
+        "{BASE}[[known]]\nid = \"a\"\npolygon = [[2, 2], [3, 2], [4, 2]]\n"
+    ));
+    assert!(msg.contains("no area"), "{msg}");
+}
+
+#[test]
+fn non_finite_numbers_are_rejected() {
+    let text = BASE.replace("width = 5.0", "width = inf");
+    let (msg, loc) = one_problem(&text);
+    assert!(
+        msg.contains("arena.width") && msg.contains("NaN or infinite"),
+        "{msg}"
+    );
+    assert_eq!(loc.unwrap().line, line_of(&text, "width = inf"));
+    let (msg, _) = one_problem(&format!(
+        "{BASE}[[known]]\nid = \"a\"\ncircle = {{ center = [nan, 2], radius = 1 }}\n"
+    ));
+    assert!(msg.contains("known[0].circle.center[0]"), "{msg}");
+}
+
+#[test]
+fn negative_radius_and_duplicate_ids() {
+    let text = format!(
+        "{BASE}[[known]]\nid = \"a\"\ncircle = {{ center = [2, 2], radius = -1 }}\n[[unmapped]]\nid = \"a\"\ncircle = {{ center = [3, 3], radius = 0.1 }}\n"
+    );
+    let err = load(&text).unwrap_err();
+    let msg = err.to_string();
+    assert_eq!(err.problems().len(), 2, "{msg}");
+    assert!(
+        msg.contains("known[0].circle.radius: circle radius must be positive, got -1"),
+        "{msg}"
+    );
+    assert!(
+        msg.contains("unmapped[0].id: duplicate id `a` (already used by known[0])"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn start_and_goal_inside_obstacles_name_the_obstacle() {
+    let crate_ =
+        "[[known]]\nid = \"crate\"\nrectangle = { center = [2.5, 2.0], size = [1.0, 0.6] }\n";
+    let (msg, _) =
+        one_problem(&format!("{BASE}{crate_}").replace("goal = [4.0, 3.0]", "goal = [2.5, 2.0]"));
+    assert!(
+        msg.contains("goal lies inside known obstacle `crate`"),
+        "{msg}"
+    );
+    // Just outside the crate, but inside its grown outline.
+    let (msg, _) =
+        one_problem(&format!("{BASE}{crate_}").replace("goal = [4.0, 3.0]", "goal = [3.1, 2.0]"));
+    assert!(msg.contains("inside the grown obstacle `crate`"), "{msg}");
+    let (msg, loc) =
+        one_problem(&format!("{BASE}{crate_}").replace("x = 1.0, y = 1.0", "x = 2.2, y = 2.0"));
+    assert!(
+        msg.contains("robot.start: start lies inside known obstacle `crate`"),
+        "{msg}"
+    );
+    assert_eq!(loc.unwrap().line, 7);
+    let unm = "[[unmapped]]\nid = \"box\"\ncircle = { center = [4.0, 3.0], radius = 0.3 }\n";
+    let (msg, _) = one_problem(&format!("{BASE}{unm}"));
+    assert!(
+        msg.contains("goal lies inside unmapped obstacle `box`"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn goal_outside_the_arena_and_near_walls() {
+    let (msg, _) = one_problem(&BASE.replace("goal = [4.0, 3.0]", "goal = [6.0, 3.0]"));
+    assert!(
+        msg.contains("goal (6, 3) is outside the 5 × 4 m arena"),
+        "{msg}"
+    );
+    let (msg, _) = one_problem(&BASE.replace("goal = [4.0, 3.0]", "goal = [4.9, 3.0]"));
+    assert!(msg.contains("inside the grown wall"), "{msg}");
+    let text = BASE.replace("goal = [4.0, 3.0]", "waypoints = [[2, 2], [9, 9]]");
+    let (msg, _) = one_problem(&text);
+    assert!(msg.contains("waypoints[1]: way-point (9, 9)"), "{msg}");
+}
+
+#[test]
+fn meaningless_robot_and_sensor_parameters() {
+    let with = |extra: &str| BASE.replace("heading = 0 }", &format!("heading = 0 }}\n{extra}"));
+    let (msg, _) = one_problem(&with("track_width = 0"));
+    assert!(
+        msg.contains("robot.track_width: track width must be positive"),
+        "{msg}"
+    );
+    let (msg, _) = one_problem(&with("track_width = 0.5"));
+    assert!(msg.contains("wider than the footprint"), "{msg}");
+    let (msg, _) = one_problem(&with("max_speed = -1"));
+    assert!(msg.contains("top speed must be positive"), "{msg}");
+    let (msg, _) = one_problem(&with("radius = 0.1"));
+    assert!(msg.contains("does not enclose the footprint"), "{msg}");
+    let pod = |p: &str| with(&format!("[[robot.pods]]\n{p}"));
+    let (msg, loc) = one_problem(&pod("x = 0.15\ny = 0\ndirection = 0\nbeam_width = 360"));
+    assert!(
+        msg.contains("robot.pods[0].beam_width") && msg.contains("between 0° and 360°"),
+        "{msg}"
+    );
+    assert!(loc.is_some());
+    let (msg, _) = one_problem(&pod("x = 0.15\ny = 0\ndirection = 0\nrange = -2"));
+    assert!(msg.contains("sonar range must be positive"), "{msg}");
+    let (msg, _) = one_problem(&pod("x = 0.5\ny = 0\ndirection = 0"));
+    assert!(msg.contains("outside the robot's footprint"), "{msg}");
+    let (msg, _) = one_problem(&pod("x = 0.1\ny = 0\ndirection = 0\ncolour = 1"));
+    assert!(msg.contains("unknown field `colour`"), "{msg}");
+}
+
+#[test]
+fn planner_names_are_checked() {
+    let (msg, loc) = one_problem(&format!("{BASE}[planner]\nname = \"dijkstra\"\n"));
+    assert!(
+        msg.contains("unknown planner `dijkstra`") && msg.contains("warren, visibility"),
+        "{msg}"
+    );
+    assert!(loc.is_some());
+}
+
+#[test]
+fn syntax_errors_have_a_location() {
+    let (msg, loc) = one_problem("goal = [1, 2\n[arena]\n");
+    assert!(msg.starts_with("t.toml:"), "{msg}");
+    assert!(loc.is_some());
+}
+
+#[test]
+fn moving_obstacles_follow_their_waypoints() {
+    let text = format!(
+        "{BASE}[[moving]]\nid = \"w\"\ncircle = {{ center = [1, 3], radius = 0.1 }}\nwaypoints = [[3, 3]]\nspeed = 0.5\nrepeat = \"reverse\"\n"
+    );
+    let s = load(&text).unwrap();
+    let m = &s.moving[0];
+    let at = |t: f64| m.shape_at(t).centroid();
+    assert!((at(2.0) - fuzzynav_geom::Vec2::new(2.0, 3.0)).length() < 1e-9);
+    assert!((at(4.0) - fuzzynav_geom::Vec2::new(3.0, 3.0)).length() < 1e-9);
+    assert!((at(6.0) - fuzzynav_geom::Vec2::new(2.0, 3.0)).length() < 1e-9);
+    let (msg, _) = one_problem(&format!(
+        "{BASE}[[moving]]\nid = \"w\"\ncircle = {{ center = [1, 3], radius = 0.1 }}\n"
+    ));
+    assert!(
+        msg.contains("exactly one of `velocity` or `waypoints`"),
+        "{msg}"
+    );
+}
