@@ -28,7 +28,7 @@
 //!   parry2d nalgebra/simba) and slow to build on the project's 2 cores,
 //!   while the plain formulas needed here are short. The one hard piece —
 //!   polygon union and offsetting for growing and merging obstacles — uses
-//!   [`i_overlay`](https://docs.rs/i_overlay) (for growing obstacles), a focused,
+//!   [`i_overlay`](https://docs.rs/i_overlay) (in [`grow`]), a focused,
 //!   well-kept crate with no heavy dependencies.
 //! * Area and centroid use the exact shoelace formulas. The thesis's own
 //!   area method (ch. 5 §3, fig. 13) is kept as [`thesis_area`]; the tests
@@ -64,6 +64,7 @@
 mod area;
 mod circle;
 mod error;
+pub mod grow;
 mod polygon;
 mod pose;
 mod ray;

@@ -110,3 +110,42 @@ proptest! {
         prop_assert!(fuzzynav_geom::signed_area(p.vertices()) > 0.0);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// A grown obstacle holds every point within the growth distance and
+    /// none beyond growth + chord error.
+    #[test]
+    fn grown_polygon_is_within_its_chord_error(
+        v in star_polygon(),
+        d in 0.05..0.6f64,
+        e in 0.001..0.02f64,
+        samples in prop::collection::vec((0.0..1.0f64, 0.0..1.0f64, 0.0..1.0f64), 200),
+    ) {
+        use fuzzynav_geom::{grow, ShapeQuery};
+        let p = Polygon::new(v).unwrap();
+        let grown = grow::offset(&p, d, e).unwrap();
+        let e = grow::effective_chord_error(d, e);
+        let bb = p.bounding_box().expanded(d + 3.0 * e);
+        for (i, &(a, b, c)) in samples.iter().enumerate() {
+            // Half uniform in the box, half near the boundary band.
+            let q = if i % 2 == 0 {
+                Vec2::new(bb.min.x + a * bb.width(), bb.min.y + b * bb.height())
+            } else {
+                let k = (a * p.len() as f64) as usize % p.len();
+                let edge = p.edge(k);
+                let base = edge.at(b);
+                let dir = Vec2::from_angle(c * std::f64::consts::TAU);
+                base + dir * (d + (c - 0.5) * 4.0 * e)
+            };
+            let dist = p.distance_to_point(q);
+            let inside = grown.iter().any(|g| g.contains_point(q));
+            if dist <= d {
+                prop_assert!(inside, "{:?} at distance {} ≤ {} is outside the grown polygon", q, dist, d);
+            } else if dist > d + e {
+                prop_assert!(!inside, "{:?} at distance {} > {} + {} is inside", q, dist, d, e);
+            }
+        }
+    }
+}
