@@ -151,7 +151,7 @@ mod tests {
         );
         for v in g.vertices() {
             let d = sq.distance_to_point(*v);
-            assert!(d >= 0.25 - 1e-6 && d <= 0.252 + 1e-9, "vertex {v:?} at {d}");
+            assert!((0.25 - 1e-6..=0.252 + 1e-9).contains(&d), "vertex {v:?} at {d}");
         }
     }
 
