@@ -291,3 +291,63 @@ mod tests {
         );
     }
 }
+
+/// One any-angle reference problem: start and goal grid corners and the
+/// shortest Euclidean length.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AnyAngleProblem {
+    /// Start corner `(x, y)`.
+    pub start: (u32, u32),
+    /// Goal corner `(x, y)`.
+    pub goal: (u32, u32),
+    /// Reference shortest Euclidean length.
+    pub euclid_length: f64,
+    /// 1-based line in its file.
+    pub line: usize,
+}
+
+/// Read an any-angle reference `.tsv` (`start_x start_y goal_x goal_y
+/// euclid_len ...`, `#` comment lines).
+pub fn load_anyangle_tsv(path: &Path) -> Result<Vec<AnyAngleProblem>, MovingAiError> {
+    parse_anyangle_tsv(&read(path)?, &path.display().to_string())
+}
+
+/// Parse any-angle reference text; `file` names the source in errors.
+pub fn parse_anyangle_tsv(text: &str, file: &str) -> Result<Vec<AnyAngleProblem>, MovingAiError> {
+    let mut out = Vec::new();
+    for (i, l) in text.lines().enumerate() {
+        let no = i + 1;
+        if l.trim().is_empty() || l.trim_start().starts_with('#') {
+            continue;
+        }
+        let f: Vec<&str> = l.split_whitespace().collect();
+        if f.len() < 5 {
+            return Err(syntax(
+                file,
+                no,
+                format!("expected at least 5 fields, found {}", f.len()),
+            ));
+        }
+        let int = |k: usize| -> Result<u32, MovingAiError> {
+            f[k].parse::<u32>().map_err(|_| {
+                syntax(
+                    file,
+                    no,
+                    format!("field {} `{}` is not a corner coordinate", k + 1, f[k]),
+                )
+            })
+        };
+        let euclid_length = f[4]
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite() && *v >= 0.0)
+            .ok_or_else(|| syntax(file, no, format!("length `{}` is not a number ≥ 0", f[4])))?;
+        out.push(AnyAngleProblem {
+            start: (int(0)?, int(1)?),
+            goal: (int(2)?, int(3)?),
+            euclid_length,
+            line: no,
+        });
+    }
+    Ok(out)
+}

@@ -1,0 +1,280 @@
+//! The one planner interface, its options, and building planners by name.
+
+use crate::budget::Budget;
+use crate::error::PlanError;
+use crate::path::{polyline_length, shortcut, smooth_corners, validate, Path};
+use crate::space::PlanSpace;
+use fuzzynav_geom::Vec2;
+use std::time::Duration;
+
+/// Budgets and post-processing shared by every planner.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanOptions {
+    /// Most iterations (expansions, intermediate goals, descent steps).
+    pub max_iterations: usize,
+    /// Most wall-clock time per call.
+    pub time_limit: Option<Duration>,
+    /// Shortcut the raw path by visibility (loop removal).
+    pub shortcut: bool,
+    /// Round corners with this blend radius (metres), staying free.
+    pub smoothing: Option<f64>,
+}
+
+impl Default for PlanOptions {
+    fn default() -> Self {
+        PlanOptions {
+            max_iterations: 1_000_000,
+            time_limit: Some(Duration::from_secs(10)),
+            shortcut: true,
+            smoothing: None,
+        }
+    }
+}
+
+/// A path planner over the configuration space.
+///
+/// Implementors write [`Planner::search`]; callers use [`Planner::plan_in`]
+/// (or `plan` on a [`crate::cspace::ConfigSpace`]), which checks the start
+/// and goal, runs the search under the budget, post-processes, and refuses
+/// to return any path that enters an obstacle.
+pub trait Planner: Send + Sync {
+    /// Short name (`warren`, `visibility`, …).
+    fn name(&self) -> &'static str;
+
+    /// The planner's budgets and post-processing.
+    fn options(&self) -> &PlanOptions;
+
+    /// The raw way-points from `start` to `goal` (both already checked
+    /// free), before post-processing.
+    fn search(
+        &self,
+        space: &PlanSpace,
+        start: Vec2,
+        goal: Vec2,
+        budget: &Budget,
+    ) -> Result<Vec<Vec2>, PlanError>;
+
+    /// Plan in a [`PlanSpace`]: validate input, search, post-process, check.
+    fn plan_in(&self, space: &PlanSpace, start: Vec2, goal: Vec2) -> Result<Path, PlanError> {
+        check_endpoints(space, start, goal)?;
+        let opts = self.options();
+        let budget = Budget::new(opts.max_iterations, opts.time_limit);
+        let mut points = self.search(space, start, goal, &budget)?;
+        validate(space, self.name(), &points)?;
+        if opts.shortcut {
+            points = shortcut(space, &points);
+        }
+        if let Some(r) = opts.smoothing {
+            points = smooth_corners(space, &points, r, 8);
+        }
+        validate(space, self.name(), &points)?;
+        debug_assert!(polyline_length(&points).is_finite());
+        Ok(Path::new(points))
+    }
+}
+
+/// Reject a start or goal that is not finite, outside the arena, or inside
+/// an obstacle (naming it).
+pub fn check_endpoints(space: &PlanSpace, start: Vec2, goal: Vec2) -> Result<(), PlanError> {
+    for (what, p) in [("start", start), ("goal", goal)] {
+        if !p.is_finite() {
+            return Err(PlanError::NotFinite { what });
+        }
+        if !space.in_bounds(p) {
+            return Err(PlanError::OutsideArena { what, at: p });
+        }
+        if let Some(o) = space.obstacle_at(p) {
+            let obstacle = space.label(o).to_string();
+            return Err(if what == "start" {
+                PlanError::StartInObstacle { at: p, obstacle }
+            } else {
+                PlanError::GoalInObstacle { at: p, obstacle }
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The planners, by name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PlannerKind {
+    /// Warren's method (the thesis's planner).
+    Warren,
+    /// Visibility graph + A* (shortest).
+    Visibility,
+    /// Grid A* on a rasterised configuration space.
+    Grid,
+    /// Theta* on a rasterised configuration space.
+    Theta,
+    /// Virtual-force-field potential field.
+    Potential,
+    /// Quadtree decomposition + A*.
+    Quadtree,
+}
+
+impl PlannerKind {
+    /// Every planner, in the order figures and tables list them.
+    pub const ALL: [PlannerKind; 6] = [
+        PlannerKind::Warren,
+        PlannerKind::Visibility,
+        PlannerKind::Grid,
+        PlannerKind::Theta,
+        PlannerKind::Potential,
+        PlannerKind::Quadtree,
+    ];
+
+    /// The planner's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            PlannerKind::Warren => "warren",
+            PlannerKind::Visibility => "visibility",
+            PlannerKind::Grid => "grid",
+            PlannerKind::Theta => "theta",
+            PlannerKind::Potential => "potential",
+            PlannerKind::Quadtree => "quadtree",
+        }
+    }
+
+    /// Whether the planner finds a path whenever one exists (at its
+    /// resolution) and proves it when none does.
+    pub fn is_complete(self) -> bool {
+        !matches!(self, PlannerKind::Warren | PlannerKind::Potential)
+    }
+}
+
+impl std::fmt::Display for PlannerKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for PlannerKind {
+    type Err = PlanError;
+    fn from_str(s: &str) -> Result<Self, PlanError> {
+        PlannerKind::ALL
+            .into_iter()
+            .find(|k| k.name().eq_ignore_ascii_case(s.trim()))
+            .ok_or_else(|| {
+                PlanError::BadParameter(format!(
+                    "unknown planner `{s}` (expected one of warren, visibility, grid, theta, potential, quadtree)"
+                ))
+            })
+    }
+}
+
+/// Build a planner by kind with named numeric parameters (unknown names
+/// are an error, so typos in a scenario file are caught):
+///
+/// * all: `max_iterations`, `time_limit` (s), `shortcut` (0/1), `smoothing` (m)
+/// * warren: `epsilon` (m), `forcing` (0/1), `seed`, `max_goals`
+/// * visibility: `full_graph` (0/1)
+/// * grid, theta: `resolution` (m)
+/// * potential: `step`, `influence` (m), `repulsion`, `patience`
+/// * quadtree: `min_cell` (m)
+pub fn build_planner(
+    kind: PlannerKind,
+    params: &[(String, f64)],
+) -> Result<Box<dyn Planner>, PlanError> {
+    let mut opts = PlanOptions::default();
+    let mut rest = Vec::new();
+    for (k, v) in params {
+        let v = *v;
+        let bad = || PlanError::BadParameter(format!("{kind}: `{k}` = {v} is out of range"));
+        match k.as_str() {
+            "max_iterations" if v >= 1.0 => opts.max_iterations = v as usize,
+            "time_limit" if v > 0.0 => opts.time_limit = Some(Duration::from_secs_f64(v)),
+            "shortcut" => opts.shortcut = v != 0.0,
+            "smoothing" if v >= 0.0 => opts.smoothing = (v > 0.0).then_some(v),
+            "max_iterations" | "time_limit" | "smoothing" => return Err(bad()),
+            _ => rest.push((k.as_str(), v)),
+        }
+    }
+    let unknown = |k: &str| PlanError::BadParameter(format!("{kind}: unknown parameter `{k}`"));
+    let positive = |k: &str, v: f64| {
+        if v > 0.0 && v.is_finite() {
+            Ok(v)
+        } else {
+            Err(PlanError::BadParameter(format!(
+                "{kind}: `{k}` must be > 0, got {v}"
+            )))
+        }
+    };
+    Ok(match kind {
+        PlannerKind::Warren => {
+            let mut p = crate::warren::WarrenPlanner {
+                options: opts,
+                ..Default::default()
+            };
+            for (k, v) in rest {
+                match k {
+                    "epsilon" => p.epsilon = positive(k, v)?,
+                    "forcing" => p.forcing = v != 0.0,
+                    "seed" => p.seed = v as u64,
+                    "max_goals" => p.max_goals = positive(k, v)? as usize,
+                    _ => return Err(unknown(k)),
+                }
+            }
+            Box::new(p)
+        }
+        PlannerKind::Visibility => {
+            let mut p = crate::visibility::VisibilityPlanner {
+                options: opts,
+                ..Default::default()
+            };
+            for (k, v) in rest {
+                match k {
+                    "full_graph" => p.full_graph = v != 0.0,
+                    _ => return Err(unknown(k)),
+                }
+            }
+            Box::new(p)
+        }
+        PlannerKind::Grid | PlannerKind::Theta => {
+            let mut p = if kind == PlannerKind::Grid {
+                crate::raster::GridPlanner::astar(0.05)
+            } else {
+                crate::raster::GridPlanner::theta(0.05)
+            };
+            p.options = opts;
+            for (k, v) in rest {
+                match k {
+                    "resolution" => p.resolution = positive(k, v)?,
+                    _ => return Err(unknown(k)),
+                }
+            }
+            Box::new(p)
+        }
+        PlannerKind::Potential => {
+            let mut p = crate::potential::PotentialPlanner::default();
+            p.options.time_limit = opts.time_limit;
+            p.options.shortcut = opts.shortcut;
+            p.options.smoothing = opts.smoothing;
+            if params.iter().any(|(k, _)| k == "max_iterations") {
+                p.options.max_iterations = opts.max_iterations;
+            }
+            for (k, v) in rest {
+                match k {
+                    "step" => p.step = positive(k, v)?,
+                    "influence" => p.influence = positive(k, v)?,
+                    "repulsion" if v >= 0.0 => p.repulsion = v,
+                    "patience" => p.patience = positive(k, v)? as usize,
+                    _ => return Err(unknown(k)),
+                }
+            }
+            Box::new(p)
+        }
+        PlannerKind::Quadtree => {
+            let mut p = crate::quadtree::QuadtreePlanner {
+                options: opts,
+                ..Default::default()
+            };
+            for (k, v) in rest {
+                match k {
+                    "min_cell" => p.min_cell = positive(k, v)?,
+                    _ => return Err(unknown(k)),
+                }
+            }
+            Box::new(p)
+        }
+    })
+}

@@ -1,0 +1,231 @@
+//! The planners' view of the configuration space: grown (and merged)
+//! obstacle polygons inside the region the robot's centre may occupy, with
+//! the exact queries the planners need — which obstacle contains a point,
+//! where a segment enters an obstacle's interior, the chord it cuts.
+//!
+//! Paths may touch an obstacle's boundary (a shortest path does) but never
+//! cross its open interior; the arena region is closed. Decisions use the
+//! geometry crate's exact orientation predicates.
+
+use fuzzynav_geom::{PointLocation, Polygon, Rect, Segment, SegmentIntersection, Vec2};
+
+/// Obstacles and free region for planning.
+#[derive(Clone, Debug)]
+pub struct PlanSpace {
+    obstacles: Vec<Polygon>,
+    boxes: Vec<Rect>,
+    labels: Vec<String>,
+    bounds: Rect,
+}
+
+/// Where a segment first runs into an obstacle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Blocking {
+    /// Index of the obstacle.
+    pub obstacle: usize,
+    /// Where the segment first enters the obstacle's interior.
+    pub entry: Vec2,
+    /// Where it last leaves it (the chord is entry → exit).
+    pub exit: Vec2,
+    /// Segment parameter (0…1) of `entry`.
+    pub entry_t: f64,
+}
+
+fn param(a: Vec2, b: Vec2, p: Vec2) -> f64 {
+    let d = b - a;
+    let l2 = d.length_squared();
+    if l2 == 0.0 {
+        0.0
+    } else {
+        ((p - a).dot(d) / l2).clamp(0.0, 1.0)
+    }
+}
+
+impl PlanSpace {
+    /// A space from obstacle polygons (labels name them in errors) and the
+    /// region the robot's centre must stay in.
+    pub fn new(obstacles: Vec<Polygon>, labels: Vec<String>, bounds: Rect) -> Self {
+        let boxes = obstacles.iter().map(|p| p.bounding_box()).collect();
+        let mut labels = labels;
+        for i in labels.len()..obstacles.len() {
+            labels.push(format!("obstacle #{i}"));
+        }
+        PlanSpace {
+            obstacles,
+            boxes,
+            labels,
+            bounds,
+        }
+    }
+
+    /// The obstacle polygons.
+    pub fn obstacles(&self) -> &[Polygon] {
+        &self.obstacles
+    }
+
+    /// The name of obstacle `i` for messages.
+    pub fn label(&self, i: usize) -> &str {
+        &self.labels[i]
+    }
+
+    /// The region the robot's centre must stay in.
+    pub fn bounds(&self) -> Rect {
+        self.bounds
+    }
+
+    /// Whether `p` is inside the closed arena region.
+    pub fn in_bounds(&self, p: Vec2) -> bool {
+        self.bounds.contains(p)
+    }
+
+    /// The obstacle whose open interior contains `p`, if any.
+    pub fn obstacle_at(&self, p: Vec2) -> Option<usize> {
+        (0..self.obstacles.len()).find(|&i| {
+            self.boxes[i].contains(p) && self.obstacles[i].locate(p) == PointLocation::Inside
+        })
+    }
+
+    /// Whether `p` is a valid robot position (in bounds, in no obstacle).
+    pub fn is_point_free(&self, p: Vec2) -> bool {
+        self.in_bounds(p) && self.obstacle_at(p).is_none()
+    }
+
+    /// Parameter intervals (0…1) of `a→b` that lie in the open interior of
+    /// obstacle `i`, in order.
+    pub fn interior_intervals(&self, i: usize, a: Vec2, b: Vec2) -> Vec<(f64, f64)> {
+        let poly = &self.obstacles[i];
+        let seg = Segment::new(a, b);
+        if !self.boxes[i].intersects(&seg.bounding_box()) {
+            return Vec::new();
+        }
+        let mut ts = vec![0.0, 1.0];
+        for e in poly.edges() {
+            match seg.intersection(&e) {
+                SegmentIntersection::None => {}
+                SegmentIntersection::Point(p) => ts.push(param(a, b, p)),
+                SegmentIntersection::Overlap(s) => {
+                    ts.push(param(a, b, s.a));
+                    ts.push(param(a, b, s.b));
+                }
+            }
+        }
+        ts.sort_by(f64::total_cmp);
+        ts.dedup();
+        let mut out: Vec<(f64, f64)> = Vec::new();
+        for w in ts.windows(2) {
+            if w[1] - w[0] <= 1e-12 {
+                continue;
+            }
+            let mid = a.lerp(b, 0.5 * (w[0] + w[1]));
+            if poly.locate(mid) == PointLocation::Inside {
+                match out.last_mut() {
+                    Some(last) if last.1 == w[0] => last.1 = w[1],
+                    _ => out.push((w[0], w[1])),
+                }
+            }
+        }
+        out
+    }
+
+    /// The first obstacle the segment `a→b` enters, with its chord; `None`
+    /// if the segment is clear of every obstacle.
+    pub fn first_blocking(&self, a: Vec2, b: Vec2) -> Option<Blocking> {
+        let mut best: Option<Blocking> = None;
+        for i in 0..self.obstacles.len() {
+            let iv = self.interior_intervals(i, a, b);
+            if let (Some(first), Some(last)) = (iv.first(), iv.last()) {
+                if best.is_none_or(|bb| first.0 < bb.entry_t) {
+                    best = Some(Blocking {
+                        obstacle: i,
+                        entry: a.lerp(b, first.0),
+                        exit: a.lerp(b, last.1),
+                        entry_t: first.0,
+                    });
+                }
+            }
+        }
+        best
+    }
+
+    /// Whether `a→b` stays in bounds and out of every obstacle's interior.
+    pub fn is_segment_free(&self, a: Vec2, b: Vec2) -> bool {
+        self.in_bounds(a) && self.in_bounds(b) && self.blocking_obstacle(a, b).is_none()
+    }
+
+    /// Some obstacle whose interior `a→b` enters (not necessarily the first).
+    pub fn blocking_obstacle(&self, a: Vec2, b: Vec2) -> Option<usize> {
+        let sb = Segment::new(a, b).bounding_box();
+        (0..self.obstacles.len()).find(|&i| {
+            self.boxes[i].intersects(&sb) && !self.interior_intervals(i, a, b).is_empty()
+        })
+    }
+
+    /// Distance from `p` to the nearest obstacle boundary or arena edge
+    /// (0 inside an obstacle).
+    pub fn clearance(&self, p: Vec2) -> f64 {
+        let b = self.bounds;
+        let mut d = (p.x - b.min.x)
+            .min(b.max.x - p.x)
+            .min(p.y - b.min.y)
+            .min(b.max.y - p.y);
+        for (i, poly) in self.obstacles.iter().enumerate() {
+            if self.boxes[i].distance_to_point(p) >= d {
+                continue;
+            }
+            if poly.locate(p) == PointLocation::Inside {
+                return 0.0;
+            }
+            d = d.min(poly.distance_to_boundary(p));
+        }
+        d.max(0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(x: f64, y: f64, s: f64) -> Polygon {
+        Polygon::new(vec![
+            Vec2::new(x, y),
+            Vec2::new(x + s, y),
+            Vec2::new(x + s, y + s),
+            Vec2::new(x, y + s),
+        ])
+        .unwrap()
+    }
+
+    fn space() -> PlanSpace {
+        let bounds = Rect::new(Vec2::new(0.0, 0.0), Vec2::new(10.0, 10.0)).unwrap();
+        PlanSpace::new(
+            vec![square(2.0, 2.0, 2.0), square(6.0, 2.0, 2.0)],
+            vec![],
+            bounds,
+        )
+    }
+
+    #[test]
+    fn touching_is_free_crossing_is_not() {
+        let s = space();
+        // Along the top edge of the first square.
+        assert!(s.is_segment_free(Vec2::new(1.0, 4.0), Vec2::new(5.0, 4.0)));
+        // Through a corner only.
+        assert!(s.is_segment_free(Vec2::new(1.0, 5.0), Vec2::new(5.0, 1.0)));
+        assert!(!s.is_segment_free(Vec2::new(1.0, 3.0), Vec2::new(9.0, 3.0)));
+        assert!(!s.is_segment_free(Vec2::new(1.0, 3.0), Vec2::new(11.0, 3.0)));
+    }
+
+    #[test]
+    fn first_blocking_gives_the_nearer_obstacle_and_its_chord() {
+        let s = space();
+        let b = s
+            .first_blocking(Vec2::new(9.0, 3.0), Vec2::new(1.0, 3.0))
+            .unwrap();
+        assert_eq!(b.obstacle, 1);
+        assert!(b.entry.distance(Vec2::new(8.0, 3.0)) < 1e-12);
+        assert!(b.exit.distance(Vec2::new(6.0, 3.0)) < 1e-12);
+        assert_eq!(s.obstacle_at(Vec2::new(3.0, 3.0)), Some(0));
+        assert_eq!(s.obstacle_at(Vec2::new(4.0, 3.0)), None, "boundary is free");
+        assert!((s.clearance(Vec2::new(5.0, 3.0)) - 1.0).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,336 @@
+//! Every planner on small hand-made configuration spaces: paths are found,
+//! free, and as short as their method allows; failures are the named errors.
+
+use fuzzynav_geom::{Polygon, Rect, Vec2};
+use fuzzynav_plan::planner::{build_planner, PlannerKind};
+use fuzzynav_plan::warren::{WarrenFailure, WarrenPlanner};
+use fuzzynav_plan::{PlanError, PlanSpace, Planner};
+use proptest::prelude::*;
+
+fn v(x: f64, y: f64) -> Vec2 {
+    Vec2::new(x, y)
+}
+
+fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Polygon {
+    Polygon::new(vec![v(x0, y0), v(x1, y0), v(x1, y1), v(x0, y1)]).unwrap()
+}
+
+fn poly(pts: &[(f64, f64)]) -> Polygon {
+    Polygon::new(pts.iter().map(|&(x, y)| v(x, y)).collect::<Vec<_>>()).unwrap()
+}
+
+fn space(obstacles: Vec<Polygon>) -> PlanSpace {
+    PlanSpace::new(
+        obstacles,
+        vec![],
+        Rect::new(v(0.0, 0.0), v(10.0, 10.0)).unwrap(),
+    )
+}
+
+fn planner(kind: PlannerKind) -> Box<dyn Planner> {
+    build_planner(kind, &[]).unwrap()
+}
+
+/// Independent collision check: dense samples strictly inside no obstacle.
+fn assert_free(space: &PlanSpace, pts: &[Vec2], who: &str) {
+    for w in pts.windows(2) {
+        for k in 0..=200 {
+            let p = w[0].lerp(w[1], k as f64 / 200.0);
+            assert!(space.in_bounds(p), "{who}: {p:?} outside the arena");
+            for (i, o) in space.obstacles().iter().enumerate() {
+                assert!(
+                    !o.contains(p) || o.distance_to_boundary(p) < 1e-6,
+                    "{who}: {p:?} inside obstacle {i}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_planner_goes_round_one_square() {
+    let s = space(vec![rect(4.0, 4.0, 6.0, 6.0)]);
+    // Slightly off the axis of symmetry (on it, the potential field's
+    // forces cancel: a local minimum, as it should be).
+    let (a, b) = (v(1.0, 5.4), v(9.0, 5.4));
+    // Optimum: tangent to the corners (4,6) and (6,6).
+    let best = 2.0 * (9.0f64 + 0.36).sqrt() + 2.0;
+    for kind in PlannerKind::ALL {
+        let p = planner(kind).plan_in(&s, a, b);
+        if kind == PlannerKind::Potential {
+            // Face-on to a wall, attraction and repulsion cancel: the
+            // textbook local minimum, reported as such.
+            assert!(matches!(p, Err(PlanError::LocalMinimum { .. })), "{p:?}");
+            continue;
+        }
+        let p = p.unwrap_or_else(|e| panic!("{kind}: {e}"));
+        assert_eq!(p.waypoints[0], a);
+        assert_eq!(*p.waypoints.last().unwrap(), b);
+        assert_free(&s, &p.waypoints, kind.name());
+        assert!(
+            p.length >= best - 1e-6,
+            "{kind}: {} shorter than optimal",
+            p.length
+        );
+        if kind == PlannerKind::Visibility {
+            assert!(
+                (p.length - best).abs() < 1e-5,
+                "visibility {} vs {best}",
+                p.length
+            );
+        }
+        if kind != PlannerKind::Potential {
+            assert!(p.length < best * 1.15, "{kind}: {} too long", p.length);
+        }
+    }
+}
+
+#[test]
+fn potential_field_slides_round_a_corner_it_meets_off_centre() {
+    let s = space(vec![rect(4.0, 4.0, 6.0, 6.0)]);
+    let (a, b) = (v(1.0, 5.8), v(9.0, 5.8));
+    let p = planner(PlannerKind::Potential).plan_in(&s, a, b).unwrap();
+    assert_free(&s, &p.waypoints, "potential");
+    assert!(p.length < 8.0 * 1.2, "{}", p.length);
+}
+
+#[test]
+fn straight_line_when_clear() {
+    let s = space(vec![rect(4.0, 4.0, 6.0, 6.0)]);
+    for kind in PlannerKind::ALL {
+        let p = planner(kind).plan_in(&s, v(1.0, 1.0), v(9.0, 2.0)).unwrap();
+        assert!(
+            (p.length - 65f64.sqrt()).abs() < 1e-9,
+            "{kind}: {}",
+            p.length
+        );
+    }
+}
+
+#[test]
+fn start_or_goal_in_an_obstacle_is_named() {
+    let s = PlanSpace::new(
+        vec![rect(4.0, 4.0, 6.0, 6.0)],
+        vec!["the crate".into()],
+        Rect::new(v(0.0, 0.0), v(10.0, 10.0)).unwrap(),
+    );
+    for kind in PlannerKind::ALL {
+        let e = planner(kind)
+            .plan_in(&s, v(5.0, 5.0), v(9.0, 9.0))
+            .unwrap_err();
+        assert!(
+            matches!(e, PlanError::StartInObstacle { .. }),
+            "{kind}: {e}"
+        );
+        assert!(e.to_string().contains("the crate"), "{e}");
+        let e = planner(kind)
+            .plan_in(&s, v(1.0, 1.0), v(5.5, 4.5))
+            .unwrap_err();
+        assert!(matches!(e, PlanError::GoalInObstacle { .. }), "{kind}: {e}");
+        let e = planner(kind)
+            .plan_in(&s, v(1.0, 1.0), v(11.0, 4.5))
+            .unwrap_err();
+        assert!(
+            matches!(e, PlanError::OutsideArena { what: "goal", .. }),
+            "{kind}: {e}"
+        );
+    }
+}
+
+#[test]
+fn complete_planners_prove_there_is_no_path() {
+    // The goal is walled in.
+    let walls = vec![
+        rect(6.0, 6.0, 9.0, 6.5),
+        rect(6.0, 8.5, 9.0, 9.0),
+        rect(6.0, 6.5, 6.5, 8.5),
+        rect(8.5, 6.5, 9.0, 8.5),
+    ];
+    let s = space(walls);
+    for kind in PlannerKind::ALL.into_iter().filter(|k| k.is_complete()) {
+        let e = planner(kind)
+            .plan_in(&s, v(1.0, 1.0), v(7.5, 7.5))
+            .unwrap_err();
+        assert!(matches!(e, PlanError::NoPath { .. }), "{kind}: {e}");
+    }
+    // The incomplete ones fail too, with their own errors, and do not hang.
+    for kind in [PlannerKind::Warren, PlannerKind::Potential] {
+        assert!(planner(kind).plan_in(&s, v(1.0, 1.0), v(7.5, 7.5)).is_err());
+    }
+}
+
+/// A U-shaped obstacle open to the east; its centroid lies in the notch.
+fn u_shape() -> Polygon {
+    poly(&[
+        (3.0, 3.0),
+        (7.0, 3.0),
+        (7.0, 4.0),
+        (4.0, 4.0),
+        (4.0, 6.0),
+        (7.0, 6.0),
+        (7.0, 7.0),
+        (3.0, 7.0),
+    ])
+}
+
+#[test]
+fn warren_rounds_a_concave_obstacle_by_forcing() {
+    let s = space(vec![u_shape()]);
+    // Start in the notch, goal above: pushing from the centroid (which lies
+    // in the notch) converges (next test); forcing gets out.
+    let p = WarrenPlanner::default()
+        .plan_in(&s, v(4.25, 4.75), v(5.2, 9.5))
+        .unwrap();
+    assert_free(&s, &p.waypoints, "warren");
+}
+
+#[test]
+fn warren_without_forcing_converges_on_a_concave_obstacle_thesis_fig_2() {
+    let s = space(vec![u_shape()]);
+    let w = WarrenPlanner {
+        forcing: false,
+        ..Default::default()
+    };
+    let e = w.plan_in(&s, v(4.25, 4.75), v(5.2, 9.5)).unwrap_err();
+    assert!(e.to_string().contains("centroid lies outside"), "{e}");
+    match e {
+        PlanError::Warren(WarrenFailure::Converged {
+            centroid_outside, ..
+        }) => assert!(centroid_outside),
+        other => panic!("expected convergence, got {other}"),
+    }
+}
+
+/// A maze of nested walls (thesis fig. 8): a spiral the goal sits inside.
+fn spiral() -> Vec<Polygon> {
+    vec![poly(&[
+        (1.0, 1.0),
+        (9.0, 1.0),
+        (9.0, 9.0),
+        (3.0, 9.0),
+        (3.0, 3.0),
+        (7.0, 3.0),
+        (7.0, 7.0),
+        (5.0, 7.0),
+        (5.0, 6.5),
+        (6.5, 6.5),
+        (6.5, 3.5),
+        (3.5, 3.5),
+        (3.5, 8.5),
+        (8.5, 8.5),
+        (8.5, 1.5),
+        (1.5, 1.5),
+        (1.5, 9.0),
+        (1.0, 9.0),
+    ])]
+}
+
+#[test]
+fn warren_fails_on_a_spiral_with_a_named_error_and_visibility_solves_it() {
+    let s = space(spiral());
+    let (a, b) = (v(0.5, 9.5), v(5.5, 5.0));
+    let e = WarrenPlanner::default().plan_in(&s, a, b).unwrap_err();
+    assert!(matches!(e, PlanError::Warren(_)), "{e}");
+    let p = planner(PlannerKind::Visibility).plan_in(&s, a, b).unwrap();
+    assert_free(&s, &p.waypoints, "visibility");
+    for kind in [PlannerKind::Grid, PlannerKind::Theta, PlannerKind::Quadtree] {
+        let q = planner(kind).plan_in(&s, a, b).unwrap();
+        assert_free(&s, &q.waypoints, kind.name());
+        assert!(q.length >= p.length - 1e-6);
+    }
+}
+
+#[test]
+fn potential_field_reports_the_local_minimum_in_a_u() {
+    // U open to the west, goal behind its closed east side.
+    let u = poly(&[
+        (3.0, 3.0),
+        (7.0, 3.0),
+        (7.0, 7.0),
+        (3.0, 7.0),
+        (3.0, 6.0),
+        (6.0, 6.0),
+        (6.0, 4.0),
+        (3.0, 4.0),
+    ]);
+    let s = space(vec![u]);
+    let e = planner(PlannerKind::Potential)
+        .plan_in(&s, v(1.0, 5.0), v(9.0, 5.0))
+        .unwrap_err();
+    assert!(matches!(e, PlanError::LocalMinimum { .. }), "{e}");
+}
+
+#[test]
+fn budgets_end_searches_with_a_clear_error() {
+    let s = space(spiral());
+    let p = build_planner(PlannerKind::Visibility, &[("max_iterations".into(), 2.0)]).unwrap();
+    let e = p.plan_in(&s, v(0.5, 9.5), v(5.5, 5.0)).unwrap_err();
+    assert!(e.to_string().contains("iteration budget of 2"), "{e}");
+    assert!(build_planner(PlannerKind::Grid, &[("resolution".into(), -1.0)]).is_err());
+    assert!(build_planner(PlannerKind::Grid, &[("resolutoin".into(), 1.0)]).is_err());
+    assert!("nope".parse::<PlannerKind>().is_err());
+}
+
+#[test]
+fn full_and_reduced_visibility_graphs_agree() {
+    let s = space(spiral());
+    let (a, b) = (v(0.5, 9.5), v(5.5, 5.0));
+    let full = build_planner(PlannerKind::Visibility, &[("full_graph".into(), 1.0)]).unwrap();
+    let l1 = full.plan_in(&s, a, b).unwrap().length;
+    let l2 = planner(PlannerKind::Visibility)
+        .plan_in(&s, a, b)
+        .unwrap()
+        .length;
+    assert!((l1 - l2).abs() < 1e-9, "{l1} vs {l2}");
+}
+
+#[test]
+fn smoothing_stays_free_and_rounds_corners() {
+    // The raw grid path's staircase has corners with room to round.
+    let s = space(vec![rect(4.0, 4.0, 6.0, 6.0)]);
+    let raw = [
+        ("shortcut".to_string(), 0.0),
+        ("resolution".to_string(), 0.25),
+    ];
+    let sharp = build_planner(PlannerKind::Grid, &raw).unwrap();
+    let mut smooth_params = raw.to_vec();
+    smooth_params.push(("smoothing".into(), 0.1));
+    let smooth = build_planner(PlannerKind::Grid, &smooth_params).unwrap();
+    let (a, b) = (v(1.0, 5.4), v(9.0, 5.4));
+    let p0 = sharp.plan_in(&s, a, b).unwrap();
+    let p1 = smooth.plan_in(&s, a, b).unwrap();
+    assert!(p1.waypoints.len() > p0.waypoints.len());
+    assert!(p1.length < p0.length);
+    assert_free(&s, &p1.waypoints, "smoothed");
+}
+
+fn scene(rects: &[(f64, f64, f64, f64)]) -> PlanSpace {
+    space(
+        rects
+            .iter()
+            .map(|&(x, y, w, h)| rect(x, y, x + w, y + h))
+            .collect(),
+    )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #[test]
+    fn every_returned_path_is_collision_free(
+        rects in prop::collection::vec((0.5f64..8.5, 0.5f64..8.5, 0.2f64..2.0, 0.2f64..2.0), 1..8),
+        a in (0.1f64..9.9, 0.1f64..9.9),
+        b in (0.1f64..9.9, 0.1f64..9.9),
+    ) {
+        let s = scene(&rects);
+        let (a, b) = (v(a.0, a.1), v(b.0, b.1));
+        prop_assume!(s.is_point_free(a) && s.is_point_free(b));
+        let optimum = planner(PlannerKind::Visibility).plan_in(&s, a, b).ok().map(|p| p.length);
+        for kind in PlannerKind::ALL {
+            if let Ok(p) = planner(kind).plan_in(&s, a, b) {
+                assert_free(&s, &p.waypoints, kind.name());
+                let opt = optimum.expect("a path exists, so visibility finds one");
+                prop_assert!(p.length >= opt - 1e-6, "{} shorter than the optimum", kind);
+            }
+        }
+    }
+}
