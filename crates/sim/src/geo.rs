@@ -4,66 +4,7 @@
 //! circles (see `scene`); these functions work on that form, on plain
 //! `f64` pairs, so the hot loops stay free of allocation and dispatch.
 
-use std::ops::{Add, Mul, Neg, Sub};
-
-/// A point or vector in the plane (world frame unless said otherwise).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(crate) struct P {
-    pub x: f64,
-    pub y: f64,
-}
-
-impl P {
-    pub const fn new(x: f64, y: f64) -> P {
-        P { x, y }
-    }
-    pub fn dot(self, o: P) -> f64 {
-        self.x * o.x + self.y * o.y
-    }
-    pub fn cross(self, o: P) -> f64 {
-        self.x * o.y - self.y * o.x
-    }
-    pub fn norm2(self) -> f64 {
-        self.dot(self)
-    }
-    pub fn norm(self) -> f64 {
-        self.norm2().sqrt()
-    }
-    /// Unit vector at angle `a` from +x.
-    pub fn unit(a: f64) -> P {
-        let (s, c) = a.sin_cos();
-        P::new(c, s)
-    }
-    /// Rotate by the angle whose (cos, sin) are given.
-    pub fn rotate(self, c: f64, s: f64) -> P {
-        P::new(c * self.x - s * self.y, s * self.x + c * self.y)
-    }
-}
-
-impl Add for P {
-    type Output = P;
-    fn add(self, o: P) -> P {
-        P::new(self.x + o.x, self.y + o.y)
-    }
-}
-impl Sub for P {
-    type Output = P;
-    fn sub(self, o: P) -> P {
-        P::new(self.x - o.x, self.y - o.y)
-    }
-}
-impl Mul<f64> for P {
-    type Output = P;
-    fn mul(self, k: f64) -> P {
-        P::new(self.x * k, self.y * k)
-    }
-}
-impl Neg for P {
-    type Output = P;
-    fn neg(self) -> P {
-        P::new(-self.x, -self.y)
-    }
-}
+pub(crate) use fuzzynav_geom::Vec2 as P;
 
 /// Axis-aligned box.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -135,7 +76,7 @@ pub(crate) fn ray_segment(o: P, d: P, max: f64, a: P, b: P) -> Option<(f64, P)> 
     if !(0.0..=1.0).contains(&u) {
         return None;
     }
-    let len = e.norm();
+    let len = e.length();
     let mut n = P::new(-e.y / len, e.x / len);
     if n.dot(d) > 0.0 {
         n = -n;
@@ -150,7 +91,7 @@ pub(crate) fn ray_segment(o: P, d: P, max: f64, a: P, b: P) -> Option<(f64, P)> 
 pub(crate) fn ray_circle(o: P, d: P, max: f64, c: P, r: f64) -> Option<(f64, P)> {
     let oc = o - c;
     let b = oc.dot(d);
-    let cc = oc.norm2() - r * r;
+    let cc = oc.length_squared() - r * r;
     if cc < 0.0 || b > 0.0 {
         return None; // inside, or moving away
     }
@@ -172,7 +113,7 @@ pub(crate) fn ray_circle(o: P, d: P, max: f64, c: P, r: f64) -> Option<(f64, P)>
 #[inline]
 pub(crate) fn closest_on_segment(p: P, a: P, b: P) -> P {
     let e = b - a;
-    let l2 = e.norm2();
+    let l2 = e.length_squared();
     if l2 == 0.0 {
         return a;
     }
@@ -183,7 +124,7 @@ pub(crate) fn closest_on_segment(p: P, a: P, b: P) -> P {
 /// Squared distance from `p` to segment `ab`.
 #[inline]
 pub(crate) fn point_segment_dist2(p: P, a: P, b: P) -> f64 {
-    (p - closest_on_segment(p, a, b)).norm2()
+    (p - closest_on_segment(p, a, b)).length_squared()
 }
 
 /// Do the closed segments `ab` and `cd` intersect?

@@ -80,7 +80,7 @@ impl Motion {
             Motion::Velocity(v) => *v * t,
             Motion::Knots { knots, periodic } => {
                 let Some(&(t_end, last)) = knots.last() else {
-                    return P::default();
+                    return P::ZERO;
                 };
                 if knots.len() == 1 || t_end <= 0.0 {
                     return last;
@@ -108,13 +108,13 @@ impl Motion {
     /// Highest speed reached, m/s (bounds how fast a gap can close).
     pub fn max_speed(&self) -> f64 {
         match self {
-            Motion::Velocity(v) => v.norm(),
+            Motion::Velocity(v) => v.length(),
             Motion::Knots { knots, .. } => knots
                 .windows(2)
                 .map(|w| {
                     let dt = w[1].0 - w[0].0;
                     if dt > 0.0 {
-                        (w[1].1 - w[0].1).norm() / dt
+                        (w[1].1 - w[0].1).length() / dt
                     } else {
                         0.0
                     }
@@ -304,7 +304,7 @@ impl Scene {
                 index,
             };
             p.push_outline(outline, id);
-            let bounds = p.bounds().unwrap_or(Aabb::around(P::default(), 0.0));
+            let bounds = p.bounds().unwrap_or(Aabb::around(P::ZERO, 0.0));
             moving_bodies.push(MovingBody {
                 prims: p,
                 bounds,
@@ -318,7 +318,7 @@ impl Scene {
         };
         let bounds = prims
             .bounds()
-            .unwrap_or(Aabb::around(P::default(), 1.0))
+            .unwrap_or(Aabb::around(P::ZERO, 1.0))
             .inflate(cell);
         let nx = (((bounds.max.x - bounds.min.x) / cell).ceil() as usize).clamp(1, 4096);
         let ny = (((bounds.max.y - bounds.min.y) / cell).ceil() as usize).clamp(1, 4096);
@@ -366,7 +366,7 @@ impl Scene {
             .iter()
             .map(|m| m.motion.max_speed())
             .fold(0.0, f64::max);
-        let offsets = vec![P::default(); moving_bodies.len()];
+        let offsets = vec![P::ZERO; moving_bodies.len()];
         Scene {
             statics: prims,
             polygons,
@@ -398,12 +398,6 @@ impl Scene {
         self.moving.len()
     }
 
-    /// Offset of moving obstacle `i` from its time-zero position at the
-    /// time last set.
-    pub fn moving_offset(&self, i: usize) -> P {
-        self.offsets[i]
-    }
-
     /// Is `p` inside a static polygonal obstacle? (Start-pose check.)
     pub fn inside_static_polygon(&self, p: P) -> Option<ObstacleId> {
         self.polygons
@@ -414,7 +408,7 @@ impl Scene {
                 self.statics
                     .circs
                     .iter()
-                    .find(|c| (p - c.c).norm2() < c.r * c.r)
+                    .find(|c| (p - c.c).length_squared() < c.r * c.r)
                     .map(|c| c.id)
             })
     }
@@ -545,7 +539,7 @@ impl Scene {
             } else {
                 let c = self.statics.circs[item - nseg];
                 let toward = c.c - centre;
-                let near = c.c - toward * (c.r / toward.norm().max(1e-12));
+                let near = c.c - toward * (c.r / toward.length().max(1e-12));
                 (gap_to_circle(fp, c.c, c.r), c.id, near)
             };
             if d < best.distance {
@@ -575,7 +569,7 @@ impl Scene {
                 let d = gap_to_circle(local, c.c, c.r);
                 if d < best.distance {
                     let toward = c.c - cl;
-                    let near = c.c - toward * (c.r / toward.norm().max(1e-12));
+                    let near = c.c - toward * (c.r / toward.length().max(1e-12));
                     best = Clearance {
                         distance: d,
                         nearest: Some((c.id, near + off)),
@@ -585,25 +579,6 @@ impl Scene {
         }
         self.shift_buf = buf;
         best
-    }
-
-    /// Outlines of the moving obstacles at the time last set (for logs and
-    /// figures).
-    pub fn moving_outlines(&self) -> Vec<Outline> {
-        self.moving
-            .iter()
-            .zip(&self.offsets)
-            .map(|(m, &off)| {
-                if let Some(c) = m.prims.circs.first() {
-                    Outline::Circle {
-                        centre: c.c + off,
-                        radius: c.r,
-                    }
-                } else {
-                    Outline::Polygon(m.prims.segs.iter().map(|s| s.a + off).collect())
-                }
-            })
-            .collect()
     }
 }
 
@@ -634,7 +609,7 @@ fn gap_to_segment(fp: Placed<'_>, a: P, b: P) -> f64 {
 /// Gap between a placed footprint and the circle (c, r) (≤ 0 on overlap).
 fn gap_to_circle(fp: Placed<'_>, c: P, r: f64) -> f64 {
     match fp {
-        Placed::Circle(fc, fr) => (fc - c).norm() - fr - r,
+        Placed::Circle(fc, fr) => (fc - c).length() - fr - r,
         Placed::Polygon(v) => {
             if geo::point_in_polygon(c, v) {
                 return -r;
@@ -697,7 +672,7 @@ mod tests {
         let mut coarse = Scene::new(&arena(), &statics, &[], 100.0);
         for k in 0..500 {
             let o = P::new(0.1 + (k as f64 * 0.37) % 9.8, 0.1 + (k as f64 * 0.73) % 9.8);
-            let d = P::unit(k as f64 * 0.1);
+            let d = P::from_angle(k as f64 * 0.1);
             let a = fine.cast(o, d, 3.0);
             let b = coarse.cast(o, d, 3.0);
             assert_eq!(a.map(|h| h.id), b.map(|h| h.id), "ray {k}");
@@ -723,10 +698,10 @@ mod tests {
             P::new(-0.5, 0.2),
             P::new(-0.5, -0.2),
         ];
-        let c = s.clearance(Placed::Polygon(&fp), P::default(), 0.6, 2.0);
+        let c = s.clearance(Placed::Polygon(&fp), P::ZERO, 0.6, 2.0);
         assert!((c.distance - 1.5).abs() < 1e-12);
         assert_eq!(c.nearest.unwrap().0, id(ObstacleKind::Known, 0));
-        let far = s.clearance(Placed::Polygon(&fp), P::default(), 0.6, 0.5);
+        let far = s.clearance(Placed::Polygon(&fp), P::ZERO, 0.6, 0.5);
         assert_eq!(far.distance, 0.5, "capped at the look-ahead");
         let c = s.clearance(
             Placed::Circle(P::new(1.9, 0.0), 0.2),
@@ -748,7 +723,7 @@ mod tests {
             P::new(-0.5, -0.2),
         ];
         assert_eq!(
-            s.clearance(Placed::Polygon(&fp), P::default(), 0.6, 1.0)
+            s.clearance(Placed::Polygon(&fp), P::ZERO, 0.6, 1.0)
                 .distance,
             0.0
         );
