@@ -7,6 +7,7 @@
 
 use fuzzynav_geom::{Pose, Shape, Vec2};
 use fuzzynav_hal::PodMount;
+pub use fuzzynav_world::Repeat;
 
 use crate::error::SimError;
 use crate::motor::DacCalibration;
@@ -37,15 +38,15 @@ pub enum MovingPath {
     Velocity(Vec2),
     /// Through way-points (positions of the shape's reference point — the
     /// shape as given is at the first way-point) at a constant speed (m/s);
-    /// `cyclic`: back to the first way-point and round again, otherwise it
-    /// stops at the last one.
+    /// after the last one it stops, loops back to the first, or retraces
+    /// its way (the scenario's `repeat`).
     Waypoints {
         /// Way-points, world frame, metres; the first is the start.
         points: Vec<Vec2>,
         /// Speed along the way-points, m/s.
         speed: f64,
-        /// Go round again after the last way-point.
-        cyclic: bool,
+        /// What happens after the last way-point.
+        repeat: Repeat,
     },
 }
 
@@ -68,9 +69,18 @@ pub struct RobotBody {
     pub footprint: Shape,
     /// Distance between the track centre lines, metres.
     pub track_width: f64,
-    /// Sensor pods (mount, beam width, maximum sonar range), in the order
-    /// the robot side sees them.
-    pub pods: Vec<PodMount>,
+    /// Sensor pods, in the order the robot side sees them.
+    pub pods: Vec<SimPod>,
+}
+
+/// One sensor pod as the simulator needs it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SimPod {
+    /// Mount, sonar beam width and maximum sonar range (what the robot
+    /// side sees through [`fuzzynav_hal::RobotIo::pod_mounts`]).
+    pub mount: PodMount,
+    /// Range of the pod's infrared detector, metres.
+    pub infrared_range: f64,
 }
 
 /// What a sonar ray does on a surface struck beyond the specular angle.
@@ -99,8 +109,9 @@ pub struct SonarParams {
     pub max_bounces: usize,
     /// Chance per read that a pod also hears a neighbouring pod's echo.
     pub crosstalk: f64,
-    /// Draw readings across the table-1 band (true) or take its middle.
-    pub noise: bool,
+    /// Spread of the readings at one range, counts: 20 draws them across
+    /// table 1's measured band, 0 takes its middle (see [`crate::sonar`]).
+    pub spread: f64,
 }
 
 impl Default for SonarParams {
@@ -108,20 +119,18 @@ impl Default for SonarParams {
         SonarParams {
             rays: 5,
             min_range: 0.0,
-            specular_angle: 60f64.to_radians(),
+            specular_angle: 30f64.to_radians(),
             specular: Specular::MultiPath,
             max_bounces: 1,
             crosstalk: 0.0,
-            noise: true,
+            spread: crate::sonar::TABLE_SPREAD,
         }
     }
 }
 
-/// Infrared detector parameters.
+/// Infrared detector parameters (each pod has its own range).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct InfraredParams {
-    /// Detection range, metres.
-    pub range: f64,
     /// Full beam width, radians.
     pub beam_width: f64,
     /// Rays across the beam.
@@ -131,7 +140,6 @@ pub struct InfraredParams {
 impl Default for InfraredParams {
     fn default() -> Self {
         InfraredParams {
-            range: 0.30,
             beam_width: 5f64.to_radians(),
             rays: 3,
         }
@@ -159,7 +167,7 @@ impl Default for DriveParams {
     fn default() -> Self {
         DriveParams {
             physics_step: 0.01,
-            motor_time_constant: 0.1,
+            motor_time_constant: 0.15,
             slip: 0.0,
             slip_noise: 0.0,
             speed_noise: 0.0,
@@ -171,8 +179,10 @@ impl Default for DriveParams {
 /// Everything the simulator needs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimConfig {
-    /// Arena boundary (a simple polygon, world frame); its edges are walls.
+    /// Arena boundary (a simple polygon, world frame).
     pub arena: Vec<Vec2>,
+    /// Whether the arena's edges are walls.
+    pub walls: bool,
     /// Static obstacles, known and unmapped.
     pub obstacles: Vec<StaticObstacle>,
     /// Moving obstacles.
@@ -189,38 +199,19 @@ pub struct SimConfig {
     pub grid_cell: f64,
 }
 
-/// The Tag robot's three pods (left, front, right), thesis ch. 5 §2.1, on a
-/// footprint of half-length `half_length` and half-width `half_width`:
-/// 30° beams, 2 m range, each at the middle of its side.
-pub fn tag_pods(half_length: f64, half_width: f64) -> Vec<PodMount> {
-    use std::f64::consts::FRAC_PI_2;
-    let pod = |x: f64, y: f64, direction: f64| PodMount {
-        x,
-        y,
-        direction,
-        beam_width: 30f64.to_radians(),
-        max_range: 2.0,
-    };
-    vec![
-        pod(0.0, half_width, FRAC_PI_2),
-        pod(half_length, 0.0, 0.0),
-        pod(0.0, -half_width, -FRAC_PI_2),
-    ]
-}
-
-/// A ring of `n` evenly spaced sonar pods on a circle of `radius` m, the
-/// first looking forward, counter-clockwise.
-pub fn ring_pods(n: usize, radius: f64) -> Vec<PodMount> {
-    (0..n)
-        .map(|i| {
-            let a = i as f64 * std::f64::consts::TAU / n as f64;
-            PodMount {
-                x: radius * a.cos(),
-                y: radius * a.sin(),
-                direction: a,
-                beam_width: 30f64.to_radians(),
-                max_range: 2.0,
-            }
+/// Convert the scenario's pods (the world crate's defaults: the Tag robot's
+/// left, front and right pods, or a ring) into the simulator's.
+pub fn pods_from_world(pods: &[fuzzynav_world::SensorPod]) -> Vec<SimPod> {
+    pods.iter()
+        .map(|p| SimPod {
+            mount: PodMount {
+                x: p.position.x,
+                y: p.position.y,
+                direction: p.direction,
+                beam_width: p.beam_width,
+                max_range: p.range,
+            },
+            infrared_range: p.infrared_range,
         })
         .collect()
 }
@@ -246,11 +237,11 @@ impl SimConfig {
             return Err(bad("motor_time_constant", d.motor_time_constant, "≥ 0 s"));
         }
         if !(finite_nonneg(d.slip) && d.slip < 1.0) {
-            return Err(bad("track_slip", d.slip, "a fraction in [0, 1)"));
+            return Err(bad("slip", d.slip, "a fraction in [0, 1)"));
         }
         if !finite_nonneg(d.slip_noise) || d.slip_noise > 0.5 {
             return Err(bad(
-                "track_slip_noise",
+                "slip_noise",
                 d.slip_noise,
                 "a standard deviation in [0, 0.5]",
             ));
@@ -276,27 +267,27 @@ impl SimConfig {
         if !finite_nonneg(s.min_range) {
             return Err(bad("sonar_min_range", s.min_range, "≥ 0 m"));
         }
-        if !(finite_pos(s.specular_angle) && s.specular_angle <= std::f64::consts::FRAC_PI_2) {
+        if !(finite_nonneg(s.specular_angle) && s.specular_angle <= std::f64::consts::FRAC_PI_2) {
             return Err(bad(
                 "specular_angle",
                 s.specular_angle.to_degrees(),
-                "an angle in (0, 90]°",
+                "an angle in [0, 90]°",
             ));
         }
+        if !finite_nonneg(s.spread) {
+            return Err(bad("sonar_noise", s.spread, "≥ 0 counts"));
+        }
         if s.max_bounces > 8 {
-            return Err(bad("sonar_max_bounces", s.max_bounces as f64, "0 … 8"));
+            return Err(bad("sonar_bounces", s.max_bounces as f64, "0 … 8"));
         }
         if !(finite_nonneg(s.crosstalk) && s.crosstalk <= 1.0) {
             return Err(bad(
-                "sonar_crosstalk",
+                "crosstalk_probability",
                 s.crosstalk,
                 "a probability in [0, 1]",
             ));
         }
         let ir = &self.infrared;
-        if !finite_nonneg(ir.range) {
-            return Err(bad("infrared_range", ir.range, "≥ 0 m"));
-        }
         if !(finite_pos(ir.beam_width) && ir.beam_width < std::f64::consts::TAU) {
             return Err(bad(
                 "infrared_beam_width",
@@ -317,8 +308,10 @@ impl SimConfig {
         if !r.start.is_finite() {
             return Err(SimError::StartPose);
         }
-        for (index, p) in r.pods.iter().enumerate() {
-            let ok = p.x.is_finite()
+        for (index, pod) in r.pods.iter().enumerate() {
+            let p = &pod.mount;
+            let ok = finite_nonneg(pod.infrared_range)
+                && p.x.is_finite()
                 && p.y.is_finite()
                 && p.direction.is_finite()
                 && finite_pos(p.beam_width)
@@ -347,27 +340,30 @@ impl SimConfig {
     }
 }
 
-/// Assumed length of the Tag robot's footprint, metres (the thesis gives no
-/// body dimensions; scenarios may set their own footprint).
-pub const TAG_LENGTH: f64 = 0.36;
-/// Assumed width of the Tag robot's footprint, metres (tracks 0.205 m apart
-/// centre to centre, plus the tracks themselves).
-pub const TAG_WIDTH: f64 = 0.28;
-
 impl RobotBody {
-    /// The Tag robot at `start`: a [`TAG_LENGTH`] × [`TAG_WIDTH`] rectangle
-    /// centred on the reference point, W = 0.205 m, the three pods of
-    /// [`tag_pods`].
+    /// The Tag robot at `start`, as a scenario file's defaults describe it
+    /// (`fuzzynav_world::pods`: 0.30 m × 0.26 m footprint, W = 0.205 m,
+    /// left, front and right pods).
     pub fn tag(start: Pose) -> RobotBody {
-        let (hl, hw) = (0.5 * TAG_LENGTH, 0.5 * TAG_WIDTH);
-        let footprint = fuzzynav_geom::Rect::new(Vec2::new(-hl, -hw), Vec2::new(hl, hw))
-            .expect("positive constant dimensions");
+        let footprint = fuzzynav_world::pods::tag_footprint();
+        let pods = pods_from_world(&fuzzynav_world::pods::tag_pods(&footprint));
         RobotBody {
             start,
-            footprint: Shape::Rect(footprint),
+            footprint: Shape::Polygon(footprint),
             track_width: fuzzynav_hal::constants::TRACK_SEPARATION,
-            pods: tag_pods(hl, hw),
+            pods,
         }
+    }
+
+    /// The same body with a ring of `n` evenly spaced pods round the
+    /// footprint instead of the Tag robot's three.
+    pub fn with_ring(mut self, n: usize) -> RobotBody {
+        let fp = match &self.footprint {
+            Shape::Polygon(p) => p.clone(),
+            other => other.to_polygon(1e-3),
+        };
+        self.pods = pods_from_world(&fuzzynav_world::pods::ring(&fp, n, None, None, None));
+        self
     }
 }
 
@@ -377,6 +373,7 @@ impl SimConfig {
     pub fn new(arena: Vec<Vec2>, robot: RobotBody) -> SimConfig {
         SimConfig {
             arena,
+            walls: true,
             obstacles: Vec::new(),
             moving: Vec::new(),
             robot,
@@ -395,5 +392,96 @@ impl SimConfig {
             Vec2::new(width, height),
             Vec2::new(0.0, height),
         ]
+    }
+}
+
+impl SimConfig {
+    /// The simulated world of a scenario: its arena and walls, known,
+    /// unmapped and moving obstacles, robot and pods, and its `[sim]`
+    /// settings.
+    pub fn from_scenario(scenario: &fuzzynav_world::Scenario) -> SimConfig {
+        let st = &scenario.sim;
+        let arena = SimConfig::rectangle(scenario.arena.width, scenario.arena.height);
+        let obstacles = scenario
+            .known
+            .iter()
+            .map(|o| (o, Mapping::Known))
+            .chain(scenario.unmapped.iter().map(|o| (o, Mapping::Unmapped)))
+            .map(|(o, mapping)| StaticObstacle {
+                shape: o.shape.clone(),
+                mapping,
+            })
+            .collect();
+        let moving = scenario
+            .moving
+            .iter()
+            .map(|m| MovingObstacle {
+                shape: m.shape.clone(),
+                path: match &m.motion {
+                    fuzzynav_world::Motion::Constant { velocity } => {
+                        MovingPath::Velocity(*velocity)
+                    }
+                    fuzzynav_world::Motion::Waypoints {
+                        points,
+                        speed,
+                        repeat,
+                    } => MovingPath::Waypoints {
+                        // The world's way-points are visited by the shape's
+                        // centroid, starting from where it is at t = 0.
+                        points: std::iter::once(m.shape.centroid())
+                            .chain(points.iter().copied())
+                            .collect(),
+                        speed: *speed,
+                        repeat: *repeat,
+                    },
+                },
+            })
+            .collect();
+        let r = &scenario.robot;
+        SimConfig {
+            arena,
+            walls: scenario.arena.walls,
+            obstacles,
+            moving,
+            robot: RobotBody {
+                start: r.start,
+                footprint: Shape::Polygon(r.footprint.clone()),
+                track_width: r.track_width,
+                pods: pods_from_world(&r.pods),
+            },
+            drive: DriveParams {
+                physics_step: st.physics_step,
+                motor_time_constant: st.motor_time_constant,
+                slip: st.slip,
+                slip_noise: st.slip_noise,
+                speed_noise: st.speed_noise,
+                dac: DacCalibration {
+                    volts_at_stop: st.dac_volts_at_stop,
+                    volts_at_full: st.dac_volts_at_full,
+                    ..DacCalibration::TAG
+                },
+            },
+            sonar: SonarParams {
+                rays: st.sonar_rays,
+                min_range: st.sonar_min_range,
+                specular_angle: st.specular_angle,
+                specular: match st.specular {
+                    fuzzynav_world::SpecularMode::Multipath => Specular::MultiPath,
+                    fuzzynav_world::SpecularMode::Lost => Specular::Lost,
+                },
+                max_bounces: st.sonar_bounces,
+                crosstalk: if st.crosstalk {
+                    st.crosstalk_probability
+                } else {
+                    0.0
+                },
+                spread: st.sonar_noise,
+            },
+            infrared: InfraredParams {
+                beam_width: st.infrared_beam_width,
+                rays: st.infrared_rays,
+            },
+            grid_cell: st.grid_cell,
+        }
     }
 }

@@ -269,10 +269,12 @@ pub(crate) struct Scene {
 }
 
 impl Scene {
-    /// Compile a world from its arena outline, static obstacles and moving
-    /// obstacles; `cell` is the grid's cell size in metres.
+    /// Compile a world from its walls (a closed polygon, or empty), the
+    /// area the grid must cover, static obstacles and moving obstacles;
+    /// `cell` is the grid's cell size in metres.
     pub fn new(
         arena: &[P],
+        area: &[P],
         statics: &[(Outline, ObstacleId)],
         moving: &[(Outline, Motion)],
         cell: f64,
@@ -316,10 +318,11 @@ impl Scene {
         } else {
             0.5
         };
-        let bounds = prims
-            .bounds()
-            .unwrap_or(Aabb::around(P::ZERO, 1.0))
-            .inflate(cell);
+        let mut bounds = prims.bounds().unwrap_or(Aabb::around(P::ZERO, 1.0));
+        for &p in area {
+            bounds.grow_to(p);
+        }
+        let bounds = bounds.inflate(cell);
         let nx = (((bounds.max.x - bounds.min.x) / cell).ceil() as usize).clamp(1, 4096);
         let ny = (((bounds.max.y - bounds.min.y) / cell).ceil() as usize).clamp(1, 4096);
         let mut grid = Grid {
@@ -668,8 +671,8 @@ mod tests {
                 statics.push((square(x, y, 0.4), id(ObstacleKind::Unmapped, i)));
             }
         }
-        let mut fine = Scene::new(&arena(), &statics, &[], 0.3);
-        let mut coarse = Scene::new(&arena(), &statics, &[], 100.0);
+        let mut fine = Scene::new(&arena(), &[], &statics, &[], 0.3);
+        let mut coarse = Scene::new(&arena(), &[], &statics, &[], 100.0);
         for k in 0..500 {
             let o = P::new(0.1 + (k as f64 * 0.37) % 9.8, 0.1 + (k as f64 * 0.73) % 9.8);
             let d = P::from_angle(k as f64 * 0.1);
@@ -691,7 +694,7 @@ mod tests {
             P::new(5.0, 5.0),
             P::new(-5.0, 5.0),
         ];
-        let mut s = Scene::new(&arena, &statics, &[], 0.5);
+        let mut s = Scene::new(&arena, &[], &statics, &[], 0.5);
         let fp = [
             P::new(0.5, -0.2),
             P::new(0.5, 0.2),
@@ -715,7 +718,7 @@ mod tests {
     #[test]
     fn small_obstacle_inside_footprint_is_overlap() {
         let statics = vec![(square(-0.01, -0.01, 0.02), id(ObstacleKind::Unmapped, 0))];
-        let mut s = Scene::new(&arena(), &statics, &[], 0.5);
+        let mut s = Scene::new(&arena(), &[], &statics, &[], 0.5);
         let fp = [
             P::new(0.5, -0.2),
             P::new(0.5, 0.2),
@@ -738,7 +741,7 @@ mod tests {
             },
             Motion::Velocity(P::new(0.0, 1.0)),
         )];
-        let mut s = Scene::new(&arena(), &[], &moving, 0.5);
+        let mut s = Scene::new(&arena(), &[], &[], &moving, 0.5);
         s.set_time(3.0);
         let h = s.cast(P::new(1.0, 5.0), P::new(1.0, 0.0), 8.0).unwrap();
         assert_eq!(h.id.kind, ObstacleKind::Moving);

@@ -87,7 +87,7 @@ struct Echo {
 impl Simulator {
     /// Where pod `i` sits and looks: origin and (cos, sin) of its axis.
     fn pod_frame(&self, i: usize) -> (P, f64, f64) {
-        let m = &self.config.robot.pods[i];
+        let m = &self.config.robot.pods[i].mount;
         let (s, c) = self.pose.theta.sin_cos();
         let origin = self.pose.position() + rot(Vec2::new(m.x, m.y), c, s);
         let (hs, hc) = (self.pose.theta + m.direction).sin_cos();
@@ -98,7 +98,7 @@ impl Simulator {
     /// (for neighbours' cross-talk).
     fn sonar_echo(&mut self, i: usize) -> (Option<f64>, Option<Echo>) {
         let (o, c, s) = self.pod_frame(i);
-        let max = self.config.robot.pods[i].max_range;
+        let max = self.config.robot.pods[i].mount.max_range;
         let params = self.config.sonar;
         let (a, b) = (self.rays.start[i], self.rays.start[i + 1]);
         let mut bb = Aabb::around(o, 0.0);
@@ -169,7 +169,7 @@ impl Simulator {
     }
 
     fn infrared(&mut self, i: usize) -> bool {
-        let range = self.config.infrared.range;
+        let range = self.config.robot.pods[i].infrared_range;
         if range <= 0.0 {
             return false;
         }
@@ -203,7 +203,7 @@ impl Simulator {
                     let r = 0.5 * (echo.range + dist);
                     if on_axis >= self.rays.cos_half_beam[i]
                         && r >= self.config.sonar.min_range
-                        && r <= self.config.robot.pods[i].max_range
+                        && r <= self.config.robot.pods[i].mount.max_range
                         && range.is_none_or(|own| r < own)
                     {
                         range = Some(r);
@@ -213,12 +213,13 @@ impl Simulator {
         }
         let sonar = match range {
             Some(r) => {
-                let u = if self.config.sonar.noise {
+                let spread = self.config.sonar.spread;
+                let u = if spread > 0.0 {
                     self.sensor_rng.gen::<f64>()
                 } else {
                     0.5
                 };
-                reading_for_range(r, u)
+                reading_for_range(r, u, spread)
             }
             None => NO_ECHO_READING,
         };

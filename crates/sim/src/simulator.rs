@@ -8,7 +8,7 @@ use fuzzynav_hal::{EncoderCounts, HalError, MotorCommand, PodMount, PodReading, 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::config::{Mapping, MovingPath, SimConfig};
+use crate::config::{Mapping, MovingPath, Repeat, SimConfig};
 use crate::drive::{arc_step, wrap_angle};
 use crate::encoder::Encoder;
 use crate::error::SimError;
@@ -88,6 +88,7 @@ pub struct Simulator {
     contact: Option<Contact>,
     collisions: Vec<Collision>,
     pub(crate) rays: PodRays,
+    mounts: Vec<PodMount>,
     pub(crate) last_readings: Vec<PodReading>,
     motion_rng: ChaCha8Rng,
     pub(crate) sensor_rng: ChaCha8Rng,
@@ -111,30 +112,39 @@ fn motion_of(path: &MovingPath) -> Motion {
         MovingPath::Waypoints {
             points,
             speed,
-            cyclic,
+            repeat,
         } => {
             let first = points[0];
+            let mut route: Vec<P> = points.clone();
+            match repeat {
+                Repeat::Stop => {}
+                Repeat::Loop => route.push(first),
+                Repeat::Reverse => route.extend(points.iter().rev().skip(1)),
+            }
             let mut knots = vec![(0.0, P::ZERO)];
             let mut t = 0.0;
-            let mut last = first;
-            let mut route: Vec<P> = points[1..].to_vec();
-            if *cyclic && points.len() > 1 {
-                route.push(first);
-            }
-            for p in route {
-                t += (p - last).length() / speed;
-                knots.push((t, p - first));
-                last = p;
+            for w in route.windows(2) {
+                let leg = (w[1] - w[0]).length();
+                if leg > 0.0 {
+                    t += leg / speed;
+                    knots.push((t, w[1] - first));
+                }
             }
             Motion::Knots {
                 knots,
-                periodic: *cyclic && points.len() > 1,
+                periodic: *repeat != Repeat::Stop && t > 0.0,
             }
         }
     }
 }
 
 impl Simulator {
+    /// A simulator of `scenario`'s true world, its random processes (sonar
+    /// spread, slip and speed noise, cross-talk) seeded with `seed`.
+    pub fn new(scenario: &fuzzynav_world::Scenario, seed: u64) -> Result<Simulator, SimError> {
+        Simulator::from_config(SimConfig::from_scenario(scenario), seed)
+    }
+
     /// A simulator of `config`, its random processes seeded with `seed`.
     pub fn from_config(config: SimConfig, seed: u64) -> Result<Simulator, SimError> {
         config.validate()?;
@@ -169,7 +179,8 @@ impl Simulator {
             .iter()
             .map(|m| (outline_of(&m.shape), motion_of(&m.path)))
             .collect();
-        let mut scene = Scene::new(&config.arena, &statics, &moving, config.grid_cell);
+        let walls: &[P] = if config.walls { &config.arena } else { &[] };
+        let mut scene = Scene::new(walls, &config.arena, &statics, &moving, config.grid_cell);
         scene.set_time(0.0);
 
         let footprint = match &config.robot.footprint {
@@ -201,7 +212,8 @@ impl Simulator {
         let step_ns = (config.drive.physics_step * 1e9).round().max(1.0) as u64;
         let motor = Motor::new(config.drive.motor_time_constant);
         let full_decay = motor.decay(step_ns as f64 * 1e-9);
-        let rays = PodRays::new(&config.robot.pods, &config.sonar, &config.infrared);
+        let mounts: Vec<PodMount> = config.robot.pods.iter().map(|p| p.mount).collect();
+        let rays = PodRays::new(&mounts, &config.sonar, &config.infrared);
         let n_pods = config.robot.pods.len();
         let mut motion_rng = ChaCha8Rng::seed_from_u64(seed);
         motion_rng.set_stream(1);
@@ -226,6 +238,7 @@ impl Simulator {
             contact: None,
             collisions: Vec::new(),
             rays,
+            mounts,
             last_readings: vec![PodReading::default(); n_pods],
             motion_rng,
             sensor_rng,
@@ -481,7 +494,7 @@ impl Simulator {
             .pods
             .iter()
             .enumerate()
-            .map(|(i, m)| (i, wrap_angle(bearing - m.direction).abs()))
+            .map(|(i, p)| (i, wrap_angle(bearing - p.mount.direction).abs()))
             .min_by(|a, b| a.1.total_cmp(&b.1))
             .map(|(i, _)| i)
     }
@@ -525,7 +538,7 @@ fn rot(p: P, c: f64, s: f64) -> P {
 
 impl RobotIo for Simulator {
     fn pod_mounts(&self) -> &[PodMount] {
-        &self.config.robot.pods
+        &self.mounts
     }
 
     fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {

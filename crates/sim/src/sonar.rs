@@ -50,12 +50,18 @@ pub fn reading_band(range: f64) -> (f64, f64) {
     (f64::from(last.1), f64::from(last.2))
 }
 
+/// The spread of table 1 in counts, which [`reading_for_range`]'s `spread`
+/// is measured against ("within a bound of 20 units", ch. 5 §2.3.1).
+pub const TABLE_SPREAD: f64 = 20.0;
+
 /// The reading for an echo at `range` metres, given a uniform draw
-/// `u ∈ [0, 1)` that places it inside the band (`u = 0.5`: the band's
-/// middle, a noise-free sonar).
-pub fn reading_for_range(range: f64, u: f64) -> u8 {
+/// `u ∈ [0, 1)` that places it across the band, and the `spread` in counts:
+/// [`TABLE_SPREAD`] gives the table's own band, 0 its middle (a noise-free
+/// sonar), other values scale the band about its middle.
+pub fn reading_for_range(range: f64, u: f64, spread: f64) -> u8 {
     let (lo, hi) = reading_band(range);
-    let r = lo + u.clamp(0.0, 1.0) * (hi - lo);
+    let mid = 0.5 * (lo + hi);
+    let r = mid + (u.clamp(0.0, 1.0) - 0.5) * (hi - lo) * (spread / TABLE_SPREAD);
     r.round().clamp(0.0, 255.0) as u8
 }
 
@@ -66,15 +72,21 @@ mod tests {
     #[test]
     fn rows_reproduce_the_table() {
         for &(r, lo, hi) in TABLE_1.iter() {
-            assert_eq!(reading_for_range(r, 0.0), lo);
-            assert_eq!(reading_for_range(r, 0.999_999), hi);
+            assert_eq!(reading_for_range(r, 0.0, TABLE_SPREAD), lo);
+            assert_eq!(reading_for_range(r, 0.999_999, TABLE_SPREAD), hi);
+            let mid = (f64::from(lo) + f64::from(hi)) / 2.0;
+            assert_eq!(
+                reading_for_range(r, 0.1, 0.0),
+                mid.round() as u8,
+                "no spread"
+            );
         }
     }
 
     #[test]
     fn near_is_high_far_is_low() {
-        assert_eq!(reading_for_range(0.05, 0.3), 255);
-        assert_eq!(reading_for_range(1.99, 0.7), NO_ECHO_READING);
+        assert_eq!(reading_for_range(0.05, 0.3, TABLE_SPREAD), 255);
+        assert_eq!(reading_for_range(1.99, 0.7, TABLE_SPREAD), NO_ECHO_READING);
         // Strictly decreasing mid-band over the linear part.
         let mut last = 256.0;
         for i in 0..=60 {

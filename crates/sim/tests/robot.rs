@@ -6,7 +6,7 @@ use fuzzynav_geom::{Circle, Pose, Rect, Shape, Vec2};
 use fuzzynav_hal::constants::{DAC_FULL, METRES_PER_PULSE};
 use fuzzynav_hal::{MotorCommand, RobotIo};
 use fuzzynav_sim::{
-    Mapping, MovingObstacle, MovingPath, ObstacleKind, RobotBody, SimConfig, Simulator,
+    Mapping, MovingObstacle, MovingPath, ObstacleKind, Repeat, RobotBody, SimConfig, Simulator,
     StaticObstacle,
 };
 
@@ -35,8 +35,9 @@ fn full_speed_straight_line() {
     let mut sim = Simulator::from_config(room(Pose::new(1.0, 5.0, 0.0)), 1).unwrap();
     run(&mut sim, MotorCommand::forward(DAC_FULL, DAC_FULL), 10.0);
     let p = sim.true_pose();
-    // 10 s at 0.2778 m/s less the lag's τ·v = 0.1 s · 0.2778 m/s.
-    let expected = 1.0 + 0.2778 * (10.0 - 0.1);
+    // 10 s at 0.2778 m/s less what the lag loses, τ·v.
+    let tau = sim.config().drive.motor_time_constant;
+    let expected = 1.0 + 0.2778 * (10.0 - tau);
     assert!((p.x - expected).abs() < 1e-6, "x = {}", p.x);
     assert!((p.y - 5.0).abs() < 1e-12 && p.theta.abs() < 1e-12);
     assert!(sim.collisions().is_empty());
@@ -67,8 +68,9 @@ fn opposite_tracks_spin_in_place() {
     run(&mut sim, spin, 0.4);
     let p = sim.true_pose();
     assert!((p.x - 5.0).abs() < 1e-9 && (p.y - 5.0).abs() < 1e-9);
-    // ω = 2 v / W with v(8.04 V) = 0.2187 m/s, less the lag's 0.1 s.
-    let expected = 2.0 * 0.2187 / 0.205 * (0.4 - 0.1 * (1.0 - (-4.0f64).exp()));
+    // ω = 2 v / W with v(8.04 V) = 0.2187 m/s, less what the lag loses.
+    let tau = sim.config().drive.motor_time_constant;
+    let expected = 2.0 * 0.2187 / 0.205 * (0.4 - tau * (1.0 - (-0.4 / tau).exp()));
     assert!(
         (p.theta - expected).abs() < 0.01,
         "turned CCW: θ = {} vs {expected}",
@@ -119,7 +121,7 @@ fn wall_stops_the_robot_and_fires_the_front_tactile() {
     let mut sim = Simulator::from_config(room(Pose::new(8.0, 5.0, 0.0)), 1).unwrap();
     run(&mut sim, MotorCommand::forward(DAC_FULL, DAC_FULL), 20.0);
     let p = sim.true_pose();
-    let front = p.x + 0.18;
+    let front = p.x + 0.15;
     assert!(
         front <= 10.0 && front > 10.0 - 1e-3,
         "stopped at the wall: {front}"
@@ -178,7 +180,7 @@ fn thin_obstacle_is_never_passed_through() {
     let mut sim = Simulator::from_config(cfg, 1).unwrap();
     run(&mut sim, MotorCommand::forward(DAC_FULL, DAC_FULL), 20.0);
     assert_eq!(sim.collisions().len(), 1);
-    assert!(sim.true_pose().x + 0.18 <= 3.0 - 0.0005 + 1e-9);
+    assert!(sim.true_pose().x + 0.15 <= 3.0 - 0.0005 + 1e-9);
 }
 
 #[test]
@@ -193,7 +195,7 @@ fn moving_obstacle_moves_and_is_seen() {
     for _ in 0..40 {
         sim.wait(CYCLE).unwrap();
     }
-    // At t = 8 s the disc is at (3, 5): 0.62 m in front of the front pod.
+    // At t = 8 s the disc is at (3, 5): 0.65 m in front of the front pod.
     let s = sim.read_pod(1).unwrap().sonar;
     assert!(s >= 236, "reading {s}");
     let at = sim.moving_obstacles_at(8.0);
@@ -211,7 +213,7 @@ fn moving_obstacle_hitting_a_standing_robot_is_a_collision() {
         path: MovingPath::Waypoints {
             points: vec![Vec2::new(5.0, 2.0), Vec2::new(5.0, 8.0)],
             speed: 0.5,
-            cyclic: false,
+            repeat: Repeat::Stop,
         },
     });
     let mut sim = Simulator::from_config(cfg, 1).unwrap();
@@ -248,6 +250,6 @@ fn nonsense_settings_are_rejected() {
     cfg.robot.track_width = 0.0;
     assert!(Simulator::from_config(cfg.clone(), 1).is_err());
     cfg.robot.track_width = 0.205;
-    cfg.robot.pods[0].beam_width = 7.0;
+    cfg.robot.pods[0].mount.beam_width = 7.0;
     assert!(Simulator::from_config(cfg, 1).is_err());
 }

@@ -67,7 +67,7 @@ pub use model::{
     Arena, CircleGrowth, Motion, MovingObstacle, Obstacle, PlannerKind, PlannerSettings, Repeat,
     Robot, Scenario, SensorPod,
 };
-pub use sim::{degrees, SimSettings};
+pub use sim::{degrees, SimSettings, SpecularMode};
 
 use std::path::Path;
 
