@@ -85,6 +85,9 @@ pub struct Simulator {
     target: [f64; 2],
     /// Guaranteed obstacle-free travel from the current pose, metres.
     free: f64,
+    /// Clearance at the current pose, metres — exact while in contact
+    /// (every step then computes it), a lower bound otherwise.
+    gap: f64,
     contact: Option<Contact>,
     collisions: Vec<Collision>,
     pub(crate) rays: PodRays,
@@ -235,6 +238,7 @@ impl Simulator {
             command: MotorCommand::STOP,
             target: [0.0; 2],
             free: 0.0,
+            gap: 0.0,
             contact: None,
             collisions: Vec::new(),
             rays,
@@ -255,6 +259,7 @@ impl Simulator {
             return Err(SimError::StartInCollision(id));
         }
         sim.free = c.distance;
+        sim.gap = c.distance;
         Ok(sim)
     }
 
@@ -371,7 +376,7 @@ impl Simulator {
             self.pose.y + st.dy,
             self.pose.theta + st.dtheta,
         );
-        let bound = st.dx.hypot(st.dy) + self.radius * st.dtheta.abs();
+        let bound = (st.dx * st.dx + st.dy * st.dy).sqrt() + self.radius * st.dtheta.abs();
         (pose, bound)
     }
 
@@ -411,6 +416,7 @@ impl Simulator {
             let c = self.clearance_at(candidate);
             if c.distance > 0.0 {
                 self.free = c.distance;
+                self.gap = c.distance;
                 if c.distance > RELEASE_GAP {
                     self.contact = None;
                 }
@@ -441,9 +447,16 @@ impl Simulator {
     fn block(&mut self, ground: [f64; 2], nearest: Option<(ObstacleId, P)>, t_end: u64) -> f64 {
         let (mut lo, mut hi) = (0.0f64, 1.0f64);
         let mut hit = nearest;
-        let start_gap = self.clearance_at(self.pose).distance;
+        // Already pressed against it (the gap is known while in contact):
+        // any progress would be below the release gap, so stay put.
+        let start_gap = if self.contact.is_some() {
+            self.gap
+        } else {
+            self.clearance_at(self.pose).distance
+        };
         let mut best_pose = self.pose;
-        if start_gap > 0.0 {
+        let mut best_gap = start_gap;
+        if start_gap > RELEASE_GAP || (self.contact.is_none() && start_gap > 0.0) {
             for _ in 0..CONTACT_BISECTIONS {
                 let mid = 0.5 * (lo + hi);
                 let (p, _) = self.pose_after(ground[0] * mid, ground[1] * mid);
@@ -451,12 +464,14 @@ impl Simulator {
                 if c.distance > 0.0 {
                     lo = mid;
                     best_pose = p;
+                    best_gap = c.distance;
                 } else {
                     hi = mid;
                     hit = c.nearest.or(hit);
                 }
             }
         }
+        self.gap = best_gap;
         self.pose = Pose::new(best_pose.x, best_pose.y, wrap_angle(best_pose.theta));
         self.motors[0].halt();
         self.motors[1].halt();
