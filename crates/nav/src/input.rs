@@ -21,7 +21,7 @@
 //! for the avoidance speed (appendix C passes the controller only the
 //! front, left and right readings; appendix B draws DF2's sets apart).
 
-use crate::geom_shim::{Pose, Vec2};
+use fuzzynav_geom::{Pose, Vec2};
 use fuzzynav_hal::{PodMount, PodReading};
 
 use crate::odometry::wrap_angle;

@@ -3,7 +3,6 @@
 //! (Being built: the pilot and navigator land with the fuzzy engine.)
 #![deny(missing_docs)]
 
-mod geom_shim;
 pub mod input;
 pub mod motor;
 pub mod odometry;

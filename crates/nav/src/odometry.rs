@@ -21,7 +21,7 @@
 //! adds Δθ/2 as in eq. 1, mixing the two conventions; following DESIGN.md we
 //! use eq. 1 throughout, so Δθ > 0 is a counter-clockwise turn.
 
-use crate::geom_shim::Pose;
+use fuzzynav_geom::Pose;
 use fuzzynav_hal::{constants, EncoderCounts, MotorCommand};
 
 /// Which way a track is being driven, from the DAC channels that drive it.
