@@ -5,6 +5,7 @@
 
 mod cmd;
 mod figure;
+mod gui;
 
 use clap::{Parser, Subcommand};
 

@@ -1,10 +1,73 @@
-//! `fuzzynav gui` (being built: see its issue).
+//! `fuzzynav gui`: serve the browser GUI (see `docs/gui.md`).
+
+use crate::gui::auth::Access;
+use crate::gui::engine::Engine;
+use crate::gui::hub::Hub;
+use crate::gui::server::{router, App};
+use anyhow::Context;
+use std::io::Write;
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Arguments of this subcommand.
 #[derive(clap::Args)]
-pub struct GuiArgs {}
+pub struct GuiArgs {
+    /// Scenario to open (default: the default scenario in `scenarios/`).
+    pub scenario: Option<PathBuf>,
+    /// Address to serve on. Anything but loopback needs --allow-remote.
+    #[arg(long, default_value = "127.0.0.1:8080")]
+    pub bind: SocketAddr,
+    /// Drive a robot daemon over the link instead of the built-in simulator.
+    #[arg(long, value_name = "tcp://HOST:PORT")]
+    pub robot: Option<String>,
+    /// Allow a non-loopback --bind; the page then needs an access token.
+    #[arg(long)]
+    pub allow_remote: bool,
+}
 
-/// Run the subcommand.
-pub fn run(_args: GuiArgs) -> anyhow::Result<()> {
-    anyhow::bail!("`gui` is not built yet")
+/// Run the subcommand: check everything, bind, print the URL, serve.
+pub fn run(args: GuiArgs) -> anyhow::Result<()> {
+    let access = Access::for_bind(args.bind, args.allow_remote)?;
+    if let Some(robot) = &args.robot {
+        anyhow::bail!(
+            "--robot {robot}: driving a robot daemon over the link is not wired into the GUI yet"
+        );
+    }
+    let (engine, scene) = Engine::open(args.scenario.clone())?;
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .context("cannot start the async runtime")?;
+    runtime.block_on(async move {
+        let listener = tokio::net::TcpListener::bind(args.bind)
+            .await
+            .with_context(|| format!("cannot listen on {}", args.bind))?;
+        let addr = listener.local_addr()?;
+        let url = match &access.token {
+            Some(t) => format!("http://{addr}/?token={t}"),
+            None => format!("http://{addr}/"),
+        };
+        if !access.loopback {
+            eprintln!(
+                "warning: serving on {addr}, reachable from other machines; \
+                 anyone with the URL below (it holds the access token) can drive the robot"
+            );
+        }
+        println!("fuzzynav gui: scenario \"{}\"", scene.name);
+        println!("fuzzynav gui: open {url}");
+        std::io::stdout().flush().ok();
+        let app = App {
+            hub: Hub::new(Arc::new(engine), scene),
+            access: Arc::new(access),
+        };
+        tokio::select! {
+            served = axum::serve(listener, router(app)) => served.context("server failed"),
+            _ = tokio::signal::ctrl_c() => {
+                println!("fuzzynav gui: stopped");
+                Ok(())
+            }
+        }
+    })
 }

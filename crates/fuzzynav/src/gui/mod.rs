@@ -1,0 +1,27 @@
+//! The browser GUI server: the thesis's PC program (map entry, planning,
+//! path display with its length, the robot's trail) as a web page served
+//! by the binary.
+//!
+//! **Design decision:** one server holds one robot and one scene, and every
+//! open page is a view of it; pages send requests over a websocket and the
+//! server broadcasts what happened. So two tabs always agree, and a slow
+//! page can never hold up the robot (see [`hub`]). The page itself is
+//! plain HTML, CSS and JavaScript embedded in the binary ([`assets`]).
+//!
+//! - [`protocol`]: every websocket message and its validation.
+//! - [`auth`]: loopback rule, access token, origin check.
+//! - [`hub`]: the shared robot, run thread and broadcast.
+//! - [`backend`]: what the server needs from the rest of fuzzynav.
+//! - [`engine`]: that, implemented with the world, plan, sim and nav crates.
+//! - [`server`]: HTTP routes and the per-page websocket loop.
+
+// Parts of the API are used only once every crate is wired in.
+#![allow(dead_code)]
+
+pub mod assets;
+pub mod auth;
+pub mod backend;
+pub mod engine;
+pub mod hub;
+pub mod protocol;
+pub mod server;
