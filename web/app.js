@@ -132,6 +132,8 @@
     state.selected = -1;
     state.draft = null;
     $("scene-name").textContent = scene.name;
+    $("arena-w").value = scene.arena.max[0];
+    $("arena-h").value = scene.arena.max[1];
     document.title = `fuzzynav — ${scene.name}`;
     if (state.planners.includes(scene.planner)) $("planner").value = scene.planner;
     if (!view.fitted) { fit(); view.fitted = true; }
@@ -395,6 +397,13 @@
   });
   $("stop").addEventListener("click", () => send({ type: "stop" }));
   $("save").addEventListener("click", () => send({ type: "export_toml", scene: currentScene() }));
+  for (const [id, k] of [["arena-w", 0], ["arena-h", 1]]) {
+    $(id).addEventListener("change", (ev) => {
+      const v = Number(ev.target.value);
+      if (state.scene && isFinite(v) && v >= 1 && v <= 200) { state.scene.arena.max[k] = v; redraw(); }
+      else if (state.scene) ev.target.value = state.scene.arena.max[k];
+    });
+  }
   $("show-grown").addEventListener("change", (ev) => { state.showGrown = ev.target.checked; redraw(); });
   $("planner").addEventListener("change", () => { if (state.scene) state.scene.planner = $("planner").value; });
   $("load-file").addEventListener("change", async (ev) => {
@@ -751,6 +760,7 @@
     scene: () => JSON.parse(JSON.stringify(state.scene)),
     plan: () => state.plan,
     frames: () => state.run.frames.length,
+    modes: () => [...new Set(state.run.frames.map((f) => f.mode))],
   };
 
   setTool("select");

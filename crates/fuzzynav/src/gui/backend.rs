@@ -66,6 +66,7 @@ pub(crate) mod tests {
                 max: [10.0, 8.0],
             },
             obstacles: vec![Obstacle {
+                id: "ball".into(),
                 mapped: false,
                 shape: ShapeMsg::Circle {
                     center: [5.0, 4.0],

@@ -11,6 +11,7 @@
 //! - [`protocol`]: every websocket message and its validation.
 //! - [`auth`]: loopback rule, access token, origin check.
 //! - [`hub`]: the shared robot, run thread and broadcast.
+//! - [`scene`]: the page's scene to and from scenario TOML.
 //! - [`backend`]: what the server needs from the rest of fuzzynav.
 //! - [`engine`]: that, implemented with the world, plan, sim and nav crates.
 //! - [`server`]: HTTP routes and the per-page websocket loop.
@@ -24,4 +25,5 @@ pub mod backend;
 pub mod engine;
 pub mod hub;
 pub mod protocol;
+pub mod scene;
 pub mod server;

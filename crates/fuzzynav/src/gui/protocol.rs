@@ -61,6 +61,10 @@ pub struct Arena {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Obstacle {
+    /// Identifier in the scenario file; empty for a new drawing (the
+    /// server then names it).
+    #[serde(default)]
+    pub id: String,
     /// On the planner's map (true) or only in the real world (false).
     pub mapped: bool,
     /// Its outline.

@@ -1,0 +1,98 @@
+// Browser tests of the GUI: the page as a user drives it, in real Chromium.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { join } from "node:path";
+import { artifacts, here, launch, startServer } from "./harness.mjs";
+
+let browser;
+before(async () => { browser = await launch(); });
+after(async () => { await browser?.close(); });
+
+async function openPage(server) {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 860 } });
+  const problems = [];
+  page.on("pageerror", (e) => problems.push(e.message));
+  await page.goto(server.url);
+  await page.getByTestId("connection").filter({ hasText: "connected" }).waitFor();
+  return { page, problems };
+}
+
+/** Wait until `done()` holds in the page, failing at once if the page shows an error. */
+async function settled(page, done, timeout = 30000) {
+  await page.waitForFunction(
+    (src) => (0, eval)(src)() || !document.getElementById("error").hidden,
+    `(${done})`,
+    { timeout },
+  );
+  const error = page.getByTestId("error");
+  if (await error.isVisible()) assert.fail(`the page shows an error: ${await error.textContent()}`);
+}
+
+/** Drag on the map between two world points (metres). */
+async function dragWorld(page, a, b) {
+  const p = await page.evaluate((pt) => window.fuzzynav.toClient(pt), a);
+  const q = await page.evaluate((pt) => window.fuzzynav.toClient(pt), b);
+  await page.mouse.move(p.x, p.y);
+  await page.mouse.down();
+  await page.mouse.move((p.x + q.x) / 2, (p.y + q.y) / 2, { steps: 4 });
+  await page.mouse.move(q.x, q.y, { steps: 4 });
+  await page.mouse.up();
+}
+
+test("draw an unmapped box on the path, plan, run: the robot reaches the goal without collision", { timeout: 120000 }, async () => {
+  const server = await startServer([join(here, "fixtures/open_room.toml")]);
+  try {
+    const { page, problems } = await openPage(server);
+    await assert.doesNotReject(page.getByTestId("scene-name").filter({ hasText: "open room" }).waitFor());
+
+    // An unmapped box across the straight line from (1, 2.5) to (7, 2.5).
+    await page.getByTestId("new-unmapped").check();
+    await page.getByTestId("tool-rect").click();
+    await dragWorld(page, [3.8, 2.2], [4.2, 2.8]);
+    const scene = await page.evaluate(() => window.fuzzynav.scene());
+    assert.equal(scene.obstacles.length, 1);
+    assert.equal(scene.obstacles[0].mapped, false);
+    assert.deepEqual(scene.obstacles[0].shape.points, [[3.8, 2.2], [4.2, 2.2], [4.2, 2.8], [3.8, 2.8]]);
+
+    // The planner does not know the box: the path is the straight line.
+    await page.getByTestId("plan").click();
+    await settled(page, () => / m$/.test(document.getElementById("path-length").textContent));
+    const length = parseFloat(await page.getByTestId("path-length").textContent());
+    assert.ok(Math.abs(length - 6.0) < 0.05, `path length ${length}`);
+
+    await page.getByTestId("speed").selectOption("100");
+    await page.getByTestId("run").click();
+    await settled(page, () => /^(arrived|failed|timeout|stopped)$/.test(document.getElementById("run-outcome").textContent), 90000);
+    const outcome = await page.getByTestId("run-outcome").textContent();
+    const collisions = await page.getByTestId("run-collisions").textContent();
+    await page.screenshot({ path: join(artifacts, "run-unmapped-box.png") });
+    assert.equal(outcome, "arrived", await page.getByTestId("run-detail").textContent());
+    assert.equal(collisions, "0");
+    // The pilot had to avoid the box: it was seen in avoidance mode.
+    const avoided = await page.evaluate(() => window.fuzzynav.modes().includes("avoiding"));
+    assert.ok(avoided, "the robot never switched to avoiding");
+    assert.deepEqual(problems, []);
+  } finally {
+    server.stop();
+  }
+});
+
+test("a malformed scenario file shows its error on the page", { timeout: 30000 }, async () => {
+  const server = await startServer([join(here, "fixtures/open_room.toml")]);
+  try {
+    const { page, problems } = await openPage(server);
+    await page.getByTestId("load-file").setInputFiles(join(here, "fixtures/malformed.toml"));
+    const error = page.getByTestId("error");
+    await error.waitFor({ state: "visible" });
+    const text = await error.textContent();
+    assert.match(text, /Could not load the scenario/);
+    assert.match(text, /malformed\.toml:6:1/);
+    assert.match(text, /hieght/);
+    // The scene shown is unchanged.
+    assert.equal(await page.getByTestId("scene-name").textContent(), "open room");
+    await page.screenshot({ path: join(artifacts, "malformed-scenario.png") });
+    assert.deepEqual(problems, []);
+  } finally {
+    server.stop();
+  }
+});
