@@ -17,11 +17,11 @@ async function openPage(server) {
   return { page, problems };
 }
 
-/** Wait until `done()` holds in the page, failing at once if the page shows an error. */
-async function settled(page, done, timeout = 30000) {
+/** Wait until the element `id` reads `re`, failing at once if the page shows an error. */
+async function settled(page, id, re, timeout = 30000) {
   await page.waitForFunction(
-    (src) => (0, eval)(src)() || !document.getElementById("error").hidden,
-    `(${done})`,
+    ([id, re]) => new RegExp(re).test(document.getElementById(id).textContent) || !document.getElementById("error").hidden,
+    [id, re.source],
     { timeout },
   );
   const error = page.getByTestId("error");
@@ -56,13 +56,13 @@ test("draw an unmapped box on the path, plan, run: the robot reaches the goal wi
 
     // The planner does not know the box: the path is the straight line.
     await page.getByTestId("plan").click();
-    await settled(page, () => / m$/.test(document.getElementById("path-length").textContent));
+    await settled(page, "path-length", / m$/);
     const length = parseFloat(await page.getByTestId("path-length").textContent());
     assert.ok(Math.abs(length - 6.0) < 0.05, `path length ${length}`);
 
     await page.getByTestId("speed").selectOption("100");
     await page.getByTestId("run").click();
-    await settled(page, () => /^(arrived|failed|timeout|stopped)$/.test(document.getElementById("run-outcome").textContent), 90000);
+    await settled(page, "run-outcome", /^(arrived|failed|timeout|stopped)$/, 90000);
     const outcome = await page.getByTestId("run-outcome").textContent();
     const collisions = await page.getByTestId("run-collisions").textContent();
     await page.screenshot({ path: join(artifacts, "run-unmapped-box.png") });
