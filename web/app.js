@@ -249,6 +249,65 @@
     const has = state.selected >= 0;
     $("delete").disabled = !has;
     $("toggle-mapped").disabled = !has;
+    updateList();
+  }
+
+  // The obstacle list: the keyboard's way to select, flip and delete.
+  function updateList() {
+    const ul = $("obstacle-list");
+    ul.innerHTML = "";
+    if (!state.scene) return;
+    $("obstacle-count").textContent = String(state.scene.obstacles.length);
+    state.scene.obstacles.forEach((o, i) => {
+      const li = document.createElement("li");
+      li.className = i === state.selected ? "selected" : "";
+      li.dataset.testid = `obstacle-${i}`;
+      const sw = document.createElement("i");
+      sw.className = "sw " + (o.mapped ? "mapped" : "unmapped");
+      const name = document.createElement("button");
+      name.type = "button";
+      name.className = "name";
+      const what = o.shape.kind === "circle" ? `circle r ${o.shape.radius.toFixed(2)} m` : `polygon, ${o.shape.points.length} vertices`;
+      name.textContent = `${o.id || "new"} · ${what}`;
+      name.setAttribute("aria-pressed", String(i === state.selected));
+      name.addEventListener("click", () => select(i === state.selected ? -1 : i));
+      const flip = document.createElement("button");
+      flip.type = "button";
+      flip.textContent = o.mapped ? "mapped" : "unmapped";
+      flip.title = "Mark mapped / unmapped";
+      flip.addEventListener("click", () => { o.mapped = !o.mapped; updateList(); redraw(); });
+      const del = document.createElement("button");
+      del.type = "button";
+      del.textContent = "✕";
+      del.setAttribute("aria-label", `Delete ${o.id || "obstacle " + (i + 1)}`);
+      del.addEventListener("click", () => { state.scene.obstacles.splice(i, 1); select(-1); });
+      li.append(sw, name, flip, del);
+      ul.appendChild(li);
+    });
+  }
+
+  // Start and goal as numbers, kept in step with the map.
+  function syncPoseInputs() {
+    if (!state.scene) return;
+    const s = state.scene, set = (id, v) => { if (document.activeElement !== $(id)) $(id).value = v; };
+    set("start-x", s.start.x.toFixed(2));
+    set("start-y", s.start.y.toFixed(2));
+    set("start-theta", ((s.start.theta * 180) / Math.PI).toFixed(1));
+    set("goal-x", s.goal[0].toFixed(2));
+    set("goal-y", s.goal[1].toFixed(2));
+  }
+  for (const id of ["start-x", "start-y", "start-theta", "goal-x", "goal-y"]) {
+    $(id).addEventListener("change", (ev) => {
+      const v = Number(ev.target.value);
+      if (!state.scene || !isFinite(v)) { syncPoseInputs(); return; }
+      const s = state.scene;
+      if (id === "start-x") s.start.x = v;
+      else if (id === "start-y") s.start.y = v;
+      else if (id === "start-theta") s.start.theta = (v * Math.PI) / 180;
+      else if (id === "goal-x") s.goal = [v, s.goal[1]];
+      else s.goal = [s.goal[0], v];
+      redraw();
+    });
   }
   function select(i) { state.selected = i; updateSelection(); redraw(); }
   function deleteSelected() {
@@ -260,6 +319,7 @@
     if (state.selected < 0) return;
     const o = state.scene.obstacles[state.selected];
     o.mapped = !o.mapped;
+    updateList();
     redraw();
   }
   $("delete").addEventListener("click", deleteSelected);
@@ -460,7 +520,7 @@
   function redraw() {
     if (pending) return;
     pending = true;
-    requestAnimationFrame(() => { pending = false; drawMap(); drawChart(); });
+    requestAnimationFrame(() => { pending = false; syncPoseInputs(); drawMap(); drawChart(); });
   }
 
   const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
@@ -532,6 +592,14 @@
       ctx.strokeStyle = i === state.selected ? css("--accent") : (o.mapped ? "#1d2733" : css("--unmapped"));
       ctx.stroke();
     });
+    // Moving obstacles (from the file; where they are now during a run).
+    const lastFrame = state.run.frames.length ? state.run.frames[state.run.frames.length - 1] : null;
+    const moving = lastFrame && lastFrame.moving ? lastFrame.moving : (s.moving || []);
+    for (const m of moving) {
+      pathOf(m);
+      ctx.fillStyle = "rgba(147, 51, 234, 0.18)"; ctx.fill();
+      ctx.setLineDash([4, 3]); ctx.strokeStyle = "#7e22ce"; ctx.lineWidth = 1.5; ctx.stroke(); ctx.setLineDash([]);
+    }
     // Draft.
     if (state.draft) {
       const d = state.draft;

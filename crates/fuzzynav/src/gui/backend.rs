@@ -80,6 +80,7 @@ pub(crate) mod tests {
             },
             goal: [9.0, 4.0],
             planner: "straight".into(),
+            moving: vec![],
         }
     }
 
@@ -150,6 +151,7 @@ pub(crate) mod tests {
                 mode: "tracing".into(),
                 segment: 0,
                 collisions: 0,
+                moving: vec![],
             })
         }
         fn stop(&mut self) -> RunSummary {

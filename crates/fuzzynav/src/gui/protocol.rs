@@ -45,6 +45,10 @@ pub struct Scene {
     pub goal: Point,
     /// Planner name (`warren`, `visibility`, ...).
     pub planner: String,
+    /// Moving obstacles at t = 0, for display only: they come from the
+    /// scenario file, and what a page sends back here is ignored.
+    #[serde(default)]
+    pub moving: Vec<ShapeMsg>,
 }
 
 /// An axis-aligned arena.
@@ -235,7 +239,7 @@ impl Scene {
             return Err("start heading is not a finite number".into());
         }
         check_point("goal", self.goal)?;
-        if self.obstacles.len() > MAX_OBSTACLES {
+        if self.obstacles.len() > MAX_OBSTACLES || self.moving.len() > MAX_OBSTACLES {
             return Err(format!(
                 "{} obstacles is over the limit of {MAX_OBSTACLES}",
                 self.obstacles.len()
@@ -322,6 +326,9 @@ pub struct Frame {
     pub segment: usize,
     /// Collisions so far (simulator ground truth).
     pub collisions: u32,
+    /// Moving obstacles where they are now (simulator ground truth).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub moving: Vec<ShapeMsg>,
 }
 
 /// How a run ended.

@@ -18,18 +18,7 @@ pub fn scene_of(s: &Scenario) -> Scene {
     let obstacle = |o: &fuzzynav_world::Obstacle, mapped: bool| Obstacle {
         id: o.id.clone(),
         mapped,
-        shape: match &o.shape {
-            Shape::Circle(c) => ShapeMsg::Circle {
-                center: [c.center.x, c.center.y],
-                radius: c.radius,
-            },
-            Shape::Polygon(p) => ShapeMsg::Polygon {
-                points: p.vertices().iter().map(|v| [v.x, v.y]).collect(),
-            },
-            Shape::Rect(r) => ShapeMsg::Polygon {
-                points: r.corners().iter().map(|v| [v.x, v.y]).collect(),
-            },
-        },
+        shape: shape_msg(&o.shape),
     };
     let goal = s.goal();
     Scene {
@@ -51,6 +40,23 @@ pub fn scene_of(s: &Scenario) -> Scene {
         },
         goal: [goal.x, goal.y],
         planner: s.planner.name.name().to_owned(),
+        moving: s.moving.iter().map(|m| shape_msg(&m.shape)).collect(),
+    }
+}
+
+/// A shape as the page draws it (rectangles as polygons).
+pub fn shape_msg(shape: &Shape) -> ShapeMsg {
+    match shape {
+        Shape::Circle(c) => ShapeMsg::Circle {
+            center: [c.center.x, c.center.y],
+            radius: c.radius,
+        },
+        Shape::Polygon(p) => ShapeMsg::Polygon {
+            points: p.vertices().iter().map(|v| [v.x, v.y]).collect(),
+        },
+        Shape::Rect(r) => ShapeMsg::Polygon {
+            points: r.corners().iter().map(|v| [v.x, v.y]).collect(),
+        },
     }
 }
 
