@@ -160,9 +160,9 @@
       fc.appendChild(o);
     }
   }
-  function download(name, text) {
+  function download(name, text, type = "text/plain") {
     const a = document.createElement("a");
-    a.href = URL.createObjectURL(new Blob([text], { type: "application/toml" }));
+    a.href = URL.createObjectURL(new Blob([text], { type }));
     a.download = name;
     document.body.appendChild(a);
     a.click();
@@ -456,6 +456,16 @@
     send({ type: "run", scene: currentScene(), speed: Number($("speed").value) });
   });
   $("stop").addEventListener("click", () => send({ type: "stop" }));
+  $("export-run").addEventListener("click", () => {
+    const head = "cycle,t,x,y,theta,true_x,true_y,true_theta,K,S,V,A,D,mode,segment,collisions," +
+      (state.run.pods.map((_, i) => `sonar${i}`).join(","));
+    const rows = state.run.frames.map((f) => [
+      f.cycle, f.t, f.pose.x, f.pose.y, f.pose.theta,
+      f.true_pose ? f.true_pose.x : "", f.true_pose ? f.true_pose.y : "", f.true_pose ? f.true_pose.theta : "",
+      f.k, f.s, f.v, f.a, f.d, f.mode, f.segment, f.collisions, ...f.sonar.map((r) => r.reading),
+    ].join(","));
+    download(`${(state.scene && state.scene.name || "run").replace(/[^A-Za-z0-9_-]/g, "_")}-telemetry.csv`, [head, ...rows].join("\n") + "\n", "text/csv");
+  });
   $("save").addEventListener("click", () => send({ type: "export_toml", scene: currentScene() }));
   for (const [id, k] of [["arena-w", 0], ["arena-h", 1]]) {
     $(id).addEventListener("change", (ev) => {
@@ -489,6 +499,7 @@
     $("run").disabled = r.running;
     $("stop").disabled = !r.running;
     $("plan").disabled = r.running;
+    $("export-run").disabled = !r.frames.length;
     const mode = $("mode");
     mode.textContent = f ? f.mode : "—";
     mode.className = "badge " + (f ? f.mode : "");

@@ -58,13 +58,22 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
         println!("fuzzynav gui: scenario \"{}\"", scene.name);
         println!("fuzzynav gui: open {url}");
         std::io::stdout().flush().ok();
+        let hub = Hub::new(Arc::new(engine), scene);
         let app = App {
-            hub: Hub::new(Arc::new(engine), scene),
+            hub: hub.clone(),
             access: Arc::new(access),
         };
         tokio::select! {
             served = axum::serve(listener, router(app)) => served.context("server failed"),
             _ = tokio::signal::ctrl_c() => {
+                // Never leave a robot driving: stop it and let the run
+                // thread send its motors-off before exiting.
+                if hub.stop() {
+                    let t0 = std::time::Instant::now();
+                    while hub.running() && t0.elapsed() < std::time::Duration::from_secs(3) {
+                        tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+                    }
+                }
                 println!("fuzzynav gui: stopped");
                 Ok(())
             }
