@@ -6,6 +6,7 @@
 mod cmd;
 mod figure;
 mod fuzzy_plot;
+mod gui;
 
 use clap::{Parser, Subcommand};
 
