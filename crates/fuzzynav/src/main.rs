@@ -5,6 +5,7 @@
 
 mod cmd;
 mod figure;
+#[allow(dead_code)] // until `fuzzy plot` lands
 mod fuzzy_plot;
 mod gui;
 

@@ -130,6 +130,7 @@ fn run_grid(a: GridArgs) -> anyhow::Result<()> {
     )
 }
 
+#[allow(clippy::type_complexity)]
 fn run_anyangle(a: AnyAngleArgs) -> anyhow::Result<()> {
     let grid = movingai::load_map(&a.map)?;
     let name = a.problems.display().to_string();
