@@ -8,7 +8,8 @@
 //! on each cut the aggregated set (`Maximum`) is the upper envelope of lines,
 //! found by a sweep over slopes, and its area, first moment, half-area point
 //! and maxima follow in closed form. Sets with curved terms or other
-//! operators fall back to adaptive Simpson quadrature (tolerance 1e-10).
+//! operators fall back to adaptive Simpson quadrature (absolute tolerance about
+//! 1e-10 × range): accurate, but slower than sampling.
 //! All buffers are sized when the engine is built: no allocation here.
 
 use crate::defuzz::{Defuzzifier, Resolution};
@@ -24,19 +25,291 @@ pub(crate) struct Activated {
     pub(crate) implication: Option<TNorm>,
 }
 
-/// Preallocated buffers for exact integration.
+/// Preallocated buffers for integration.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Scratch {
     xs: Vec<f64>,
     lines: Vec<(f64, f64)>,
+    grid: Option<Grid>,
 }
 
+/// The fixed sample grid of a sampled integral defuzzifier, with every
+/// term's membership tabulated once at build time: an evaluation then
+/// costs a few vectorisable min/max operations per sample, with values
+/// bit-identical to evaluating the terms on the fly.
+#[derive(Debug, Clone)]
+struct Grid {
+    xs: Vec<f64>,
+    /// Per output term: memberships at `xs` (height included); `None`
+    /// for terms that depend on other variables (`Function`).
+    tables: Vec<Option<Vec<f64>>>,
+    /// Per term: the sample index range outside which its table is 0.
+    support: Vec<(usize, usize)>,
+    mu: Vec<f64>,
+    tmp: Vec<f64>,
+    min: f64,
+    max: f64,
+}
+
+/// Largest table (samples × terms) built per output.
+const MAX_TABLE: usize = 1 << 22;
+
 impl Scratch {
-    pub(crate) fn with_capacity(activations: usize, max_points: usize) -> Scratch {
+    pub(crate) fn new(
+        activations: usize,
+        max_points: usize,
+        terms: &[OTerm],
+        d: Option<Defuzzifier>,
+        min: f64,
+        max: f64,
+    ) -> Scratch {
+        let grid = match d.and_then(|d| d.resolution()) {
+            Some(Resolution::Samples(n))
+                if (n as usize).saturating_mul(terms.len().max(1)) <= MAX_TABLE
+                    && (min + max).is_finite() =>
+            {
+                let n = n as usize;
+                let dx = (max - min) / n as f64;
+                let xs: Vec<f64> = (0..n).map(|i| min + (i as f64 + 0.5) * dx).collect();
+                let tables = terms
+                    .iter()
+                    .map(|t| {
+                        (t.formula.is_none()).then(|| {
+                            xs.iter()
+                                .map(|&x| t.height * t.term.membership(x))
+                                .collect()
+                        })
+                    })
+                    .collect::<Vec<Option<Vec<f64>>>>();
+                let support = tables
+                    .iter()
+                    .map(|t| match t {
+                        Some(tab) => {
+                            let lo = tab.iter().position(|&v| v != 0.0).unwrap_or(n);
+                            let hi = tab.iter().rposition(|&v| v != 0.0).map_or(lo, |i| i + 1);
+                            (lo, hi.max(lo))
+                        }
+                        None => (0, n),
+                    })
+                    .collect();
+                Some(Grid {
+                    min,
+                    max,
+                    support,
+                    tmp: vec![0.0; n],
+                    mu: vec![0.0; n],
+                    xs,
+                    tables,
+                })
+            }
+            _ => None,
+        };
         Scratch {
             xs: Vec::with_capacity(activations * (2 * max_points + 2) + 4),
             lines: Vec::with_capacity(activations + 1),
+            grid,
         }
+    }
+}
+
+/// Fills `grid.mu` with the aggregated (or, for centre of sums, summed)
+/// membership at every sample, folding activated terms in order exactly
+/// as fuzzylite does per sample. Returns the index range outside which
+/// `mu` is zero. A term's zero samples are skipped only where that is
+/// exact: `s(m, t(0, d)) = s(m, 0) = m` bit for bit for these S-norms.
+fn fill_grid(
+    grid: &mut Grid,
+    terms: &[OTerm],
+    act: &[Activated],
+    agg: SNorm,
+    sum: bool,
+) -> (usize, usize) {
+    let Grid {
+        xs,
+        tables,
+        support,
+        mu,
+        tmp,
+        ..
+    } = grid;
+    let n = xs.len();
+    let skip_zeros = sum
+        || matches!(
+            agg,
+            SNorm::Maximum | SNorm::AlgebraicSum | SNorm::EinsteinSum | SNorm::UnboundedSum
+        );
+    mu.fill(0.0);
+    let (mut lo_all, mut hi_all) = (n, 0);
+    for a in act {
+        let d = a.degree;
+        let imp = a.implication;
+        let Some(tab) = &tables[a.term as usize] else {
+            for (m, &x) in mu.iter_mut().zip(xs.iter()) {
+                let v = activated_membership(terms, a, x);
+                *m = if sum { *m + v } else { agg.compute(*m, v) };
+            }
+            (lo_all, hi_all) = (0, n);
+            continue;
+        };
+        let (lo, hi) = if skip_zeros {
+            support[a.term as usize]
+        } else {
+            (0, n)
+        };
+        if lo >= hi {
+            continue;
+        }
+        lo_all = lo_all.min(lo);
+        hi_all = hi_all.max(hi);
+        let (mu, tab) = (&mut mu[lo..hi], &tab[lo..hi]);
+        match (sum, agg, imp) {
+            (false, SNorm::Maximum, Some(TNorm::Minimum)) => {
+                for (m, &t) in mu.iter_mut().zip(tab) {
+                    *m = m.max(t.min(d));
+                }
+            }
+            (false, SNorm::Maximum, Some(TNorm::AlgebraicProduct)) => {
+                for (m, &t) in mu.iter_mut().zip(tab) {
+                    *m = m.max(t * d);
+                }
+            }
+            (true, _, Some(TNorm::Minimum)) => {
+                for (m, &t) in mu.iter_mut().zip(tab) {
+                    *m += t.min(d);
+                }
+            }
+            (true, _, Some(TNorm::AlgebraicProduct)) => {
+                for (m, &t) in mu.iter_mut().zip(tab) {
+                    *m += t * d;
+                }
+            }
+            _ => {
+                // Two monomorphic passes instead of a match per sample.
+                let tmp = &mut tmp[lo..hi];
+                match imp {
+                    Some(TNorm::Minimum) => {
+                        tmp.iter_mut().zip(tab).for_each(|(v, &t)| *v = t.min(d))
+                    }
+                    Some(TNorm::AlgebraicProduct) => {
+                        tmp.iter_mut().zip(tab).for_each(|(v, &t)| *v = t * d)
+                    }
+                    Some(i) => tmp
+                        .iter_mut()
+                        .zip(tab)
+                        .for_each(|(v, &t)| *v = i.compute(t, d)),
+                    None => tmp.fill(f64::NAN),
+                }
+                if sum {
+                    mu.iter_mut().zip(tmp.iter()).for_each(|(m, &v)| *m += v);
+                } else {
+                    match agg {
+                        SNorm::Maximum => mu
+                            .iter_mut()
+                            .zip(tmp.iter())
+                            .for_each(|(m, &v)| *m = m.max(v)),
+                        SNorm::AlgebraicSum => mu
+                            .iter_mut()
+                            .zip(tmp.iter())
+                            .for_each(|(m, &v)| *m = *m + v - *m * v),
+                        SNorm::EinsteinSum => mu
+                            .iter_mut()
+                            .zip(tmp.iter())
+                            .for_each(|(m, &v)| *m = (*m + v) / (1.0 + *m * v)),
+                        s => mu
+                            .iter_mut()
+                            .zip(tmp.iter())
+                            .for_each(|(m, &v)| *m = s.compute(*m, v)),
+                    }
+                }
+            }
+        }
+    }
+    if skip_zeros {
+        (lo_all.min(hi_all), hi_all)
+    } else {
+        (0, n)
+    }
+}
+
+/// fuzzylite 6.0's integral defuzzifiers over a tabulated grid.
+fn sampled_grid(
+    d: Defuzzifier,
+    grid: &mut Grid,
+    terms: &[OTerm],
+    act: &[Activated],
+    agg: SNorm,
+) -> f64 {
+    let sum = matches!(d, Defuzzifier::CenterOfSums(_));
+    let (lo, hi) = fill_grid(grid, terms, act, agg, sum);
+    let (xs, mu) = (&grid.xs, &grid.mu);
+    let n = xs.len();
+    match d {
+        Defuzzifier::Centroid(_) | Defuzzifier::CenterOfSums(_) => {
+            // Zero samples add exactly nothing: sum the support only.
+            let (mut area, mut xc) = (0.0, 0.0);
+            for (&x, &y) in xs[lo..hi].iter().zip(&mu[lo..hi]) {
+                xc += y * x;
+                area += y;
+            }
+            xc / area
+        }
+        Defuzzifier::Bisector(_) => {
+            let mut counter = n;
+            let (mut left, mut right) = (0usize, 0usize);
+            let (mut la, mut ra) = (0.0, 0.0);
+            let (mut xl, mut xr) = (grid.min, grid.max);
+            while counter > 0 {
+                counter -= 1;
+                if op::is_le(la, ra) {
+                    xl = xs[left];
+                    la += mu[left];
+                    left += 1;
+                } else {
+                    xr = xs[n - 1 - right];
+                    ra += mu[n - 1 - right];
+                    right += 1;
+                }
+            }
+            (la * xr + ra * xl) / (la + ra)
+        }
+        Defuzzifier::SmallestOfMaximum(_) => {
+            let (mut ymax, mut best) = (-1.0, grid.min);
+            for (&x, &y) in xs.iter().zip(mu) {
+                if op::is_gt(y, ymax) {
+                    ymax = y;
+                    best = x;
+                }
+            }
+            best
+        }
+        Defuzzifier::LargestOfMaximum(_) => {
+            let (mut ymax, mut best) = (-1.0, grid.max);
+            for (&x, &y) in xs.iter().zip(mu) {
+                if op::is_ge(y, ymax) {
+                    ymax = y;
+                    best = x;
+                }
+            }
+            best
+        }
+        Defuzzifier::MeanOfMaximum(_) => {
+            let (mut ymax, mut xs_, mut xl) = (-1.0, grid.min, grid.max);
+            let mut same = false;
+            for (&x, &y) in xs.iter().zip(mu) {
+                if op::is_gt(y, ymax) {
+                    ymax = y;
+                    xs_ = x;
+                    xl = x;
+                    same = true;
+                } else if same && op::is_eq(y, ymax) {
+                    xl = x;
+                } else if op::is_lt(y, ymax) {
+                    same = false;
+                }
+            }
+            0.5 * (xs_ + xl)
+        }
+        Defuzzifier::WeightedAverage(_) | Defuzzifier::WeightedSum(_) => f64::NAN,
     }
 }
 
@@ -80,7 +353,10 @@ pub(crate) fn defuzzify(
     let agg = agg.unwrap_or(SNorm::Maximum);
     let res = d.resolution().unwrap_or_default();
     match res {
-        Resolution::Samples(n) => sampled(d, n as usize, terms, act, agg, min, max),
+        Resolution::Samples(n) => match scratch.grid.as_mut() {
+            Some(grid) => sampled_grid(d, grid, terms, act, agg),
+            None => sampled(d, n as usize, terms, act, agg, min, max),
+        },
         Resolution::Exact => {
             let pl = act.iter().all(|a| {
                 terms[a.term as usize].pl.is_some()
@@ -497,15 +773,15 @@ fn simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> f64 {
                 + rec(f, m, b, fm, frm, fb, right, 0.5 * eps, depth - 1)
         }
     }
-    // Start from 64 panels so narrow features are not missed.
-    let panels = 64;
+    // Start from 16 panels so narrow features are not missed.
+    let panels = 16;
     let h = (b - a) / panels as f64;
     let mut total = 0.0;
     for i in 0..panels {
         let (pa, pb) = (a + i as f64 * h, a + (i + 1) as f64 * h);
         let (fa, fm, fb) = (f(pa), f(0.5 * (pa + pb)), f(pb));
         let whole = (pb - pa) / 6.0 * (fa + 4.0 * fm + fb);
-        total += rec(f, pa, pb, fa, fm, fb, whole, 1e-12, 30);
+        total += rec(f, pa, pb, fa, fm, fb, whole, 1e-10 * (b - a), 24);
     }
     total
 }

@@ -76,7 +76,7 @@ pub enum SNorm {
     HamacherSum,
     /// `max(a, b)` if `a + b < 1`, else 1.
     NilpotentMaximum,
-    /// `(a + b) / max(1, max(a, b))` (fuzzylite's normalisation).
+    /// `(a + b) / max(1, a + b)` (fuzzylite 6.0).
     NormalizedSum,
     /// `a + b` (centre of sums style aggregation).
     UnboundedSum,
@@ -112,7 +112,7 @@ impl SNorm {
                     1.0
                 }
             }
-            SNorm::NormalizedSum => (a + b) / op::max(1.0, op::max(a, b)),
+            SNorm::NormalizedSum => (a + b) / op::max(1.0, a + b),
             SNorm::UnboundedSum => a + b,
         }
     }

@@ -433,7 +433,7 @@ impl Program {
                 .map(|t| t.pl.as_ref().map_or(0, |p| p.0.len()))
                 .max()
                 .unwrap_or(0);
-            o.scratch = Scratch::with_capacity(n, points);
+            o.scratch = Scratch::new(n, points, &o.terms, o.defuzz, o.min, o.max);
         }
         let mu = vec![0.0; in_terms.len()];
         Ok(Program {

@@ -88,11 +88,11 @@ registry!(TermKind {
     Cosine => "Cosine" ["cosinemf"],
     Concave => "Concave" ["concavemf"],
     Binary => "Binary" ["binarymf"],
-    Constant => "Constant" ["constant"],
-    Linear => "Linear" ["linear"],
+    Constant => "Constant" [],
+    Linear => "Linear" [],
     Discrete => "Discrete" ["discretemf", "points"],
-    Singleton => "Singleton" ["singleton"],
-    Function => "Function" ["function"],
+    Singleton => "Singleton" [],
+    Function => "Function" [],
 });
 
 registry!(TNorm {
@@ -141,9 +141,9 @@ pub enum DefuzzifierKind {
 }
 
 registry!(DefuzzifierKind {
-    Centroid => "Centroid" ["cog", "centroid", "center_of_gravity"],
+    Centroid => "Centroid" ["cog", "center_of_gravity"],
     CenterOfSums => "CenterOfSums" ["cos", "centre_of_sums", "centreofsums"],
-    Bisector => "Bisector" ["coa", "bisector"],
+    Bisector => "Bisector" ["coa"],
     SmallestOfMaximum => "SmallestOfMaximum" ["som", "lm"],
     MeanOfMaximum => "MeanOfMaximum" ["mom", "mm"],
     LargestOfMaximum => "LargestOfMaximum" ["lom", "rm"],
