@@ -90,6 +90,7 @@ mod norm;
 pub mod op;
 mod program;
 pub mod registry;
+pub mod relational;
 pub mod rule;
 mod term;
 mod variable;
