@@ -74,11 +74,12 @@ impl Scratch {
                 let tables = terms
                     .iter()
                     .map(|t| {
-                        (t.formula.is_none()).then(|| {
-                            xs.iter()
-                                .map(|&x| t.height * t.term.membership(x))
-                                .collect()
-                        })
+                        let tab: Vec<f64> = xs
+                            .iter()
+                            .map(|&x| t.height * t.term.membership(x))
+                            .collect();
+                        // Non-finite values keep the on-the-fly path (NaN semantics).
+                        (t.formula.is_none() && tab.iter().all(|v| v.is_finite())).then_some(tab)
                     })
                     .collect::<Vec<Option<Vec<f64>>>>();
                 let support = tables
@@ -163,14 +164,19 @@ fn fill_grid(
         hi_all = hi_all.max(hi);
         let (mu, tab) = (&mut mu[lo..hi], &tab[lo..hi]);
         match (sum, agg, imp) {
+            // Tables and degrees are never NaN here, so plain comparisons
+            // (which vectorise to min/max instructions) equal fuzzylite's
+            // NaN-aware Op::min/Op::max.
             (false, SNorm::Maximum, Some(TNorm::Minimum)) => {
                 for (m, &t) in mu.iter_mut().zip(tab) {
-                    *m = m.max(t.min(d));
+                    let v = if t < d { t } else { d };
+                    *m = if v > *m { v } else { *m };
                 }
             }
             (false, SNorm::Maximum, Some(TNorm::AlgebraicProduct)) => {
                 for (m, &t) in mu.iter_mut().zip(tab) {
-                    *m = m.max(t * d);
+                    let v = t * d;
+                    *m = if v > *m { v } else { *m };
                 }
             }
             (true, _, Some(TNorm::Minimum)) => {

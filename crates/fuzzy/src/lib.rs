@@ -79,6 +79,7 @@
 #![deny(missing_docs)]
 
 mod activation;
+mod chain;
 mod defuzz;
 mod engine;
 pub mod fld;
@@ -96,6 +97,7 @@ mod term;
 mod variable;
 
 pub use activation::{Activation, Comparison};
+pub use chain::Chain;
 pub use defuzz::{Defuzzifier, Resolution, WeightedKind, DEFAULT_RESOLUTION};
 pub use engine::{Engine, EngineError, EngineKind, RuleBlock};
 pub use function::{Formula, FormulaError};
