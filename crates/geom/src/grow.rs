@@ -151,7 +151,10 @@ mod tests {
         );
         for v in g.vertices() {
             let d = sq.distance_to_point(*v);
-            assert!((0.25 - 1e-6..=0.252 + 1e-9).contains(&d), "vertex {v:?} at {d}");
+            assert!(
+                (0.25 - 1e-6..=0.252 + 1e-9).contains(&d),
+                "vertex {v:?} at {d}"
+            );
         }
     }
 

@@ -3,6 +3,7 @@
 
 pub mod anyangle;
 pub mod budget;
+pub mod cspace;
 pub mod grid;
 pub mod grid_search;
 pub mod movingai;

@@ -1,0 +1,140 @@
+//! Growing and merging the known obstacles (thesis ch. 3 §3.2, ch. 5 §3).
+
+use super::{CSpaceError, CSpaceSettings, GrownObstacle};
+use fuzzynav_geom::{grow, Circle, Polygon, Shape, ShapeQuery};
+use fuzzynav_world::{CircleGrowth, Obstacle};
+
+/// Grow one obstacle by `settings.growth()`.
+pub(super) fn grow_one(o: &Obstacle, s: &CSpaceSettings) -> Result<Vec<Polygon>, CSpaceError> {
+    let d = s.growth();
+    let err = |source| CSpaceError::Geometry {
+        id: o.id.clone(),
+        source,
+    };
+    match &o.shape {
+        Shape::Circle(c) => match s.circle_growth {
+            CircleGrowth::Round => {
+                let big = Circle::new(c.center, c.radius + d).map_err(err)?;
+                Ok(vec![big.to_polygon(s.chord_error)])
+            }
+            CircleGrowth::EightPoint => Ok(vec![c.eight_point_extent(d).map_err(err)?]),
+        },
+        other => grow::offset(&other.to_polygon(s.chord_error), d, s.chord_error).map_err(err),
+    }
+}
+
+/// Smallest distance between two polygons (0 when they overlap).
+pub(super) fn polygon_distance(a: &Polygon, b: &Polygon) -> f64 {
+    if a.contains_point(b.vertices()[0]) || b.contains_point(a.vertices()[0]) {
+        return 0.0;
+    }
+    let mut best = f64::INFINITY;
+    for ea in a.edges() {
+        for eb in b.edges() {
+            if ea
+                .bounding_box()
+                .expanded(best)
+                .intersects(&eb.bounding_box())
+            {
+                best = best.min(ea.distance_to_segment(&eb));
+                if best == 0.0 {
+                    return 0.0;
+                }
+            }
+        }
+    }
+    best
+}
+
+fn find(parent: &mut [usize], mut i: usize) -> usize {
+    while parent[i] != i {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
+    }
+    i
+}
+
+/// Merge grown obstacles closer than `merge_gap` (or overlapping) into
+/// one, repeating until no two are that close. Each result remembers the
+/// ids of the source obstacles it came from.
+pub(super) fn merge(
+    mut pieces: Vec<GrownObstacle>,
+    s: &CSpaceSettings,
+) -> Result<Vec<GrownObstacle>, CSpaceError> {
+    let gap = s.merge_gap;
+    for _round in 0..pieces.len().max(1) {
+        let n = pieces.len();
+        let boxes: Vec<_> = pieces.iter().map(|p| p.polygon.bounding_box()).collect();
+        let mut parent: Vec<usize> = (0..n).collect();
+        let mut any = false;
+        for i in 0..n {
+            for j in (i + 1)..n {
+                if !boxes[i].expanded(gap).intersects(&boxes[j]) {
+                    continue;
+                }
+                if find(&mut parent, i) == find(&mut parent, j) {
+                    continue;
+                }
+                if polygon_distance(&pieces[i].polygon, &pieces[j].polygon) <= gap {
+                    let (ri, rj) = (find(&mut parent, i), find(&mut parent, j));
+                    parent[rj] = ri;
+                    any = true;
+                }
+            }
+        }
+        if !any {
+            break;
+        }
+        let mut groups: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for i in 0..n {
+            let r = find(&mut parent, i);
+            groups[r].push(i);
+        }
+        let mut next = Vec::with_capacity(n);
+        for g in groups.into_iter().filter(|g| !g.is_empty()) {
+            if g.len() == 1 {
+                next.push(pieces[g[0]].clone());
+                continue;
+            }
+            let polys: Vec<Polygon> = g.iter().map(|&i| pieces[i].polygon.clone()).collect();
+            let mut sources: Vec<String> = g
+                .iter()
+                .flat_map(|&i| pieces[i].sources.iter().cloned())
+                .collect();
+            sources.sort();
+            sources.dedup();
+            let merged = grow::closing(&polys, gap, s.chord_error).map_err(|source| {
+                CSpaceError::Geometry {
+                    id: sources.join("+"),
+                    source,
+                }
+            })?;
+            if merged.len() == 1 {
+                next.push(GrownObstacle {
+                    polygon: merged.into_iter().next().expect("one"),
+                    sources,
+                });
+            } else {
+                // Numerically not joined: keep the parts, each with the
+                // sources whose outline it holds.
+                for m in merged {
+                    let own: Vec<String> = g
+                        .iter()
+                        .filter(|&&i| m.contains_point(pieces[i].polygon.vertices()[0]))
+                        .flat_map(|&i| pieces[i].sources.iter().cloned())
+                        .collect();
+                    next.push(GrownObstacle {
+                        polygon: m,
+                        sources: if own.is_empty() { sources.clone() } else { own },
+                    });
+                }
+            }
+        }
+        if next.len() == n {
+            pieces = next;
+            break;
+        }
+        pieces = next;
+    }
+    Ok(pieces)
+}

@@ -1,0 +1,235 @@
+//! Tests of the configuration space, including property tests.
+
+use super::*;
+use fuzzynav_geom::{Circle, PointLocation, Shape, ShapeQuery};
+use proptest::prelude::*;
+
+fn arena(w: f64, h: f64, walls: bool) -> Arena {
+    Arena {
+        width: w,
+        height: h,
+        walls,
+    }
+}
+
+fn settings(radius: f64, margin: f64, gap: f64) -> CSpaceSettings {
+    CSpaceSettings {
+        robot_radius: radius,
+        margin,
+        merge_gap: gap,
+        chord_error: 0.002,
+        circle_growth: CircleGrowth::Round,
+    }
+}
+
+fn rect_obstacle(id: &str, x0: f64, y0: f64, x1: f64, y1: f64) -> Obstacle {
+    Obstacle {
+        id: id.into(),
+        shape: Shape::Rect(Rect::new(Vec2::new(x0, y0), Vec2::new(x1, y1)).unwrap()),
+    }
+}
+
+fn circle_obstacle(id: &str, x: f64, y: f64, r: f64) -> Obstacle {
+    Obstacle {
+        id: id.into(),
+        shape: Shape::Circle(Circle::new(Vec2::new(x, y), r).unwrap()),
+    }
+}
+
+#[test]
+fn obstacles_farther_apart_than_the_gap_stay_separate() {
+    // Grown by 0.25 each, 1.0 apart raw → 0.5 apart grown > gap 0.1.
+    let known = [
+        rect_obstacle("a", 1.0, 1.0, 2.0, 2.0),
+        rect_obstacle("b", 3.0, 1.0, 4.0, 2.0),
+    ];
+    let cs = ConfigSpace::new(&known, &arena(6.0, 4.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
+    assert_eq!(cs.obstacles().len(), 2);
+    assert!(cs.is_segment_free(Vec2::new(2.5, 0.5), Vec2::new(2.5, 3.5)));
+    // 0.58 apart raw → 0.08 grown < gap 0.1: merged (thesis fig. 9).
+    let known = [
+        rect_obstacle("a", 1.0, 1.0, 2.0, 2.0),
+        rect_obstacle("b", 2.58, 1.0, 3.58, 2.0),
+    ];
+    let cs = ConfigSpace::new(&known, &arena(6.0, 4.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
+    assert_eq!(cs.obstacles().len(), 1);
+    assert!(cs.obstacles()[0].is_merged());
+    assert_eq!(cs.obstacles()[0].label(), "a+b");
+    // The gap between them is now blocked.
+    assert!(!cs.is_point_free(Vec2::new(2.29, 1.5)));
+    assert!(!cs.is_segment_free(Vec2::new(2.29, 0.5), Vec2::new(2.29, 3.5)));
+}
+
+#[test]
+fn walls_bound_the_free_space() {
+    let cs = ConfigSpace::new(&[], &arena(4.0, 3.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
+    assert_eq!(
+        cs.free_bounds(),
+        Rect::from_corners(Vec2::new(0.25, 0.25), Vec2::new(3.75, 2.75))
+    );
+    assert!(cs.is_point_free(Vec2::new(0.25, 1.0)));
+    assert!(!cs.is_point_free(Vec2::new(0.2, 1.0)));
+    assert!(!cs.is_segment_free(Vec2::new(1.0, 1.0), Vec2::new(3.9, 1.0)));
+    let n = cs.nearest_obstacle(Vec2::new(1.0, 2.5)).unwrap();
+    assert_eq!(n.what, Nearby::Wall(Wall::North));
+    assert!((n.distance - 0.25).abs() < 1e-12);
+    assert!((cs.clearance(Vec2::new(1.0, 1.0)) - 0.75).abs() < 1e-12);
+    let open = ConfigSpace::new(&[], &arena(4.0, 3.0, false), &settings(0.2, 0.05, 0.1)).unwrap();
+    assert!(open.is_point_free(Vec2::new(0.0, 1.0)));
+    assert!(open.nearest_obstacle(Vec2::new(1.0, 1.0)).is_none());
+}
+
+#[test]
+fn point_and_segment_queries_around_a_grown_circle() {
+    let known = [circle_obstacle("pillar", 2.0, 2.0, 0.3)];
+    let cs = ConfigSpace::new(&known, &arena(4.0, 4.0, false), &settings(0.2, 0.05, 0.1)).unwrap();
+    // Grown radius 0.55.
+    assert!(!cs.is_point_free(Vec2::new(2.0, 2.54)));
+    assert!(cs.is_point_free(Vec2::new(2.0, 2.56)));
+    assert!(!cs.is_segment_free(Vec2::new(0.5, 2.5), Vec2::new(3.5, 2.5)));
+    assert!(cs.is_segment_free(Vec2::new(0.5, 2.6), Vec2::new(3.5, 2.6)));
+    let n = cs.nearest_obstacle(Vec2::new(2.0, 3.5)).unwrap();
+    assert_eq!(n.what, Nearby::Obstacle(0));
+    assert!((n.distance - 0.95).abs() < 0.003);
+    assert_eq!(cs.obstacle_at(Vec2::new(2.0, 2.0)), Some(0));
+    assert_eq!(
+        cs.obstacles_on_segment(Vec2::new(0.5, 2.5), Vec2::new(3.5, 2.5)),
+        vec![0]
+    );
+    // The thesis's octagon is smaller than the true offset between its corners.
+    let mut s8 = settings(0.2, 0.05, 0.1);
+    s8.circle_growth = CircleGrowth::EightPoint;
+    let cs8 = ConfigSpace::new(&known, &arena(4.0, 4.0, false), &s8).unwrap();
+    assert_eq!(cs8.obstacles()[0].polygon.len(), 8);
+    let mid = Vec2::new(2.0, 2.0) + Vec2::from_angle(std::f64::consts::PI / 8.0) * 0.53;
+    assert!(cs8.is_point_free(mid) && !cs.is_point_free(mid));
+}
+
+#[test]
+fn segments_may_slide_along_an_outline_but_not_cut_a_corner() {
+    let known = [rect_obstacle("box", 1.0, 1.0, 2.0, 2.0)];
+    let mut s = settings(0.0, 0.0, 0.0);
+    s.chord_error = 0.001;
+    let cs = ConfigSpace::new(&known, &arena(3.0, 3.0, false), &s).unwrap();
+    // Zero growth: the obstacle is the box itself.
+    assert!(cs.is_segment_free(Vec2::new(0.5, 1.0), Vec2::new(2.5, 1.0)));
+    assert!(cs.is_segment_free(Vec2::new(0.5, 0.5), Vec2::new(1.0, 1.0)));
+    assert!(!cs.is_segment_free(Vec2::new(0.5, 0.5), Vec2::new(2.5, 2.5)));
+    // Through the corner (1, 1) only: touches, free.
+    assert!(cs.is_segment_free(Vec2::new(0.0, 2.0), Vec2::new(2.0, 0.0)));
+    // Cutting the corner: blocked.
+    assert!(!cs.is_segment_free(Vec2::new(0.0, 2.5), Vec2::new(2.5, 0.0)));
+    assert!(cs.is_segment_free(Vec2::new(0.0, 2.0), Vec2::new(1.0, 1.0)));
+    assert!(cs.is_point_free(Vec2::new(1.0, 1.5)));
+}
+
+#[test]
+fn a_concave_obstacle_grows_into_one_polygon() {
+    let u = fuzzynav_geom::Polygon::new(vec![
+        Vec2::new(1.0, 1.0),
+        Vec2::new(3.0, 1.0),
+        Vec2::new(3.0, 3.0),
+        Vec2::new(2.6, 3.0),
+        Vec2::new(2.6, 1.4),
+        Vec2::new(1.4, 1.4),
+        Vec2::new(1.4, 3.0),
+        Vec2::new(1.0, 3.0),
+    ])
+    .unwrap();
+    let known = [Obstacle {
+        id: "u".into(),
+        shape: Shape::Polygon(u),
+    }];
+    let cs = ConfigSpace::new(&known, &arena(4.0, 4.0, false), &settings(0.2, 0.05, 0.1)).unwrap();
+    assert_eq!(cs.obstacles().len(), 1);
+    // Inside the U, 0.35 m from each arm: free (the arms' growth is 0.25).
+    assert!(cs.is_point_free(Vec2::new(2.0, 2.5)));
+    assert!(!cs.is_segment_free(Vec2::new(2.0, 2.5), Vec2::new(2.0, 0.5)));
+}
+
+/// Random scenes of circles and rectangles.
+fn scene() -> impl Strategy<Value = Vec<Obstacle>> {
+    prop::collection::vec(
+        (
+            0.5..9.5f64,
+            0.5..9.5f64,
+            0.05..0.6f64,
+            0.05..0.8f64,
+            any::<bool>(),
+        ),
+        1..12,
+    )
+    .prop_map(|v| {
+        v.into_iter()
+            .enumerate()
+            .map(|(i, (x, y, a, b, round))| {
+                if round {
+                    circle_obstacle(&format!("o{i}"), x, y, a)
+                } else {
+                    rect_obstacle(&format!("o{i}"), x - a, y - b, x + a, y + b)
+                }
+            })
+            .collect()
+    })
+}
+
+fn strictly_inside_any(cs: &ConfigSpace, p: Vec2) -> bool {
+    cs.obstacles()
+        .iter()
+        .any(|o| o.polygon.locate(p) == PointLocation::Inside)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// A segment reported free never enters a grown obstacle, and the
+    /// fast point query agrees with a brute-force one.
+    #[test]
+    fn free_segments_never_enter_grown_obstacles(
+        known in scene(),
+        gap in 0.0..0.3f64,
+        segs in prop::collection::vec((0.0..10.0f64, 0.0..10.0f64, 0.0..10.0f64, 0.0..10.0f64), 60),
+    ) {
+        let cs = ConfigSpace::new(&known, &arena(10.0, 10.0, true), &settings(0.2, 0.05, gap)).unwrap();
+        let mut free_count = 0;
+        for (ax, ay, bx, by) in segs {
+            let (a, b) = (Vec2::new(ax, ay), Vec2::new(bx, by));
+            // Short segments too: they exercise single-cell walks.
+            let b = if ax < 5.0 { a.lerp(b, 0.1) } else { b };
+            let brute_point = cs.free_bounds().contains(a) && !strictly_inside_any(&cs, a);
+            prop_assert_eq!(cs.is_point_free(a), brute_point, "point {:?}", a);
+            if cs.is_segment_free(a, b) {
+                free_count += 1;
+                for i in 0..=400 {
+                    let p = a.lerp(b, i as f64 / 400.0);
+                    prop_assert!(!strictly_inside_any(&cs, p), "free segment {:?}→{:?} enters at {:?}", a, b, p);
+                }
+            } else {
+                // Blocked segments must really be blocked somewhere (or leave the bounds).
+                let leaves = !cs.free_bounds().contains(a) || !cs.free_bounds().contains(b);
+                let hits = (0..=2000).any(|i| strictly_inside_any(&cs, a.lerp(b, i as f64 / 2000.0)));
+                let grazes = cs.obstacles().iter().any(|o| o.polygon.intersects_segment(&Segment::new(a, b)));
+                prop_assert!(leaves || hits || grazes, "blocked segment {:?}→{:?} touches nothing", a, b);
+            }
+        }
+        let _ = free_count;
+    }
+
+    /// Every known obstacle's points within the growth distance are
+    /// covered by the configuration space.
+    #[test]
+    fn grown_obstacles_cover_the_growth_band(known in scene(), samples in prop::collection::vec((0.0..1.0f64, 0.0..1.0f64), 100)) {
+        let s = settings(0.2, 0.05, 0.1);
+        let cs = ConfigSpace::new(&known, &arena(10.0, 10.0, false), &s).unwrap();
+        for (u, v) in samples {
+            let p = Vec2::new(u * 10.0, v * 10.0);
+            let d = known.iter().map(|o| o.shape.distance_to_point(p)).fold(f64::INFINITY, f64::min);
+            if d < s.growth() {
+                prop_assert!(!cs.is_point_free(p), "{:?} is {} from an obstacle but free", p, d);
+            }
+            if d > s.growth() + cs.chord_error() + 1e-9 && cs.is_point_free(p) {
+                prop_assert!(cs.clearance(p) > 0.0);
+            }
+        }
+    }
+}
