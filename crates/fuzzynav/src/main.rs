@@ -5,6 +5,7 @@
 
 mod cmd;
 mod figure;
+mod plan_figure;
 
 use clap::{Parser, Subcommand};
 

@@ -4,6 +4,7 @@
 #![deny(missing_docs)]
 
 pub mod anyangle;
+pub mod bridge;
 pub mod budget;
 pub mod error;
 pub mod grid;
@@ -14,6 +15,7 @@ pub mod planner;
 pub mod potential;
 pub mod quadtree;
 pub mod raster;
+pub mod scenes;
 pub mod space;
 pub mod visgraph;
 pub mod visibility;

@@ -162,6 +162,106 @@ impl std::str::FromStr for PlannerKind {
     }
 }
 
+/// The parameter names [`build_planner`] accepts for `kind`.
+pub fn parameter_names(kind: PlannerKind) -> &'static [&'static str] {
+    match kind {
+        PlannerKind::Warren => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "epsilon",
+            "forcing",
+            "seed",
+            "max_goals",
+        ],
+        PlannerKind::Visibility => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "full_graph",
+        ],
+        PlannerKind::Grid | PlannerKind::Theta => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "resolution",
+        ],
+        PlannerKind::Potential => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "step",
+            "influence",
+            "repulsion",
+            "patience",
+        ],
+        PlannerKind::Quadtree => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "min_cell",
+        ],
+    }
+}
+
+impl From<fuzzynav_world::PlannerKind> for PlannerKind {
+    fn from(k: fuzzynav_world::PlannerKind) -> Self {
+        use fuzzynav_world::PlannerKind as W;
+        match k {
+            W::Warren => PlannerKind::Warren,
+            W::Visibility => PlannerKind::Visibility,
+            W::Grid => PlannerKind::Grid,
+            W::Theta => PlannerKind::Theta,
+            W::Potential => PlannerKind::Potential,
+            W::Quadtree => PlannerKind::Quadtree,
+        }
+    }
+}
+
+/// Build planner `kind` from a scenario's `[planner]` table: Warren's
+/// `epsilon`, the grid planners' `resolution` (also the quadtree's smallest
+/// cell), the scenario's `seed` for Warren's random push, and
+/// `[planner.options]`. With `strict`, an option `kind` does not take is an
+/// error; otherwise (planning with a planner other than the scenario's)
+/// such options are skipped.
+pub fn planner_from_settings(
+    kind: PlannerKind,
+    settings: &fuzzynav_world::PlannerSettings,
+    seed: u64,
+    strict: bool,
+) -> Result<Box<dyn Planner>, PlanError> {
+    let names = parameter_names(kind);
+    let mut params: Vec<(String, f64)> = Vec::new();
+    match kind {
+        PlannerKind::Warren => {
+            params.push(("epsilon".into(), settings.epsilon));
+            params.push(("seed".into(), seed as f64));
+        }
+        PlannerKind::Grid | PlannerKind::Theta => {
+            params.push(("resolution".into(), settings.resolution))
+        }
+        PlannerKind::Quadtree => params.push(("min_cell".into(), settings.resolution)),
+        _ => {}
+    }
+    for (k, v) in &settings.options {
+        if names.contains(&k.as_str()) {
+            params.retain(|(p, _)| p != k);
+            params.push((k.clone(), *v));
+        } else if strict {
+            return Err(PlanError::BadParameter(format!(
+                "{kind}: unknown option `{k}` in [planner.options] (it takes: {})",
+                names.join(", ")
+            )));
+        }
+    }
+    build_planner(kind, &params)
+}
+
 /// Build a planner by kind with named numeric parameters (unknown names
 /// are an error, so typos in a scenario file are caught):
 ///

@@ -130,47 +130,50 @@ fn run_grid(a: GridArgs) -> anyhow::Result<()> {
     )
 }
 
+/// Start and goal in half-cell units, the reference length, whether it is
+/// exact (tsv) or an upper bound (scen), and the file line.
+type AnyAngleRow = ((i64, i64), (i64, i64), f64, bool, usize);
+
 fn run_anyangle(a: AnyAngleArgs) -> anyhow::Result<()> {
     let grid = movingai::load_map(&a.map)?;
     let name = a.problems.display().to_string();
     // (start, goal) in half-cell units, the reference, whether it is exact.
-    let problems: Vec<((i64, i64), (i64, i64), f64, bool, usize)> =
-        match a.problems.extension().and_then(|e| e.to_str()) {
-            Some("tsv") => {
-                let ps = movingai::load_anyangle_tsv(&a.problems)?;
-                for p in &ps {
-                    for (what, (x, y)) in [("start", p.start), ("goal", p.goal)] {
-                        if x > grid.width() || y > grid.height() {
-                            bail!(
-                                "{name}:{}: {what} corner ({x}, {y}) lies outside the {}×{} map",
-                                p.line,
-                                grid.width(),
-                                grid.height()
-                            );
-                        }
+    let problems: Vec<AnyAngleRow> = match a.problems.extension().and_then(|e| e.to_str()) {
+        Some("tsv") => {
+            let ps = movingai::load_anyangle_tsv(&a.problems)?;
+            for p in &ps {
+                for (what, (x, y)) in [("start", p.start), ("goal", p.goal)] {
+                    if x > grid.width() || y > grid.height() {
+                        bail!(
+                            "{name}:{}: {what} corner ({x}, {y}) lies outside the {}×{} map",
+                            p.line,
+                            grid.width(),
+                            grid.height()
+                        );
                     }
                 }
-                ps.iter()
-                    .map(|p| {
-                        let h = |c: (u32, u32)| (2 * c.0 as i64, 2 * c.1 as i64);
-                        (h(p.start), h(p.goal), p.euclid_length, true, p.line)
-                    })
-                    .collect()
             }
-            Some("scen") => {
-                let ps = movingai::load_scen(&a.problems)?;
-                for p in &ps {
-                    movingai::check_problem(&grid, p, &name)?;
-                }
-                ps.iter()
-                    .map(|p| {
-                        let h = |c: (u32, u32)| (2 * c.0 as i64 + 1, 2 * c.1 as i64 + 1);
-                        (h(p.start), h(p.goal), p.optimal_length, false, p.line)
-                    })
-                    .collect()
+            ps.iter()
+                .map(|p| {
+                    let h = |c: (u32, u32)| (2 * c.0 as i64, 2 * c.1 as i64);
+                    (h(p.start), h(p.goal), p.euclid_length, true, p.line)
+                })
+                .collect()
+        }
+        Some("scen") => {
+            let ps = movingai::load_scen(&a.problems)?;
+            for p in &ps {
+                movingai::check_problem(&grid, p, &name)?;
             }
-            _ => bail!("{name}: problems must be a .tsv (any-angle references) or a .scen file"),
-        };
+            ps.iter()
+                .map(|p| {
+                    let h = |c: (u32, u32)| (2 * c.0 as i64 + 1, 2 * c.1 as i64 + 1);
+                    (h(p.start), h(p.goal), p.optimal_length, false, p.line)
+                })
+                .collect()
+        }
+        _ => bail!("{name}: problems must be a .tsv (any-angle references) or a .scen file"),
+    };
     let map = AnyAngleMap::new(&grid);
     let budget = Budget::unlimited();
     let mut times = Vec::with_capacity(problems.len());

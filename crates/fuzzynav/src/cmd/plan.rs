@@ -1,10 +1,237 @@
-//! `fuzzynav plan` (being built: see its issue).
+//! `fuzzynav plan SCENARIO`: plan a path on a scenario's known map with one
+//! planner (or all of them) and print way-points, length and planning time;
+//! optionally draw the result.
 
-/// Arguments of this subcommand.
+use crate::plan_figure::{self, Backdrop, Panel};
+use anyhow::{bail, Context};
+use fuzzynav_geom::{Polygon, Vec2};
+use fuzzynav_plan::planner::{parameter_names, planner_from_settings, PlannerKind};
+use fuzzynav_plan::{Path, PlanSpace, Planner};
+use fuzzynav_world::Scenario;
+use serde_json::json;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Arguments of `fuzzynav plan`.
 #[derive(clap::Args)]
-pub struct PlanArgs {}
+pub struct PlanArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+    /// Planner: warren, visibility, grid, theta, potential or quadtree
+    /// (default: the scenario's `[planner] name`).
+    #[arg(long)]
+    pub planner: Option<String>,
+    /// Plan with every planner and draw them side by side.
+    #[arg(long, conflicts_with = "planner")]
+    pub all: bool,
+    /// Write a figure (.svg or .png).
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// Planner parameter, `NAME=VALUE` (repeatable), e.g. `--set smoothing=0.2`.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn parse_sets(sets: &[String]) -> anyhow::Result<Vec<(String, f64)>> {
+    sets.iter()
+        .map(|s| {
+            let (k, v) = s
+                .split_once('=')
+                .with_context(|| format!("--set `{s}`: expected NAME=VALUE"))?;
+            let v: f64 = v
+                .trim()
+                .parse()
+                .with_context(|| format!("--set `{s}`: `{v}` is not a number"))?;
+            Ok((k.trim().to_string(), v))
+        })
+        .collect()
+}
+
+/// One planner's outcome.
+pub(crate) struct Outcome {
+    pub kind: PlannerKind,
+    pub result: Result<Path, String>,
+    pub seconds: f64,
+}
+
+fn planner_for(
+    kind: PlannerKind,
+    scenario: &Scenario,
+    sets: &[(String, f64)],
+    strict: bool,
+) -> anyhow::Result<Box<dyn Planner>> {
+    let mut settings = scenario.planner.clone();
+    let names = parameter_names(kind);
+    for (k, v) in sets {
+        if names.contains(&k.as_str()) {
+            settings.options.insert(k.clone(), *v);
+        } else if strict {
+            bail!(
+                "--set {k}: {kind} takes no such parameter (it takes: {})",
+                names.join(", ")
+            );
+        }
+    }
+    Ok(planner_from_settings(
+        kind,
+        &settings,
+        scenario.seed,
+        strict,
+    )?)
+}
 
 /// Run the subcommand.
-pub fn run(_args: PlanArgs) -> anyhow::Result<()> {
-    anyhow::bail!("`plan` is not built yet")
+pub fn run(args: PlanArgs) -> anyhow::Result<()> {
+    let scenario = Scenario::load(&args.scenario)?;
+    if let Some(f) = &args.svg {
+        crate::figure::check_extension(f)?;
+    }
+    let sets = parse_sets(&args.set)?;
+    let kinds: Vec<PlannerKind> = if args.all {
+        PlannerKind::ALL.to_vec()
+    } else if let Some(name) = &args.planner {
+        vec![name.parse::<PlannerKind>()?]
+    } else {
+        vec![scenario.planner.name.into()]
+    };
+    // Build every planner first so bad parameters fail before any work.
+    let strict = !args.all;
+    let planners = kinds
+        .iter()
+        .map(|&k| planner_for(k, &scenario, &sets, strict))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let space = fuzzynav_plan::bridge::space_from_scenario(&scenario);
+    let start = scenario.start().position();
+    let outcomes: Vec<Outcome> = kinds
+        .iter()
+        .zip(&planners)
+        .map(|(&kind, p)| {
+            let t0 = Instant::now();
+            let result = plan_via(&space, p.as_ref(), start, &scenario.waypoints);
+            Outcome {
+                kind,
+                result: result.map_err(|e| e.to_string()),
+                seconds: t0.elapsed().as_secs_f64(),
+            }
+        })
+        .collect();
+    print_outcomes(&args, &scenario, &outcomes)?;
+    if let Some(f) = &args.svg {
+        let svg = figure(&scenario, &space, &outcomes);
+        crate::figure::save(&svg, f)?;
+        if !args.json {
+            println!("figure written to {}", f.display());
+        }
+    }
+    if !args.all {
+        if let Err(e) = &outcomes[0].result {
+            bail!("{e}");
+        }
+    }
+    Ok(())
+}
+
+/// Plan through the scenario's way-points in turn.
+fn plan_via(
+    space: &PlanSpace,
+    planner: &dyn Planner,
+    start: Vec2,
+    waypoints: &[Vec2],
+) -> Result<Path, fuzzynav_plan::PlanError> {
+    let mut pts = vec![start];
+    let mut from = start;
+    for &w in waypoints {
+        let leg = planner.plan_in(space, from, w)?;
+        pts.extend_from_slice(&leg.waypoints[1..]);
+        from = w;
+    }
+    Ok(Path::new(pts))
+}
+
+fn print_outcomes(
+    args: &PlanArgs,
+    scenario: &Scenario,
+    outcomes: &[Outcome],
+) -> anyhow::Result<()> {
+    if args.json {
+        let v: Vec<_> = outcomes
+            .iter()
+            .map(|o| match &o.result {
+                Ok(p) => json!({
+                    "planner": o.kind.name(), "ok": true, "length": p.length,
+                    "waypoints": p.waypoints.iter().map(|w| [w.x, w.y]).collect::<Vec<_>>(),
+                    "seconds": o.seconds,
+                }),
+                Err(e) => {
+                    json!({"planner": o.kind.name(), "ok": false, "error": e, "seconds": o.seconds})
+                }
+            })
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&json!({"scenario": scenario.source, "plans": v}))?
+        );
+        return Ok(());
+    }
+    for o in outcomes {
+        match &o.result {
+            Ok(p) => {
+                println!(
+                    "{}: {} way-points, length {:.3} m, planned in {:.3} ms",
+                    o.kind,
+                    p.waypoints.len(),
+                    p.length,
+                    o.seconds * 1e3
+                );
+                for w in &p.waypoints {
+                    println!("  {:.3} {:.3}", w.x, w.y);
+                }
+            }
+            Err(e) => println!("{}: failed after {:.3} ms: {e}", o.kind, o.seconds * 1e3),
+        }
+    }
+    Ok(())
+}
+
+fn figure(scenario: &Scenario, space: &PlanSpace, outcomes: &[Outcome]) -> String {
+    let obstacles: Vec<Polygon> = scenario
+        .known
+        .iter()
+        .map(|o| o.shape.to_polygon(0.005))
+        .collect();
+    let backdrop = Backdrop {
+        arena: scenario.arena.bounds(),
+        obstacles: &obstacles,
+        grown: space.obstacles(),
+        start: scenario.start().position(),
+        goal: scenario.goal(),
+    };
+    let panels: Vec<Panel> = outcomes
+        .iter()
+        .map(|o| {
+            let color = plan_figure::COLORS[PlannerKind::ALL
+                .iter()
+                .position(|k| *k == o.kind)
+                .unwrap_or(0)];
+            match &o.result {
+                Ok(p) => Panel {
+                    title: o.kind.name().to_string(),
+                    note: format!("{:.2} m, {:.2} ms", p.length, o.seconds * 1e3),
+                    path: p.waypoints.clone(),
+                    color,
+                },
+                Err(e) => Panel {
+                    title: o.kind.name().to_string(),
+                    note: e.chars().take(90).collect(),
+                    path: Vec::new(),
+                    color,
+                },
+            }
+        })
+        .collect();
+    let columns = if panels.len() > 3 { 3 } else { panels.len() };
+    plan_figure::draw(&backdrop, &panels, columns, 360.0)
 }
