@@ -210,7 +210,7 @@ mod tests {
         // Along the top edge of the first square.
         assert!(s.is_segment_free(Vec2::new(1.0, 4.0), Vec2::new(5.0, 4.0)));
         // Through a corner only.
-        assert!(s.is_segment_free(Vec2::new(1.0, 5.0), Vec2::new(5.0, 1.0)));
+        assert!(s.is_segment_free(Vec2::new(3.0, 5.0), Vec2::new(5.0, 3.0)));
         assert!(!s.is_segment_free(Vec2::new(1.0, 3.0), Vec2::new(9.0, 3.0)));
         assert!(!s.is_segment_free(Vec2::new(1.0, 3.0), Vec2::new(11.0, 3.0)));
     }
