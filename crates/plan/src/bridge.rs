@@ -79,3 +79,16 @@ pub fn space_from_scenario(s: &Scenario) -> PlanSpace {
     };
     PlanSpace::new(polys, labels, bounds)
 }
+
+/// The planning space of workspace obstacles in a walled arena, grown by `growth`.
+pub fn space_from_obstacles(obstacles: &[Polygon], arena: Rect, growth: f64) -> PlanSpace {
+    let polys: Vec<Polygon> = obstacles.iter().map(|o| grow_hull(o, growth)).collect();
+    let labels = (0..polys.len()).map(|i| format!("obstacle #{i}")).collect();
+    let g = growth.max(0.0);
+    let bounds = if arena.width() > 2.0 * g && arena.height() > 2.0 * g {
+        Rect::from_corners(arena.min + Vec2::new(g, g), arena.max - Vec2::new(g, g))
+    } else {
+        arena
+    };
+    PlanSpace::new(polys, labels, bounds)
+}

@@ -323,3 +323,24 @@ pub fn generate(kind: SceneKind, count: usize, seed: u64) -> Scene {
 pub fn arena(scene: &Scene) -> Rect {
     Rect::from_corners(Vec2::ZERO, v(scene.size, scene.size))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_kind_generates_valid_obstacles_deterministically() {
+        for kind in SceneKind::ALL {
+            for seed in 0..5 {
+                let a = generate(kind, 30, seed);
+                let b = generate(kind, 30, seed);
+                assert!(
+                    !a.obstacles.is_empty(),
+                    "{kind:?} seed {seed}: no obstacles"
+                );
+                assert_eq!(a.obstacles, b.obstacles);
+                assert_eq!((a.start, a.goal), (b.start, b.goal));
+            }
+        }
+    }
+}

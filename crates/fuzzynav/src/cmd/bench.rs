@@ -4,10 +4,16 @@
 //! struct and `run_*` function; to add one, add a variant and a match arm.
 
 use anyhow::{bail, Context};
+use fuzzynav_geom::Vec2;
 use fuzzynav_plan::anyangle::AnyAngleMap;
+use fuzzynav_plan::bridge;
 use fuzzynav_plan::budget::Budget;
 use fuzzynav_plan::grid_search::GridSearch;
 use fuzzynav_plan::movingai;
+use fuzzynav_plan::planner::{build_planner, PlannerKind};
+use fuzzynav_plan::scenes::{self, SceneKind};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -22,6 +28,10 @@ pub enum BenchCommand {
     /// map's blocked cells) on a `.tsv` of reference lengths (tolerance 1e-4)
     /// or on a `.scen` (cell centres; checked against the octile bound).
     Anyangle(AnyAngleArgs),
+    /// Every planner on random scenes (convex, concave, merged clusters,
+    /// corridors, mazes, spirals): success rate, length relative to the
+    /// visibility optimum, planning-time percentiles.
+    Planners(PlannersArgs),
 }
 
 /// Arguments of `bench grid`.
@@ -53,6 +63,7 @@ pub fn run(command: BenchCommand) -> anyhow::Result<()> {
     match command {
         BenchCommand::Grid(a) => run_grid(a),
         BenchCommand::Anyangle(a) => run_anyangle(a),
+        BenchCommand::Planners(a) => run_planners(a),
     }
 }
 
@@ -277,6 +288,280 @@ fn report(
     let bad = v["mismatches"].as_u64().unwrap_or(0);
     if bad > 0 {
         bail!("{bad} mismatches");
+    }
+    Ok(())
+}
+
+/// Arguments of `bench planners`.
+#[derive(clap::Args)]
+pub struct PlannersArgs {
+    /// Number of random scenes.
+    #[arg(long, default_value_t = 500)]
+    pub n: usize,
+    /// Seed of the scene generator.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Robot radius plus margin the obstacles are grown by, metres.
+    #[arg(long, default_value_t = 0.2)]
+    pub growth: f64,
+    /// Cell size of the grid, Theta* and quadtree planners, metres.
+    #[arg(long, default_value_t = 0.1)]
+    pub resolution: f64,
+    /// Time limit per planning call, seconds.
+    #[arg(long, default_value_t = 5.0)]
+    pub time_limit: f64,
+    /// Write the success-rate plot here (.svg or .png).
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Print one JSON object instead of tables.
+    #[arg(long)]
+    pub json: bool,
+}
+
+struct Trial {
+    kind: SceneKind,
+    solvable: bool,
+    optimum: Option<f64>,
+    /// Per planner: length or error class, seconds.
+    results: Vec<(Result<f64, String>, f64)>,
+}
+
+fn error_class(e: &fuzzynav_plan::PlanError) -> String {
+    use fuzzynav_plan::warren::WarrenFailure as W;
+    use fuzzynav_plan::PlanError as E;
+    match e {
+        E::NoPath { .. } => "no path".into(),
+        E::Budget { .. } => "budget".into(),
+        E::LocalMinimum { .. } => "local minimum".into(),
+        E::Warren(W::Converged { .. }) => "converged".into(),
+        E::Warren(W::Cycle { .. }) => "cycle".into(),
+        E::Warren(W::GoalBlocked { .. }) => "goal blocked".into(),
+        E::Warren(W::TooManyGoals { .. }) => "too many goals".into(),
+        E::CollidingPath { .. } => "colliding path withheld".into(),
+        other => other.to_string(),
+    }
+}
+
+fn free_point_near(
+    space: &fuzzynav_plan::PlanSpace,
+    p: Vec2,
+    rng: &mut ChaCha8Rng,
+) -> Option<Vec2> {
+    if space.is_point_free(p) {
+        return Some(p);
+    }
+    let b = space.bounds();
+    for k in 0..400 {
+        let r = 0.05 * (k as f64 + 1.0);
+        let q = p + Vec2::new(rng.gen_range(-r..r), rng.gen_range(-r..r));
+        let q = Vec2::new(q.x.clamp(b.min.x, b.max.x), q.y.clamp(b.min.y, b.max.y));
+        if space.is_point_free(q) {
+            return Some(q);
+        }
+    }
+    None
+}
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    if sorted.is_empty() {
+        return f64::NAN;
+    }
+    sorted[((sorted.len() - 1) as f64 * p).round() as usize]
+}
+
+fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
+    if let Some(f) = &a.plot {
+        crate::figure::check_extension(f)?;
+    }
+    if a.n == 0 {
+        bail!("--n must be at least 1");
+    }
+    let params = |kind: PlannerKind| -> Vec<(String, f64)> {
+        let mut p = vec![("time_limit".to_string(), a.time_limit)];
+        match kind {
+            PlannerKind::Grid | PlannerKind::Theta => p.push(("resolution".into(), a.resolution)),
+            PlannerKind::Quadtree => p.push(("min_cell".into(), a.resolution)),
+            _ => {}
+        }
+        p
+    };
+    let planners = PlannerKind::ALL
+        .iter()
+        .map(|&k| build_planner(k, &params(k)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let vis = PlannerKind::ALL
+        .iter()
+        .position(|k| *k == PlannerKind::Visibility)
+        .expect("listed");
+    let mut rng = ChaCha8Rng::seed_from_u64(a.seed);
+    let mut trials = Vec::with_capacity(a.n);
+    let mut skipped = 0usize;
+    for i in 0..a.n {
+        let kind = SceneKind::ALL[i % SceneKind::ALL.len()];
+        let count = rng.gen_range(1..=100);
+        let scene = scenes::generate(kind, count, rng.gen());
+        let space = bridge::space_from_obstacles(&scene.obstacles, scenes::arena(&scene), a.growth);
+        let (Some(start), Some(goal)) = (
+            free_point_near(&space, scene.start, &mut rng),
+            free_point_near(&space, scene.goal, &mut rng),
+        ) else {
+            skipped += 1;
+            continue;
+        };
+        let mut results = Vec::with_capacity(planners.len());
+        for p in &planners {
+            let t0 = Instant::now();
+            let r = p.plan_in(&space, start, goal);
+            let dt = t0.elapsed().as_secs_f64();
+            results.push((r.map(|p| p.length).map_err(|e| error_class(&e)), dt));
+        }
+        let optimum = results[vis].0.as_ref().ok().copied();
+        let solvable = optimum.is_some() || !matches!(&results[vis].0, Err(c) if c == "no path");
+        trials.push(Trial {
+            kind,
+            solvable,
+            optimum,
+            results,
+        });
+    }
+    let mut per_planner = Vec::new();
+    for (pi, &pk) in PlannerKind::ALL.iter().enumerate() {
+        let solvable: Vec<&Trial> = trials.iter().filter(|t| t.solvable).collect();
+        let ok = solvable.iter().filter(|t| t.results[pi].0.is_ok()).count();
+        let unsolvable: Vec<&Trial> = trials.iter().filter(|t| !t.solvable).collect();
+        let proved = unsolvable
+            .iter()
+            .filter(|t| matches!(&t.results[pi].0, Err(c) if c == "no path"))
+            .count();
+        let mut ratios: Vec<f64> = trials
+            .iter()
+            .filter_map(|t| match (&t.results[pi].0, t.optimum) {
+                (Ok(l), Some(o)) if o > 0.0 => Some(l / o),
+                _ => None,
+            })
+            .collect();
+        ratios.sort_by(f64::total_cmp);
+        let mut times: Vec<f64> = trials.iter().map(|t| t.results[pi].1 * 1e3).collect();
+        times.sort_by(f64::total_cmp);
+        let mut failures = std::collections::BTreeMap::<String, usize>::new();
+        for t in trials.iter().filter(|t| t.solvable) {
+            if let Err(c) = &t.results[pi].0 {
+                *failures.entry(c.clone()).or_default() += 1;
+            }
+        }
+        let by_kind: serde_json::Map<String, serde_json::Value> = SceneKind::ALL
+            .iter()
+            .map(|&k| {
+                let ts: Vec<&&Trial> = solvable.iter().filter(|t| t.kind == k).collect();
+                let ok = ts.iter().filter(|t| t.results[pi].0.is_ok()).count();
+                let rate = if ts.is_empty() {
+                    f64::NAN
+                } else {
+                    ok as f64 / ts.len() as f64
+                };
+                (k.name().to_string(), json!(rate))
+            })
+            .collect();
+        per_planner.push(json!({
+            "planner": pk.name(),
+            "success_rate": if solvable.is_empty() { f64::NAN } else { ok as f64 / solvable.len() as f64 },
+            "success_by_scene": by_kind,
+            "no_path_proved": format!("{proved}/{}", unsolvable.len()),
+            "length_ratio": {"mean": if ratios.is_empty() { f64::NAN } else { ratios.iter().sum::<f64>() / ratios.len() as f64 },
+                             "median": percentile(&ratios, 0.5), "p95": percentile(&ratios, 0.95), "max": percentile(&ratios, 1.0)},
+            "time_ms": {"p50": percentile(&times, 0.5), "p90": percentile(&times, 0.9), "p99": percentile(&times, 0.99), "max": percentile(&times, 1.0)},
+            "failures": failures,
+        }));
+    }
+    let solvable = trials.iter().filter(|t| t.solvable).count();
+    let v = json!({
+        "benchmark": "planners", "scenes": trials.len(), "skipped_no_free_start_or_goal": skipped,
+        "solvable": solvable, "seed": a.seed, "growth": a.growth, "resolution": a.resolution,
+        "build": build_profile(), "planners": per_planner,
+    });
+    if let Some(f) = &a.plot {
+        let cats: Vec<String> = SceneKind::ALL
+            .iter()
+            .map(|k| k.name().to_string())
+            .collect();
+        let series: Vec<(String, &'static str, Vec<f64>)> = per_planner
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let vals = SceneKind::ALL
+                    .iter()
+                    .map(|k| p["success_by_scene"][k.name()].as_f64().unwrap_or(0.0) * 100.0)
+                    .collect();
+                (
+                    p["planner"].as_str().unwrap_or("?").to_string(),
+                    crate::plan_figure::COLORS[i],
+                    vals,
+                )
+            })
+            .collect();
+        let title = format!(
+            "Planner success rate by scene kind ({} scenes, seed {}, growth {} m)",
+            trials.len(),
+            a.seed,
+            a.growth
+        );
+        crate::figure::save(
+            &crate::plan_figure::bar_chart(&title, &cats, &series, 100.0, "%"),
+            f,
+        )?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    println!(
+        "{} scenes ({} solvable, {} skipped: no free start/goal), seed {}, growth {} m, resolution {} m, {} build",
+        trials.len(),
+        solvable,
+        skipped,
+        a.seed,
+        a.growth,
+        a.resolution,
+        build_profile()
+    );
+    println!(
+        "{:<11} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}  failures",
+        "planner", "success", "no-path", "len/opt", "len p95", "t p50 ms", "t p90 ms", "t p99 ms"
+    );
+    for p in &per_planner {
+        let f = |x: &serde_json::Value| x.as_f64().unwrap_or(f64::NAN);
+        let failures: Vec<String> = p["failures"]
+            .as_object()
+            .map(|m| m.iter().map(|(k, n)| format!("{k} {n}")).collect())
+            .unwrap_or_default();
+        println!(
+            "{:<11} {:>7.1}% {:>9} {:>9.3} {:>9.3} {:>9.3} {:>9.3} {:>9.3}  {}",
+            p["planner"].as_str().unwrap_or("?"),
+            f(&p["success_rate"]) * 100.0,
+            p["no_path_proved"].as_str().unwrap_or("?"),
+            f(&p["length_ratio"]["mean"]),
+            f(&p["length_ratio"]["p95"]),
+            f(&p["time_ms"]["p50"]),
+            f(&p["time_ms"]["p90"]),
+            f(&p["time_ms"]["p99"]),
+            failures.join(", ")
+        );
+    }
+    println!("\nsuccess rate by scene kind (solvable scenes):");
+    print!("{:<11}", "planner");
+    for k in SceneKind::ALL {
+        print!(" {:>10}", k.name());
+    }
+    println!();
+    for p in &per_planner {
+        print!("{:<11}", p["planner"].as_str().unwrap_or("?"));
+        for k in SceneKind::ALL {
+            print!(
+                " {:>9.1}%",
+                p["success_by_scene"][k.name()].as_f64().unwrap_or(f64::NAN) * 100.0
+            );
+        }
+        println!();
     }
     Ok(())
 }
