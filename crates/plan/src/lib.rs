@@ -6,6 +6,7 @@
 pub mod anyangle;
 pub mod bridge;
 pub mod budget;
+pub mod cspace;
 pub mod error;
 pub mod grid;
 pub mod grid_search;
