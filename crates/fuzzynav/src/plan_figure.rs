@@ -49,7 +49,7 @@ pub fn draw(backdrop: &Backdrop, panels: &[Panel], columns: usize, panel_px: f64
     let a = backdrop.arena;
     let scale = panel_px / a.width().max(a.height());
     let (pw, ph) = (a.width() * scale, a.height() * scale);
-    let head = 40.0;
+    let head = 46.0;
     let gap = 16.0;
     let width = columns as f64 * (pw + gap) + gap;
     let height = rows as f64 * (ph + head + gap) + gap;
@@ -76,21 +76,31 @@ pub fn draw(backdrop: &Backdrop, panels: &[Panel], columns: usize, panel_px: f64
             s,
             r#"<text x="{:.1}" y="{:.1}" font-size="15" font-weight="bold">{}</text>"#,
             ox,
-            oy - 22.0,
+            oy - 26.0,
             escape(&panel.title)
         );
-        let _ = writeln!(
-            s,
-            r#"<text x="{:.1}" y="{:.1}" font-size="11" fill="{}">{}</text>"#,
-            ox,
-            oy - 6.0,
-            if panel.path.is_empty() {
-                "#b00"
-            } else {
-                "#333"
-            },
-            escape(&panel.note)
-        );
+        // The note in up to two lines that fit the panel.
+        let per_line = (pw / 6.3) as usize;
+        let chars: Vec<char> = panel.note.chars().collect();
+        let lines: Vec<String> = chars
+            .chunks(per_line.max(10))
+            .take(2)
+            .map(|c| c.iter().collect())
+            .collect();
+        for (li, line) in lines.iter().enumerate() {
+            let _ = writeln!(
+                s,
+                r#"<text x="{:.1}" y="{:.1}" font-size="10" fill="{}">{}</text>"#,
+                ox,
+                oy - 16.0 + 12.0 * li as f64 - if lines.len() > 1 { 0.0 } else { -10.0 },
+                if panel.path.is_empty() {
+                    "#b00"
+                } else {
+                    "#333"
+                },
+                escape(line)
+            );
+        }
         let _ = writeln!(
             s,
             r##"<rect x="{ox:.1}" y="{oy:.1}" width="{pw:.1}" height="{ph:.1}" fill="#fafafa" stroke="#444"/>"##

@@ -1,6 +1,7 @@
 //! The one planner interface, its options, and building planners by name.
 
 use crate::budget::Budget;
+use crate::cspace::ConfigSpace;
 use crate::error::PlanError;
 use crate::path::{polyline_length, shortcut, smooth_corners, validate, Path};
 use crate::space::PlanSpace;
@@ -70,6 +71,30 @@ pub trait Planner: Send + Sync {
         validate(space, self.name(), &points)?;
         debug_assert!(polyline_length(&points).is_finite());
         Ok(Path::new(points))
+    }
+
+    /// Plan from `start` to `goal` in a configuration space. The path is
+    /// checked once more with the configuration space's own segment test
+    /// before it is returned.
+    fn plan(&self, cspace: &ConfigSpace, start: Vec2, goal: Vec2) -> Result<Path, PlanError> {
+        let space = PlanSpace::from_cspace(cspace);
+        let path = self.plan_in(&space, start, goal)?;
+        for (k, w) in path.waypoints.windows(2).enumerate() {
+            if !cspace.is_segment_free(w[0], w[1]) {
+                let obstacle = cspace
+                    .obstacles_on_segment(w[0], w[1])
+                    .first()
+                    .map_or("the arena walls".to_string(), |&o| {
+                        space.label(o).to_string()
+                    });
+                return Err(PlanError::CollidingPath {
+                    planner: self.name(),
+                    segment: k,
+                    obstacle,
+                });
+            }
+        }
+        Ok(path)
     }
 }
 

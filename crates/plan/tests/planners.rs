@@ -334,3 +334,52 @@ proptest! {
         }
     }
 }
+
+const SCENE: &str = r#"
+goal = [7.0, 5.0]
+[arena]
+width = 8.0
+height = 6.0
+[robot]
+start = { x = 1.0, y = 1.0 }
+radius = 0.2
+[planner]
+margin = 0.05
+merge_gap = 0.1
+[[known]]
+id = "desk"
+polygon = [[2.5, 1.5], [4.0, 1.5], [4.0, 3.5], [3.4, 3.5], [3.4, 2.2], [2.5, 2.2]]
+[[known]]
+id = "cabinet"
+rectangle = { center = [4.55, 3.0], size = [0.5, 1.2], angle = 0 }
+[[known]]
+id = "pillar"
+circle = { center = [6.0, 2.0], radius = 0.25 }
+"#;
+
+#[test]
+fn every_planner_plans_in_a_scenario_configuration_space() {
+    use fuzzynav_plan::cspace::ConfigSpace;
+    use fuzzynav_world::Scenario;
+    let s = Scenario::from_toml_str(SCENE, "scene.toml").unwrap();
+    let cs = ConfigSpace::from_scenario(&s).unwrap();
+    let (a, b) = (s.start().position(), s.goal());
+    let best = planner(PlannerKind::Visibility)
+        .plan(&cs, a, b)
+        .unwrap()
+        .length;
+    for kind in PlannerKind::ALL {
+        let p = planner(kind)
+            .plan(&cs, a, b)
+            .unwrap_or_else(|e| panic!("{kind}: {e}"));
+        for w in p.waypoints.windows(2) {
+            assert!(cs.is_segment_free(w[0], w[1]), "{kind}: {w:?}");
+        }
+        assert!(p.length >= best - 1e-6, "{kind}");
+    }
+    // Start inside the merged desk+cabinet obstacle: the message names both.
+    let e = planner(PlannerKind::Grid)
+        .plan(&cs, v(4.2, 3.0), b)
+        .unwrap_err();
+    assert!(e.to_string().contains("cabinet+desk"), "{e}");
+}

@@ -304,6 +304,9 @@ pub struct PlannersArgs {
     /// Robot radius plus margin the obstacles are grown by, metres.
     #[arg(long, default_value_t = 0.2)]
     pub growth: f64,
+    /// Grown obstacles closer than this are merged, metres.
+    #[arg(long, default_value_t = 0.1)]
+    pub merge_gap: f64,
     /// Cell size of the grid, Theta* and quadtree planners, metres.
     #[arg(long, default_value_t = 0.1)]
     pub resolution: f64,
@@ -400,7 +403,18 @@ fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
         let kind = SceneKind::ALL[i % SceneKind::ALL.len()];
         let count = rng.gen_range(1..=100);
         let scene = scenes::generate(kind, count, rng.gen());
-        let space = bridge::space_from_obstacles(&scene.obstacles, scenes::arena(&scene), a.growth);
+        let (cspace, space) = bridge::space_from_obstacles(
+            &scene.obstacles,
+            scenes::arena(&scene),
+            a.growth,
+            a.merge_gap,
+        )
+        .with_context(|| {
+            format!(
+                "scene {i} ({}): building the configuration space",
+                kind.name()
+            )
+        })?;
         let (Some(start), Some(goal)) = (
             free_point_near(&space, scene.start, &mut rng),
             free_point_near(&space, scene.goal, &mut rng),
@@ -411,7 +425,7 @@ fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
         let mut results = Vec::with_capacity(planners.len());
         for p in &planners {
             let t0 = Instant::now();
-            let r = p.plan_in(&space, start, goal);
+            let r = p.plan(&cspace, start, goal);
             let dt = t0.elapsed().as_secs_f64();
             results.push((r.map(|p| p.length).map_err(|e| error_class(&e)), dt));
         }

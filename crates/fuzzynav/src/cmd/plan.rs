@@ -5,6 +5,7 @@
 use crate::plan_figure::{self, Backdrop, Panel};
 use anyhow::{bail, Context};
 use fuzzynav_geom::{Polygon, Vec2};
+use fuzzynav_plan::cspace::ConfigSpace;
 use fuzzynav_plan::planner::{parameter_names, planner_from_settings, PlannerKind};
 use fuzzynav_plan::{Path, PlanSpace, Planner};
 use fuzzynav_world::Scenario;
@@ -103,14 +104,15 @@ pub fn run(args: PlanArgs) -> anyhow::Result<()> {
         .iter()
         .map(|&k| planner_for(k, &scenario, &sets, strict))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    let space = fuzzynav_plan::bridge::space_from_scenario(&scenario);
+    let (cspace, space) = fuzzynav_plan::bridge::space_from_scenario(&scenario)
+        .with_context(|| format!("{}: building the configuration space", scenario.source))?;
     let start = scenario.start().position();
     let outcomes: Vec<Outcome> = kinds
         .iter()
         .zip(&planners)
         .map(|(&kind, p)| {
             let t0 = Instant::now();
-            let result = plan_via(&space, p.as_ref(), start, &scenario.waypoints);
+            let result = plan_via(&cspace, p.as_ref(), start, &scenario.waypoints);
             Outcome {
                 kind,
                 result: result.map_err(|e| e.to_string()),
@@ -136,7 +138,7 @@ pub fn run(args: PlanArgs) -> anyhow::Result<()> {
 
 /// Plan through the scenario's way-points in turn.
 fn plan_via(
-    space: &PlanSpace,
+    cspace: &ConfigSpace,
     planner: &dyn Planner,
     start: Vec2,
     waypoints: &[Vec2],
@@ -144,7 +146,7 @@ fn plan_via(
     let mut pts = vec![start];
     let mut from = start;
     for &w in waypoints {
-        let leg = planner.plan_in(space, from, w)?;
+        let leg = planner.plan(cspace, from, w)?;
         pts.extend_from_slice(&leg.waypoints[1..]);
         from = w;
     }
@@ -225,7 +227,7 @@ fn figure(scenario: &Scenario, space: &PlanSpace, outcomes: &[Outcome]) -> Strin
                 },
                 Err(e) => Panel {
                     title: o.kind.name().to_string(),
-                    note: e.chars().take(90).collect(),
+                    note: e.clone(),
                     path: Vec::new(),
                     color,
                 },

@@ -1,0 +1,190 @@
+//! `fuzzynav plan` and `fuzzynav bench grid|anyangle|planners` from the
+//! outside: exit codes, output, files written (or not).
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_fuzzynav"))
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+fn conformance() -> PathBuf {
+    let dir = std::env::var_os("FUZZYNAV_CONFORMANCE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("../shared/conformance"));
+    assert!(
+        dir.join("movingai").is_dir(),
+        "conformance data missing at {} (set FUZZYNAV_CONFORMANCE)",
+        dir.display()
+    );
+    dir
+}
+
+fn run(cmd: &mut Command) -> (Output, String, String) {
+    let out = cmd.output().expect("binary runs");
+    let so = String::from_utf8_lossy(&out.stdout).to_string();
+    let se = String::from_utf8_lossy(&out.stderr).to_string();
+    (out, so, se)
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("fuzzynav-cli-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+#[test]
+fn plan_prints_waypoints_length_and_time() {
+    let (out, so, se) = run(bin()
+        .arg("plan")
+        .arg(root().join("scenarios/example.toml"))
+        .args(["--planner", "visibility"]));
+    assert!(out.status.success(), "{se}");
+    assert!(so.starts_with("visibility: "), "{so}");
+    assert!(so.contains("length") && so.contains(" ms"), "{so}");
+    assert!(
+        so.lines().filter(|l| l.starts_with("  ")).count() >= 2,
+        "{so}"
+    );
+}
+
+#[test]
+fn plan_all_draws_every_planner() {
+    let f = tmp("all.svg");
+    let (out, so, se) = run(bin()
+        .arg("plan")
+        .arg(root().join("scenarios/example.toml"))
+        .arg("--all")
+        .arg("--svg")
+        .arg(&f));
+    assert!(out.status.success(), "{se}");
+    let svg = std::fs::read_to_string(&f).unwrap();
+    for name in [
+        "warren",
+        "visibility",
+        "grid",
+        "theta",
+        "potential",
+        "quadtree",
+    ] {
+        assert!(so.contains(&format!("{name}:")), "{so}");
+        assert!(svg.contains(&format!(">{name}<")), "{name} panel missing");
+    }
+}
+
+#[test]
+fn plan_json_is_parseable() {
+    let (out, so, se) = run(bin()
+        .arg("plan")
+        .arg(root().join("scenarios/example.toml"))
+        .args(["--planner", "grid", "--set", "resolution=0.1", "--json"]));
+    assert!(out.status.success(), "{se}");
+    let v: serde_json::Value = serde_json::from_str(&so).unwrap();
+    assert_eq!(v["plans"][0]["planner"], "grid");
+    assert!(v["plans"][0]["length"].as_f64().unwrap() > 6.0);
+}
+
+#[test]
+fn bad_input_fails_with_one_message_and_writes_nothing() {
+    let f = tmp("never.svg");
+    let (out, _, se) = run(bin()
+        .arg("plan")
+        .arg(root().join("scenarios/example.toml"))
+        .args(["--planner", "dijkstra", "--svg"])
+        .arg(&f));
+    assert!(!out.status.success());
+    assert!(se.contains("unknown planner `dijkstra`"), "{se}");
+    assert!(!f.exists());
+    let (out, _, se) = run(bin()
+        .arg("plan")
+        .arg(root().join("scenarios/example.toml"))
+        .args(["--planner", "grid", "--set", "resolutoin=0.1"]));
+    assert!(!out.status.success());
+    assert!(se.contains("resolutoin"), "{se}");
+    let (out, _, se) = run(bin()
+        .arg("plan")
+        .arg(root().join("scenarios/example.toml"))
+        .args(["--svg", "figure.txt"]));
+    assert!(!out.status.success());
+    assert!(se.contains("figure.txt"), "{se}");
+}
+
+#[test]
+fn bench_grid_reports_zero_mismatches_on_moving_ai() {
+    let d = conformance().join("movingai");
+    let (out, so, se) = run(bin()
+        .args(["bench", "grid"])
+        .arg(d.join("arena.map"))
+        .arg(d.join("arena.map.scen"))
+        .arg("--json"));
+    assert!(out.status.success(), "{se}");
+    let v: serde_json::Value = serde_json::from_str(&so).unwrap();
+    assert_eq!(v["mismatches"], 0);
+    assert_eq!(v["problems"], 130);
+    assert!(v["time_per_problem_us"]["median"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn bench_grid_fails_on_a_wrong_optimal_length_and_names_bad_lines() {
+    let d = conformance().join("movingai");
+    let scen = tmp("wrong.scen");
+    std::fs::write(
+        &scen,
+        "version 1\n0\tarena.map\t49\t49\t19\t26\t19\t29\t3.5\n",
+    )
+    .unwrap();
+    let (out, so, _) = run(bin()
+        .args(["bench", "grid"])
+        .arg(d.join("arena.map"))
+        .arg(&scen));
+    assert!(!out.status.success());
+    assert!(so.contains("1 mismatches") && so.contains("line 2"), "{so}");
+    std::fs::write(&scen, "version 1\n0\tarena.map\t49\t49\t19\t26\t19\n").unwrap();
+    let (out, _, se) = run(bin()
+        .args(["bench", "grid"])
+        .arg(d.join("arena.map"))
+        .arg(&scen));
+    assert!(!out.status.success());
+    assert!(se.contains("wrong.scen:2:"), "{se}");
+}
+
+#[test]
+fn bench_anyangle_matches_the_reference_lengths() {
+    let d = conformance();
+    let (out, so, se) = run(bin()
+        .args(["bench", "anyangle"])
+        .arg(d.join("movingai/arena.map"))
+        .arg(d.join("anyangle/arena_euclid_vs_octile.tsv"))
+        .arg("--json"));
+    assert!(out.status.success(), "{se}");
+    let v: serde_json::Value = serde_json::from_str(&so).unwrap();
+    assert_eq!(v["mismatches"], 0);
+    assert_eq!(v["problems"], 160);
+    // And on a .scen: never longer than the octile optimum.
+    let (out, so, se) = run(bin()
+        .args(["bench", "anyangle"])
+        .arg(d.join("movingai/arena.map"))
+        .arg(d.join("movingai/arena.map.scen")));
+    assert!(out.status.success(), "{se}");
+    assert!(so.contains("0 mismatches"), "{so}");
+}
+
+#[test]
+fn bench_planners_covers_every_planner_and_scene_kind() {
+    let (out, so, se) = run(bin().args(["bench", "planners", "--n", "6", "--seed", "3", "--json"]));
+    assert!(out.status.success(), "{se}");
+    let v: serde_json::Value = serde_json::from_str(&so).unwrap();
+    let planners = v["planners"].as_array().unwrap();
+    assert_eq!(planners.len(), 6);
+    let vis = planners
+        .iter()
+        .find(|p| p["planner"] == "visibility")
+        .unwrap();
+    assert_eq!(vis["success_rate"], 1.0);
+    assert_eq!(vis["length_ratio"]["max"], 1.0);
+    assert_eq!(vis["success_by_scene"].as_object().unwrap().len(), 6);
+}
