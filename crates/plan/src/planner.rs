@@ -1,6 +1,7 @@
 //! The one planner interface, its options, and building planners by name.
 
 use crate::budget::Budget;
+use crate::cspace::ConfigSpace;
 use crate::error::PlanError;
 use crate::path::{polyline_length, shortcut, smooth_corners, validate, Path};
 use crate::space::PlanSpace;
@@ -70,6 +71,30 @@ pub trait Planner: Send + Sync {
         validate(space, self.name(), &points)?;
         debug_assert!(polyline_length(&points).is_finite());
         Ok(Path::new(points))
+    }
+
+    /// Plan from `start` to `goal` in a configuration space. The path is
+    /// checked once more with the configuration space's own segment test
+    /// before it is returned.
+    fn plan(&self, cspace: &ConfigSpace, start: Vec2, goal: Vec2) -> Result<Path, PlanError> {
+        let space = PlanSpace::from_cspace(cspace);
+        let path = self.plan_in(&space, start, goal)?;
+        for (k, w) in path.waypoints.windows(2).enumerate() {
+            if !cspace.is_segment_free(w[0], w[1]) {
+                let obstacle = cspace
+                    .obstacles_on_segment(w[0], w[1])
+                    .first()
+                    .map_or("the arena walls".to_string(), |&o| {
+                        space.label(o).to_string()
+                    });
+                return Err(PlanError::CollidingPath {
+                    planner: self.name(),
+                    segment: k,
+                    obstacle,
+                });
+            }
+        }
+        Ok(path)
     }
 }
 
@@ -160,6 +185,106 @@ impl std::str::FromStr for PlannerKind {
                 ))
             })
     }
+}
+
+/// The parameter names [`build_planner`] accepts for `kind`.
+pub fn parameter_names(kind: PlannerKind) -> &'static [&'static str] {
+    match kind {
+        PlannerKind::Warren => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "epsilon",
+            "forcing",
+            "seed",
+            "max_goals",
+        ],
+        PlannerKind::Visibility => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "full_graph",
+        ],
+        PlannerKind::Grid | PlannerKind::Theta => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "resolution",
+        ],
+        PlannerKind::Potential => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "step",
+            "influence",
+            "repulsion",
+            "patience",
+        ],
+        PlannerKind::Quadtree => &[
+            "max_iterations",
+            "time_limit",
+            "shortcut",
+            "smoothing",
+            "min_cell",
+        ],
+    }
+}
+
+impl From<fuzzynav_world::PlannerKind> for PlannerKind {
+    fn from(k: fuzzynav_world::PlannerKind) -> Self {
+        use fuzzynav_world::PlannerKind as W;
+        match k {
+            W::Warren => PlannerKind::Warren,
+            W::Visibility => PlannerKind::Visibility,
+            W::Grid => PlannerKind::Grid,
+            W::Theta => PlannerKind::Theta,
+            W::Potential => PlannerKind::Potential,
+            W::Quadtree => PlannerKind::Quadtree,
+        }
+    }
+}
+
+/// Build planner `kind` from a scenario's `[planner]` table: Warren's
+/// `epsilon`, the grid planners' `resolution` (also the quadtree's smallest
+/// cell), the scenario's `seed` for Warren's random push, and
+/// `[planner.options]`. With `strict`, an option `kind` does not take is an
+/// error; otherwise (planning with a planner other than the scenario's)
+/// such options are skipped.
+pub fn planner_from_settings(
+    kind: PlannerKind,
+    settings: &fuzzynav_world::PlannerSettings,
+    seed: u64,
+    strict: bool,
+) -> Result<Box<dyn Planner>, PlanError> {
+    let names = parameter_names(kind);
+    let mut params: Vec<(String, f64)> = Vec::new();
+    match kind {
+        PlannerKind::Warren => {
+            params.push(("epsilon".into(), settings.epsilon));
+            params.push(("seed".into(), seed as f64));
+        }
+        PlannerKind::Grid | PlannerKind::Theta => {
+            params.push(("resolution".into(), settings.resolution))
+        }
+        PlannerKind::Quadtree => params.push(("min_cell".into(), settings.resolution)),
+        _ => {}
+    }
+    for (k, v) in &settings.options {
+        if names.contains(&k.as_str()) {
+            params.retain(|(p, _)| p != k);
+            params.push((k.clone(), *v));
+        } else if strict {
+            return Err(PlanError::BadParameter(format!(
+                "{kind}: unknown option `{k}` in [planner.options] (it takes: {})",
+                names.join(", ")
+            )));
+        }
+    }
+    build_planner(kind, &params)
 }
 
 /// Build a planner by kind with named numeric parameters (unknown names
