@@ -118,6 +118,7 @@ fn bench(c: &mut Criterion) {
     group.throughput(Throughput::Elements(1));
     for (name, obstacles, ring) in [
         ("tag_3_pods_50_obstacles", 50, None),
+        ("ring_16_sonars_50_obstacles", 50, Some(16)),
         ("ring_16_sonars_100_obstacles", 100, Some(16)),
     ] {
         let mut sim = Simulator::from_config(world(obstacles, ring), 1).unwrap();
