@@ -49,6 +49,12 @@ impl Aabb {
             max: self.max + d,
         }
     }
+    pub fn contains(&self, o: &Aabb) -> bool {
+        self.min.x <= o.min.x
+            && self.min.y <= o.min.y
+            && o.max.x <= self.max.x
+            && o.max.y <= self.max.y
+    }
     pub fn overlaps(&self, o: &Aabb) -> bool {
         self.min.x <= o.max.x
             && o.min.x <= self.max.x
@@ -57,11 +63,10 @@ impl Aabb {
     }
 }
 
-/// Distance along the ray `o + t·d` (d unit) to segment `ab`, with the
-/// segment's unit normal facing the ray's origin; `None` if it misses or
-/// the hit is beyond `max`.
+/// Distance along the ray `o + t·d` (d unit) to segment `ab`, if it
+/// meets it within `max`.
 #[inline]
-pub(crate) fn ray_segment(o: P, d: P, max: f64, a: P, b: P) -> Option<(f64, P)> {
+pub(crate) fn ray_segment_t(o: P, d: P, max: f64, a: P, b: P) -> Option<f64> {
     let e = b - a;
     let denom = d.cross(e);
     if denom == 0.0 {
@@ -76,19 +81,32 @@ pub(crate) fn ray_segment(o: P, d: P, max: f64, a: P, b: P) -> Option<(f64, P)> 
     if !(0.0..=1.0).contains(&u) {
         return None;
     }
+    Some(t)
+}
+
+/// Unit normal of segment `ab` facing against direction `d`.
+#[inline]
+pub(crate) fn segment_normal(d: P, a: P, b: P) -> P {
+    let e = b - a;
     let len = e.length();
-    let mut n = P::new(-e.y / len, e.x / len);
+    let n = P::new(-e.y / len, e.x / len);
     if n.dot(d) > 0.0 {
-        n = -n;
+        -n
+    } else {
+        n
     }
-    Some((t, n))
+}
+
+/// [`ray_segment_t`] with the segment's unit normal facing the ray origin.
+#[cfg(test)]
+pub(crate) fn ray_segment(o: P, d: P, max: f64, a: P, b: P) -> Option<(f64, P)> {
+    ray_segment_t(o, d, max, a, b).map(|t| (t, segment_normal(d, a, b)))
 }
 
 /// Distance along the ray `o + t·d` (d unit) to the circle (c, r) from
-/// outside, with the outward normal at the hit; `None` if it misses, the
-/// origin is inside, or the hit is beyond `max`.
+/// outside, if within `max`; `None` if it misses or the origin is inside.
 #[inline]
-pub(crate) fn ray_circle(o: P, d: P, max: f64, c: P, r: f64) -> Option<(f64, P)> {
+pub(crate) fn ray_circle_t(o: P, d: P, max: f64, c: P, r: f64) -> Option<f64> {
     let oc = o - c;
     let b = oc.dot(d);
     let cc = oc.length_squared() - r * r;
@@ -103,10 +121,13 @@ pub(crate) fn ray_circle(o: P, d: P, max: f64, c: P, r: f64) -> Option<(f64, P)>
     if t > max {
         return None;
     }
-    let t = t.max(0.0);
-    let hit = o + d * t;
-    let n = (hit - c) * (1.0 / r);
-    Some((t, n))
+    Some(t.max(0.0))
+}
+
+/// [`ray_circle_t`] with the outward normal at the hit.
+#[cfg(test)]
+pub(crate) fn ray_circle(o: P, d: P, max: f64, c: P, r: f64) -> Option<(f64, P)> {
+    ray_circle_t(o, d, max, c, r).map(|t| (t, (o + d * t - c) * (1.0 / r)))
 }
 
 /// Closest point to `p` on segment `ab`.

@@ -323,8 +323,8 @@ impl Scene {
             bounds.grow_to(p);
         }
         let bounds = bounds.inflate(cell);
-        let nx = (((bounds.max.x - bounds.min.x) / cell).ceil() as usize).clamp(1, 4096);
-        let ny = (((bounds.max.y - bounds.min.y) / cell).ceil() as usize).clamp(1, 4096);
+        let nx = (((bounds.max.x - bounds.min.x) / cell).ceil() as usize).clamp(1, 1024);
+        let ny = (((bounds.max.y - bounds.min.y) / cell).ceil() as usize).clamp(1, 1024);
         let mut grid = Grid {
             origin: bounds.min,
             cell,
@@ -453,57 +453,67 @@ impl Scene {
     /// primitives gathered by the last [`Scene::prepare_rays`] (the ray must
     /// lie inside that box) and the moving obstacles.
     pub fn cast_prepared(&self, o: P, d: P, max: f64) -> Option<Hit> {
-        let mut best: Option<Hit> = None;
+        // Find the nearest primitive by distance alone; work out the normal
+        // of the winner only.
+        #[derive(Clone, Copy)]
+        enum Won {
+            Seg(Seg),
+            Circ(Circ, P),
+        }
+        let mut best: Option<(f64, Won)> = None;
         let mut reach = max;
         let nseg = self.statics.segs.len();
         for &item in &self.candidates {
             let item = item as usize;
-            let (hit, id) = if item < nseg {
-                let s = &self.statics.segs[item];
-                (geo::ray_segment(o, d, reach, s.a, s.b), s.id)
+            if item < nseg {
+                let s = self.statics.segs[item];
+                if let Some(t) = geo::ray_segment_t(o, d, reach, s.a, s.b) {
+                    if t < reach || best.is_none() {
+                        reach = t;
+                        best = Some((t, Won::Seg(s)));
+                    }
+                }
             } else {
-                let c = &self.statics.circs[item - nseg];
-                (geo::ray_circle(o, d, reach, c.c, c.r), c.id)
-            };
-            if let Some((t, n)) = hit {
-                if t < reach || best.is_none() {
-                    reach = t;
-                    best = Some(Hit {
-                        distance: t,
-                        normal: n,
-                        id,
-                    });
+                let c = self.statics.circs[item - nseg];
+                if let Some(t) = geo::ray_circle_t(o, d, reach, c.c, c.r) {
+                    if t < reach || best.is_none() {
+                        reach = t;
+                        best = Some((t, Won::Circ(c, P::ZERO)));
+                    }
                 }
             }
         }
         for (m, &off) in self.moving.iter().zip(&self.offsets) {
             let ol = o - off;
             for s in &m.prims.segs {
-                if let Some((t, n)) = geo::ray_segment(ol, d, reach, s.a, s.b) {
+                if let Some(t) = geo::ray_segment_t(ol, d, reach, s.a, s.b) {
                     if t < reach || best.is_none() {
                         reach = t;
-                        best = Some(Hit {
-                            distance: t,
-                            normal: n,
-                            id: s.id,
-                        });
+                        best = Some((t, Won::Seg(*s)));
                     }
                 }
             }
             for c in &m.prims.circs {
-                if let Some((t, n)) = geo::ray_circle(ol, d, reach, c.c, c.r) {
+                if let Some(t) = geo::ray_circle_t(ol, d, reach, c.c, c.r) {
                     if t < reach || best.is_none() {
                         reach = t;
-                        best = Some(Hit {
-                            distance: t,
-                            normal: n,
-                            id: c.id,
-                        });
+                        best = Some((t, Won::Circ(*c, off)));
                     }
                 }
             }
         }
-        best
+        best.map(|(t, won)| match won {
+            Won::Seg(s) => Hit {
+                distance: t,
+                normal: geo::segment_normal(d, s.a, s.b),
+                id: s.id,
+            },
+            Won::Circ(c, off) => Hit {
+                distance: t,
+                normal: (o + d * t - off - c.c) * (1.0 / c.r),
+                id: c.id,
+            },
+        })
     }
 
     /// Nearest hit of one ray, gathering its own candidates.

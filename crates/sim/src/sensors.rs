@@ -84,63 +84,72 @@ struct Echo {
     point: P,
 }
 
+/// Where a pod sits and looks, world frame.
+#[derive(Debug, Clone, Copy)]
+struct Frame {
+    origin: P,
+    cos: f64,
+    sin: f64,
+}
+
 impl Simulator {
-    /// Where pod `i` sits and looks: origin and (cos, sin) of its axis.
-    fn pod_frame(&self, i: usize) -> (P, f64, f64) {
+    /// Where pod `i` sits and looks now.
+    fn pod_frame(&self, i: usize) -> Frame {
         let m = &self.config.robot.pods[i].mount;
         let (s, c) = self.pose.theta.sin_cos();
         let origin = self.pose.position() + rot(Vec2::new(m.x, m.y), c, s);
-        let (hs, hc) = (self.pose.theta + m.direction).sin_cos();
-        (origin, hc, hs)
+        let (sin, cos) = (self.pose.theta + m.direction).sin_cos();
+        Frame { origin, cos, sin }
     }
 
-    /// The sonar's first echo for pod `i`, and its nearest direct echo
-    /// (for neighbours' cross-talk).
-    fn sonar_echo(&mut self, i: usize) -> (Option<f64>, Option<Echo>) {
-        let (o, c, s) = self.pod_frame(i);
+    /// Gather the scene's candidates for pod `i`'s sonar cone; returns the
+    /// box they cover.
+    fn prepare_cone(&mut self, i: usize, f: Frame) -> Aabb {
         let max = self.config.robot.pods[i].mount.max_range;
-        let params = self.config.sonar;
         let (a, b) = (self.rays.start[i], self.rays.start[i + 1]);
-        let mut bb = Aabb::around(o, 0.0);
+        let mut bb = Aabb::around(f.origin, 0.0);
         for d in &self.rays.sonar[a..b] {
-            bb.grow_to(o + rot(*d, c, s) * max);
+            bb.grow_to(f.origin + rot(*d, f.cos, f.sin) * max);
         }
         self.scene.prepare_rays(&bb);
-        let mut first: Option<f64> = None;
+        bb
+    }
+
+    /// Cast pod `i`'s sonar rays against the prepared candidates: the first
+    /// direct echo's range and point; specular rays that may bounce are
+    /// queued in `bounces` (if given).
+    fn direct_echo(
+        &self,
+        i: usize,
+        f: Frame,
+        mut bounces: Option<&mut Vec<(P, P, f64)>>,
+    ) -> Option<Echo> {
+        let max = self.config.robot.pods[i].mount.max_range;
+        let params = &self.config.sonar;
+        let multipath = params.specular == Specular::MultiPath && params.max_bounces > 0;
+        let (a, b) = (self.rays.start[i], self.rays.start[i + 1]);
         let mut direct: Option<Echo> = None;
-        let mut bounces: [(P, P, f64); 64] = [(P::ZERO, P::ZERO, 0.0); 64];
-        let mut n_bounce = 0;
         for k in a..b {
-            let d = rot(self.rays.sonar[k], c, s);
-            let Some(hit) = self.scene.cast_prepared(o, d, max) else {
+            let d = rot(self.rays.sonar[k], f.cos, f.sin);
+            let Some(hit) = self.scene.cast_prepared(f.origin, d, max) else {
                 continue;
             };
             if -d.dot(hit.normal) >= self.rays.cos_specular {
-                if hit.distance >= params.min_range {
-                    if first.is_none_or(|r| hit.distance < r) {
-                        first = Some(hit.distance);
-                    }
-                    if direct.is_none_or(|e| hit.distance < e.range) {
-                        direct = Some(Echo {
-                            range: hit.distance,
-                            point: o + d * hit.distance,
-                        });
-                    }
+                if hit.distance >= params.min_range && direct.is_none_or(|e| hit.distance < e.range)
+                {
+                    direct = Some(Echo {
+                        range: hit.distance,
+                        point: f.origin + d * hit.distance,
+                    });
                 }
-            } else if params.specular == Specular::MultiPath && params.max_bounces > 0 {
-                let reflected = d - hit.normal * (2.0 * d.dot(hit.normal));
-                bounces[n_bounce] = (o + d * hit.distance, reflected, hit.distance);
-                n_bounce += 1;
-            }
-        }
-        for &(from, dir, travelled) in &bounces[..n_bounce] {
-            if let Some(r) = self.follow_bounce(from, dir, travelled, max, params.max_bounces) {
-                if r >= params.min_range && first.is_none_or(|f| r < f) {
-                    first = Some(r);
+            } else if multipath {
+                if let Some(q) = bounces.as_deref_mut() {
+                    let reflected = d - hit.normal * (2.0 * d.dot(hit.normal));
+                    q.push((f.origin + d * hit.distance, reflected, hit.distance));
                 }
             }
         }
-        (first, direct)
+        direct
     }
 
     /// Follow a mirrored ray; the echo comes home if it meets a surface
@@ -168,26 +177,48 @@ impl Simulator {
         None
     }
 
-    fn infrared(&mut self, i: usize) -> bool {
+    /// Infrared presence for pod `i`; `prepared`: the box of the candidates
+    /// now gathered (the sonar cone's), reused if it holds the whole beam.
+    fn infrared(&mut self, i: usize, f: Frame, prepared: Aabb) -> bool {
         let range = self.config.robot.pods[i].infrared_range;
         if range <= 0.0 {
             return false;
         }
-        let (o, c, s) = self.pod_frame(i);
-        let mut bb = Aabb::around(o, 0.0);
+        let mut bb = Aabb::around(f.origin, 0.0);
         for d in &self.rays.infrared {
-            bb.grow_to(o + rot(*d, c, s) * range);
+            bb.grow_to(f.origin + rot(*d, f.cos, f.sin) * range);
         }
-        self.scene.prepare_rays(&bb);
-        (0..self.rays.infrared.len()).any(|k| {
-            let d = rot(self.rays.infrared[k], c, s);
-            self.scene.cast_prepared(o, d, range).is_some()
+        if !prepared.contains(&bb) {
+            self.scene.prepare_rays(&bb);
+        }
+        self.rays.infrared.iter().any(|&d| {
+            let d = rot(d, f.cos, f.sin);
+            self.scene.cast_prepared(f.origin, d, range).is_some()
         })
     }
 
     /// Read pod `i` (index checked by the caller).
     pub(crate) fn sense_pod(&mut self, i: usize) -> PodReading {
-        let (mut range, _) = self.sonar_echo(i);
+        let f = self.pod_frame(i);
+        let mount = self.config.robot.pods[i].mount;
+        let cone = self.prepare_cone(i, f);
+        let mut queue = std::mem::take(&mut self.bounce_queue);
+        queue.clear();
+        let mut range = self.direct_echo(i, f, Some(&mut queue)).map(|e| e.range);
+        let infrared = self.infrared(i, f, cone);
+        let (max, bounces, min_range) = (
+            mount.max_range,
+            self.config.sonar.max_bounces,
+            self.config.sonar.min_range,
+        );
+        for &(from, dir, travelled) in &queue {
+            if let Some(r) = self.follow_bounce(from, dir, travelled, max, bounces) {
+                if r >= min_range && range.is_none_or(|own| r < own) {
+                    range = Some(r);
+                }
+            }
+        }
+        self.bounce_queue = queue;
         let n = self.config.robot.pods.len();
         let crosstalk = self.config.sonar.crosstalk;
         if crosstalk > 0.0 && n > 1 {
@@ -195,15 +226,16 @@ impl Simulator {
             let left: bool = self.sensor_rng.gen();
             if hears < crosstalk {
                 let j = if left { (i + n - 1) % n } else { (i + 1) % n };
-                if let (_, Some(echo)) = self.sonar_echo(j) {
-                    let (o, c, s) = self.pod_frame(i);
-                    let to = echo.point - o;
+                let fj = self.pod_frame(j);
+                self.prepare_cone(j, fj);
+                if let Some(echo) = self.direct_echo(j, fj, None) {
+                    let to = echo.point - f.origin;
                     let dist = to.length();
-                    let on_axis = to.dot(Vec2::new(c, s)) / dist.max(1e-12);
+                    let on_axis = to.dot(Vec2::new(f.cos, f.sin)) / dist.max(1e-12);
                     let r = 0.5 * (echo.range + dist);
                     if on_axis >= self.rays.cos_half_beam[i]
-                        && r >= self.config.sonar.min_range
-                        && r <= self.config.robot.pods[i].mount.max_range
+                        && r >= min_range
+                        && r <= max
                         && range.is_none_or(|own| r < own)
                     {
                         range = Some(r);
@@ -225,7 +257,7 @@ impl Simulator {
         };
         PodReading {
             sonar,
-            infrared: self.infrared(i),
+            infrared,
             tactile: self.tactile(i),
         }
     }

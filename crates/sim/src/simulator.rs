@@ -91,6 +91,8 @@ pub struct Simulator {
     contact: Option<Contact>,
     collisions: Vec<Collision>,
     pub(crate) rays: PodRays,
+    /// Scratch queue of specular sonar rays to follow (reused per read).
+    pub(crate) bounce_queue: Vec<(P, P, f64)>,
     mounts: Vec<PodMount>,
     pub(crate) last_readings: Vec<PodReading>,
     motion_rng: ChaCha8Rng,
@@ -242,6 +244,7 @@ impl Simulator {
             contact: None,
             collisions: Vec::new(),
             rays,
+            bounce_queue: Vec::with_capacity(64),
             mounts,
             last_readings: vec![PodReading::default(); n_pods],
             motion_rng,
