@@ -172,15 +172,16 @@ def run_irsim(n_obstacles, cycles, substeps, beams, quiet):
 
     for _ in range(50):  # warm-up
         cycle()
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for _ in range(args.cycles):
         cycle()
-    elapsed = time.perf_counter() - t0
+    elapsed, cpu = time.perf_counter() - t0, time.process_time() - c0
     rate = args.cycles / elapsed
     if not quiet:
         print(f"ir-sim {irsim.__version__}: {args.obstacles} obstacles, {args.beams} beams, "
               f"{args.substeps} step(s) per 0.2 s cycle: {rate:.1f} cycles/s "
-              f"({elapsed / args.cycles * 1e6:.0f} us per cycle)")
+              f"({elapsed / args.cycles * 1e6:.0f} us per cycle); "
+              f"{args.cycles / cpu:.1f} cycles per CPU-second")
         x, y, th = (float(v) for v in env.get_robot_state()[:3, 0])
         print(f"robot ended at ({x:.2f}, {y:.2f}, {th:.2f}); "
               f"collisions: {stats['collided']}")
