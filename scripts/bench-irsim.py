@@ -122,8 +122,12 @@ def main():
 
 def run_irsim(n_obstacles, cycles, substeps, beams, quiet):
     """Cycles per second of ir-sim in the benchmark world."""
+    import contextlib
+    import io
+
     os.environ.setdefault("MPLBACKEND", "Agg")  # headless: no GUI backend probing
-    import irsim  # imported late so --help works without it
+    with contextlib.redirect_stdout(io.StringIO()):  # ir-sim's backend chatter
+        import irsim  # imported late so --help works without it
 
     class args:  # the names the cycle below uses
         pass
@@ -135,9 +139,10 @@ def run_irsim(n_obstacles, cycles, substeps, beams, quiet):
         path = os.path.join(d, "bench_world.yaml")
         with open(path, "w") as f:
             yaml.safe_dump(world_yaml(args.obstacles, step_time, args.beams), f)
-        env = irsim.make(path, display=False, headless=True, log_level="ERROR")
+        with contextlib.redirect_stdout(io.StringIO()):
+            env = irsim.make(path, display=False, headless=True, log_level="ERROR")
 
-    stats = {"collided": 0, "free": (5.0, 5.0, 0.3)}
+    stats = {"collided": 0, "free": (5.0, 5.0, 0.3), "spin": None, "escape": 0}
 
     def cycle():
         scan = env.get_lidar_scan()
@@ -148,8 +153,12 @@ def run_irsim(n_obstacles, cycles, substeps, beams, quiet):
         def beam(bearing):
             return r[int(np.argmin(np.abs((a - bearing + math.pi) % (2 * math.pi) - math.pi)))]
 
-        front = r[np.abs(a) < 0.45].min()
-        left, right = beam(math.pi / 2), beam(-math.pi / 2)
+        # As the Rust rule: the nearest echo ahead (within 50 deg), left and
+        # right (30-120 deg off); turn on the spot when it is within 0.85 m,
+        # keeping the direction for at most 20 cycles, then push on for 5.
+        front = r[np.abs(a) <= math.radians(50)].min()
+        left = r[(a >= math.radians(30)) & (a <= math.radians(120))].min()
+        right = r[(a <= -math.radians(30)) & (a >= -math.radians(120))].min()
         robot = env.robot
         if robot.collision:
             # ir-sim's 'stop' mode freezes a robot that collides; put it
@@ -161,9 +170,20 @@ def run_irsim(n_obstacles, cycles, substeps, beams, quiet):
             robot.stop_flag = False
             robot.collision_flag = False
             action = [0.0, 0.0]
+            stats["spin"], stats["escape"] = None, 0
+        elif stats["escape"] > 0:
+            stats["escape"] -= 1
+            action = [0.2, 0.0]
         elif front < 0.85:
-            action = [0.0, 2.1 if left > right else -2.1]
+            ccw, cycles = stats["spin"] or (left > right, 0)
+            if cycles >= 20:
+                stats["spin"], stats["escape"] = None, 5
+                action = [0.2, 0.0]
+            else:
+                stats["spin"] = (ccw, cycles + 1)
+                action = [0.0, 2.1 if ccw else -2.1]
         else:
+            stats["spin"] = None
             action = [0.2, 0.0]
         if not robot.collision:
             stats["free"] = tuple(float(v) for v in robot.state[:3, 0])

@@ -19,7 +19,7 @@ use fuzzynav_sim::Simulator;
 
 #[path = "support/world.rs"]
 mod world;
-use world::{cycle, world};
+use world::{cycle, world, Wanderer};
 
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("control_cycle");
@@ -30,8 +30,8 @@ fn bench(c: &mut Criterion) {
         ("ring_16_sonars_100_obstacles", 100, Some(16)),
     ] {
         let mut sim = Simulator::from_config(world(obstacles, ring), 1).unwrap();
-        let mut readings = Vec::with_capacity(16);
-        group.bench_function(name, |b| b.iter(|| cycle(&mut sim, &mut readings)));
+        let mut wanderer = Wanderer::default();
+        group.bench_function(name, |b| b.iter(|| cycle(&mut sim, &mut wanderer)));
         eprintln!(
             "{name}: simulated {:.0} s, {} collisions, pose {:?}",
             sim.time(),

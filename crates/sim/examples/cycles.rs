@@ -23,17 +23,18 @@ fn main() {
     };
     let ring = (ring > 0).then_some(ring);
     let mut sim = Simulator::from_config(world::world(obstacles, ring), 1).expect("valid world");
-    let mut readings = Vec::new();
+    let mut wanderer = world::Wanderer::default();
     let t = Instant::now();
     for _ in 0..n {
-        world::cycle(&mut sim, &mut readings);
+        world::cycle(&mut sim, &mut wanderer);
     }
     let s = t.elapsed().as_secs_f64();
     println!(
-        "{obstacles} obstacles, {} pods: {n} cycles in {s:.3} s = {:.0} cycles/s (wall); {} collisions, {:.0} s simulated",
+        "{obstacles} obstacles, {} pods: {n} cycles in {s:.3} s = {:.0} cycles/s (wall); {} collisions, {:.0} s simulated, {:.0} m of track",
         ring.unwrap_or(3),
         n as f64 / s,
         sim.collisions().len(),
-        sim.time()
+        sim.time(),
+        sim.total_pulses().0 as f64 * fuzzynav_hal::constants::METRES_PER_PULSE
     );
 }

@@ -414,6 +414,7 @@ impl Simulator {
         let approach = self.scene.moving_max_speed() * h;
         let fraction = if self.contact.is_none() && self.free >= bound + approach {
             self.free -= bound + approach;
+            self.pose = Pose::new(candidate.x, candidate.y, wrap_angle(candidate.theta));
             1.0
         } else {
             let c = self.clearance_at(candidate);
@@ -423,14 +424,12 @@ impl Simulator {
                 if c.distance > RELEASE_GAP {
                     self.contact = None;
                 }
+                self.pose = Pose::new(candidate.x, candidate.y, wrap_angle(candidate.theta));
                 1.0
             } else {
                 self.block(ground, c.nearest, t_end)
             }
         };
-        if fraction == 1.0 {
-            self.pose = Pose::new(candidate.x, candidate.y, wrap_angle(candidate.theta));
-        }
         for ((enc, total), d) in self
             .encoders
             .iter_mut()
@@ -446,7 +445,8 @@ impl Simulator {
 
     /// The step would overlap an obstacle: move to the last free fraction
     /// of it, stop the tracks, fire the tactile sensor and count the
-    /// collision. Returns the fraction of the step's travel made.
+    /// collision (or, already touching, scrape along if possible). Returns
+    /// the fraction of the step's track travel made.
     fn block(&mut self, ground: [f64; 2], nearest: Option<(ObstacleId, P)>, t_end: u64) -> f64 {
         let (mut lo, mut hi) = (0.0f64, 1.0f64);
         let mut hit = nearest;
@@ -476,9 +476,51 @@ impl Simulator {
         }
         self.gap = best_gap;
         self.pose = Pose::new(best_pose.x, best_pose.y, wrap_angle(best_pose.theta));
-        self.motors[0].halt();
-        self.motors[1].halt();
         self.free = 0.0;
+        let was_touching = self.contact.is_some();
+        // Already touching before this step: the robot may scrape along the
+        // obstacle — the rest of the step as a translation along the
+        // obstacle's surface (its part into the obstacle removed), or else as
+        // a pure turn, if that is free (the tracks slip; the encoders count
+        // their full travel). The first touch always stops the robot.
+        let mut scraped = false;
+        if was_touching {
+            let rest = 1.0 - lo;
+            let st = arc_step(
+                self.pose.theta,
+                ground[0] * rest,
+                ground[1] * rest,
+                self.config.robot.track_width,
+            );
+            // Slide: the translation less its part into the obstacle.
+            let mut d = Vec2::new(st.dx, st.dy);
+            if let Some((_, point)) = hit {
+                if let Some(n) = (self.pose.position() - point).normalized() {
+                    let into = d.dot(n);
+                    if into < 0.0 {
+                        d -= n * into;
+                    }
+                }
+            }
+            let slide = Pose::new(self.pose.x + d.x, self.pose.y + d.y, self.pose.theta);
+            let turn = Pose::new(self.pose.x, self.pose.y, self.pose.theta + st.dtheta);
+            for cand in [slide, turn] {
+                if cand == self.pose {
+                    continue;
+                }
+                let c = self.clearance_at(cand);
+                if c.distance > 0.0 {
+                    self.pose = Pose::new(cand.x, cand.y, wrap_angle(cand.theta));
+                    self.gap = c.distance;
+                    scraped = true;
+                    break;
+                }
+            }
+        }
+        if !scraped {
+            self.motors[0].halt();
+            self.motors[1].halt();
+        }
         let (obstacle, point) = hit.unwrap_or((
             ObstacleId {
                 kind: ObstacleKind::Wall,
@@ -490,6 +532,11 @@ impl Simulator {
         let is_new = self.contact.is_none_or(|c| c.obstacle != obstacle);
         self.contact = Some(Contact { obstacle, pod });
         if is_new {
+            // A contact with a new obstacle stops the robot, scraping or not.
+            if scraped {
+                self.motors[0].halt();
+                self.motors[1].halt();
+            }
             self.collisions.push(Collision {
                 time: t_end as f64 * 1e-9,
                 x: self.pose.x,
@@ -500,7 +547,11 @@ impl Simulator {
                 pod,
             });
         }
-        lo
+        if scraped {
+            1.0
+        } else {
+            lo
+        }
     }
 
     /// The pod whose looking direction is nearest the bearing of `point`.

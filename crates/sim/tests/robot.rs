@@ -253,3 +253,21 @@ fn nonsense_settings_are_rejected() {
     cfg.robot.pods[0].mount.beam_width = 7.0;
     assert!(Simulator::from_config(cfg, 1).is_err());
 }
+
+#[test]
+fn touching_robot_scrapes_along_instead_of_wedging() {
+    // Driving along a wall just touching it on the right, veering slightly
+    // into it: the first touch stops the robot (one collision), after that
+    // it scrapes along the wall instead of sticking.
+    let mut sim = Simulator::from_config(room(Pose::new(2.0, 0.14, 0.0)), 1).unwrap();
+    run(&mut sim, MotorCommand::forward(0x46, 0x45), 10.0);
+    let p = sim.true_pose();
+    assert!(p.x > 3.5, "moved on along the wall: {p:?}");
+    assert!(
+        p.y - 0.13 * p.theta.cos() >= -1e-9,
+        "never inside the wall: {p:?}"
+    );
+    assert_eq!(sim.collisions().len(), 1);
+    assert_eq!(sim.collisions()[0].obstacle.kind, ObstacleKind::Wall);
+    assert_eq!(sim.collisions()[0].pod, Some(2), "the right pod felt it");
+}

@@ -50,25 +50,43 @@ pub fn world(obstacles: usize, ring: Option<usize>) -> SimConfig {
     cfg
 }
 
-/// One control cycle with a wandering rule: ahead unless something is near
-/// in front, then turn on the spot away from the nearer side; back off
-/// after a bump.
-pub fn cycle(sim: &mut Simulator, readings: &mut Vec<u8>) {
-    readings.clear();
-    let mut bumped = false;
+/// The wandering rule's memory.
+#[derive(Debug, Default)]
+pub struct Wanderer {
+    /// Turning on the spot: the direction (CCW?) and for how many cycles.
+    spin: Option<(bool, u32)>,
+    /// Cycles left of forced straight driving (to leave a pocket).
+    escape: u32,
+    /// Cycles left of backing off after a bump, and the way to turn after.
+    backoff: (u32, bool),
+}
+
+/// One control cycle with a wandering rule: ahead unless a pod looking
+/// ahead sees something within about 0.85 m, then turn on the spot towards
+/// the clearer side (keeping that direction until the way is clear, at most
+/// 20 cycles, then pushing on ahead for 5); after a bump in front, back
+/// off for 3 cycles and turn away from the side that touched; after a bump
+/// behind, drive ahead.
+pub fn cycle(sim: &mut Simulator, w: &mut Wanderer) {
+    let (mut front, mut left, mut right) = (0u8, 0u8, 0u8);
+    let mut bump: Option<f64> = None; // direction of the pod that touched
     for i in 0..sim.pod_count() {
         let r = sim.read_pod(i).unwrap();
-        readings.push(r.sonar);
-        bumped |= r.tactile;
+        let dir = sim.pod_mounts()[i].direction;
+        if dir.abs() <= 50f64.to_radians() {
+            front = front.max(r.sonar);
+        }
+        if (30f64.to_radians()..=120f64.to_radians()).contains(&dir) {
+            left = left.max(r.sonar);
+        }
+        if (-120f64.to_radians()..=-30f64.to_radians()).contains(&dir) {
+            right = right.max(r.sonar);
+        }
+        if r.tactile {
+            bump = Some(dir);
+        }
     }
     let _ = sim.read_and_clear_encoders().unwrap();
-    let n = readings.len();
-    let front = readings[if n == 3 { 1 } else { 0 }];
-    let (left, right) = if n == 3 {
-        (readings[0], readings[2])
-    } else {
-        (readings[n / 4], readings[3 * n / 4])
-    };
     let spin = |ccw: bool| {
         let (f, r) = (0x40, 0x00);
         if ccw {
@@ -87,17 +105,50 @@ pub fn cycle(sim: &mut Simulator, readings: &mut Vec<u8>) {
             }
         }
     };
-    let cmd = if bumped {
-        MotorCommand {
-            left_forward: 0,
-            left_reverse: 0x40,
-            right_forward: 0,
-            right_reverse: 0x40,
+    let ahead = MotorCommand::forward(0x48, 0x46);
+    let back = MotorCommand {
+        left_forward: 0,
+        left_reverse: 0x40,
+        right_forward: 0,
+        right_reverse: 0x40,
+    };
+    let cmd = if let Some(dir) = bump {
+        w.spin = None;
+        w.escape = 0;
+        if dir.abs() < std::f64::consts::FRAC_PI_2 {
+            // Touched in front: back off, then turn away (left if the
+            // touch was on the right).
+            w.backoff = (3, dir <= 0.0);
+            back
+        } else {
+            ahead
         }
+    } else if w.backoff.0 > 0 {
+        w.backoff.0 -= 1;
+        if w.backoff.0 == 0 {
+            w.spin = Some((w.backoff.1, 15));
+        }
+        back
+    } else if let Some((ccw, cycles @ 15..=19)) = w.spin {
+        // Keep turning after a bump for a few cycles, whatever the sonars say.
+        w.spin = Some((ccw, cycles + 1));
+        spin(ccw)
+    } else if w.escape > 0 {
+        w.escape -= 1;
+        ahead
     } else if front > 180 {
-        spin(left < right)
+        let (ccw, cycles) = w.spin.unwrap_or((left < right, 0));
+        if cycles >= 20 {
+            w.spin = None;
+            w.escape = 5;
+            ahead
+        } else {
+            w.spin = Some((ccw, cycles + 1));
+            spin(ccw)
+        }
     } else {
-        MotorCommand::forward(0x48, 0x46)
+        w.spin = None;
+        ahead
     };
     sim.write_motors(cmd).unwrap();
     sim.wait(Duration::from_millis(200)).unwrap();
