@@ -144,8 +144,10 @@ impl Decoder {
                 if b == STX {
                     self.body.clear();
                     self.state = State::Body;
+                } else if b == DLE {
+                    // The first DLE was garbage; this one may start a frame.
+                    self.stats.garbage_bytes += 1;
                 } else {
-                    // DLE DLE is a stuffed data byte of a frame we missed.
                     self.stats.garbage_bytes += 2;
                     self.state = State::Hunt;
                 }

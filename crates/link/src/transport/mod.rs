@@ -42,6 +42,18 @@ impl<T: Transport + ?Sized> Transport for Box<T> {
     }
 }
 
+impl<T: Transport + ?Sized> Transport for &mut T {
+    fn send(&mut self, bytes: &[u8]) -> io::Result<()> {
+        (**self).send(bytes)
+    }
+    fn recv(&mut self, buf: &mut [u8], timeout: Duration) -> io::Result<usize> {
+        (**self).recv(buf, timeout)
+    }
+    fn now(&self) -> Duration {
+        (**self).now()
+    }
+}
+
 /// Time one byte takes on an asynchronous serial line: start bit, eight
 /// data bits, stop bit (8N1, as the thesis's `COM_CHR8 | COM_STOP1 |
 /// COM_NOPARITY | COM_1200`).
