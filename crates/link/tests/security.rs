@@ -152,8 +152,10 @@ fn a_message_too_large_for_the_robot_is_refused() {
 
 #[test]
 fn client_gives_up_with_a_typed_error_when_nobody_answers() {
-    let mut cfg = ArqConfig::default();
-    cfg.max_attempts = 3;
+    let cfg = ArqConfig {
+        max_attempts: 3,
+        ..ArqConfig::default()
+    };
     let mut c = Client::new(Script::default(), cfg);
     match c.stop() {
         Err(LinkError::NoReply { what, attempts }) => {
