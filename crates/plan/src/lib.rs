@@ -5,6 +5,7 @@
 
 pub mod anyangle;
 pub mod budget;
+pub mod cspace;
 pub mod error;
 pub mod grid;
 pub mod grid_search;
