@@ -77,13 +77,13 @@
         updatePlanFacts();
         break;
       case "plan":
+        // (No clearError here: a broadcast may arrive after this page's
+        // own error reply; errors clear on the user's next action.)
         state.plan = msg.plan;
-        clearError();
         updatePlanFacts();
         break;
       case "run_started":
         state.run = { running: true, pods: msg.pods, track_width: msg.track_width, frames: [], summary: null };
-        clearError();
         updateRunFacts();
         break;
       case "telemetry": {

@@ -5,9 +5,83 @@ use super::backend::{Backend, Drive};
 use super::protocol::{PlanMsg, Scene, ServerMsg};
 use super::scene::{scene_of, to_scenario};
 use anyhow::Context;
+use fuzzynav_plan::cspace::ConfigSpace;
+use fuzzynav_plan::planner::{build_planner, PlannerKind as Kind};
+use fuzzynav_plan::{Path as PlannedPath, PlanSpace};
 use fuzzynav_world::{PlannerKind, Scenario};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use std::time::Instant;
+
+/// A scenario's configuration space and the path planned in it.
+pub struct Planned {
+    /// Grown, merged known obstacles.
+    pub cspace: ConfigSpace,
+    /// The path.
+    pub path: PlannedPath,
+    /// Planning time, milliseconds (configuration space included).
+    pub millis: f64,
+}
+
+/// The planner parameters a scenario's `[planner]` table gives.
+fn planner_params(s: &Scenario) -> Vec<(String, f64)> {
+    let p = &s.planner;
+    let mut out: Vec<(String, f64)> = match p.name {
+        PlannerKind::Warren => vec![
+            ("epsilon".into(), p.epsilon),
+            ("seed".into(), s.seed as f64),
+        ],
+        PlannerKind::Grid | PlannerKind::Theta => vec![("resolution".into(), p.resolution)],
+        _ => vec![],
+    };
+    for (k, v) in &p.options {
+        out.retain(|(name, _)| name != k);
+        out.push((k.clone(), *v));
+    }
+    out
+}
+
+/// Build the configuration space of `s` and plan from its start to its goal
+/// with the planner it names.
+pub fn plan_scenario(s: &Scenario) -> Result<Planned, String> {
+    let t0 = Instant::now();
+    let cspace = ConfigSpace::from_scenario(s).map_err(|e| e.to_string())?;
+    let space = PlanSpace::new(
+        cspace
+            .obstacles()
+            .iter()
+            .map(|g| g.polygon.clone())
+            .collect(),
+        cspace.obstacles().iter().map(|g| g.label()).collect(),
+        cspace.free_bounds(),
+    );
+    let kind: Kind = s.planner.name.name().parse().map_err(|e| format!("{e}"))?;
+    let planner = build_planner(kind, &planner_params(s)).map_err(|e| e.to_string())?;
+    let path = planner
+        .plan_in(&space, s.start().position(), s.goal())
+        .map_err(|e| e.to_string())?;
+    Ok(Planned {
+        cspace,
+        path,
+        millis: t0.elapsed().as_secs_f64() * 1e3,
+    })
+}
+
+/// What the page shows of a plan.
+pub fn plan_msg(s: &Scenario, planned: &Planned) -> PlanMsg {
+    PlanMsg {
+        planner: s.planner.name.name().to_owned(),
+        points: planned.path.waypoints.iter().map(|p| [p.x, p.y]).collect(),
+        length: planned.path.length,
+        grown: planned
+            .cspace
+            .obstacles()
+            .iter()
+            .map(|g| g.polygon.vertices().iter().map(|v| [v.x, v.y]).collect())
+            .collect(),
+        millis: planned.millis,
+    }
+}
 
 /// Scenarios tried, in order, when none is given.
 const DEFAULT_SCENARIOS: [&str; 2] = [
@@ -87,8 +161,8 @@ impl Backend for Engine {
         vec![]
     }
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String> {
-        self.scenario(scene)?;
-        Err(format!("planning is {NOT_YET}"))
+        let s = self.scenario(scene)?;
+        Ok(plan_msg(&s, &plan_scenario(&s)?))
     }
     fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String> {
         self.scenario(scene)?;
@@ -111,12 +185,74 @@ impl Backend for Engine {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::gui::protocol::{Obstacle, PoseMsg, ShapeMsg};
 
     #[test]
     fn opens_the_default_scenario() {
         let (engine, scene) = Engine::open(None).unwrap();
         assert!(!scene.name.is_empty());
         assert!(engine.scenario(&scene).is_ok());
+    }
+
+    #[test]
+    fn plans_around_a_mapped_obstacle_and_not_an_unmapped_one() {
+        let (engine, mut scene) = Engine::open(None).unwrap();
+        scene.obstacles.clear();
+        scene.arena.max = [8.0, 5.0];
+        scene.start = PoseMsg {
+            x: 1.0,
+            y: 2.5,
+            theta: 0.0,
+        };
+        scene.goal = [7.0, 2.5];
+        scene.planner = "visibility".into();
+        let straight = engine.plan(&scene).unwrap();
+        assert!((straight.length - 6.0).abs() < 1e-9, "{}", straight.length);
+        assert!(straight.grown.is_empty());
+        let box_at = |mapped| Obstacle {
+            id: "box".into(),
+            mapped,
+            shape: ShapeMsg::Polygon {
+                points: vec![[3.8, 2.2], [4.2, 2.2], [4.2, 2.8], [3.8, 2.8]],
+            },
+        };
+        scene.obstacles.push(box_at(false));
+        assert!((engine.plan(&scene).unwrap().length - 6.0).abs() < 1e-9);
+        scene.obstacles[0] = box_at(true);
+        let around = engine.plan(&scene).unwrap();
+        assert!(around.length > 6.0 + 1e-3, "{}", around.length);
+        assert_eq!(around.grown.len(), 1);
+        for planner in ["warren", "grid", "theta", "quadtree"] {
+            scene.planner = planner.into();
+            let p = engine.plan(&scene).unwrap();
+            assert!(p.length > 6.0, "{planner}: {}", p.length);
+        }
+    }
+
+    #[test]
+    fn planner_failures_come_back_as_messages() {
+        let (engine, mut scene) = Engine::open(None).unwrap();
+        scene.obstacles.clear();
+        scene.arena.max = [8.0, 5.0];
+        scene.start = PoseMsg {
+            x: 1.0,
+            y: 2.5,
+            theta: 0.0,
+        };
+        scene.goal = [7.0, 2.5];
+        // A wall across the room, floor to ceiling: no path.
+        scene.obstacles.push(Obstacle {
+            id: "wall".into(),
+            mapped: true,
+            shape: ShapeMsg::Polygon {
+                points: vec![[3.9, 0.0], [4.1, 0.0], [4.1, 5.0], [3.9, 5.0]],
+            },
+        });
+        scene.planner = "visibility".into();
+        let err = engine.plan(&scene).unwrap_err();
+        assert!(err.contains("no path"), "{err}");
+        scene.planner = "nonsense".into();
+        assert!(engine.plan(&scene).is_err());
     }
 
     #[test]
