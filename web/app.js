@@ -592,6 +592,8 @@
       ctx.strokeStyle = "rgba(31, 111, 235, 0.55)";
       ctx.setLineDash([5, 4]); ctx.lineWidth = 1;
       for (const g of state.plan.grown) { pathOf({ kind: "polygon", points: g }); ctx.fill(); ctx.stroke(); }
+      const [b0, b1] = state.plan.free_bounds, [fx0, fy0] = toScreen(b0), [fx1, fy1] = toScreen(b1);
+      ctx.strokeRect(fx0, fy1, fx1 - fx0, fy0 - fy1);
       ctx.setLineDash([]);
     }
     // Obstacles.

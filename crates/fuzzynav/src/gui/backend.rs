@@ -179,6 +179,7 @@ pub(crate) mod tests {
                 points: vec![a, scene.goal],
                 length: ((scene.goal[0] - a[0]).powi(2) + (scene.goal[1] - a[1]).powi(2)).sqrt(),
                 grown: vec![],
+                free_bounds: [scene.arena.min, scene.arena.max],
                 millis: 0.0,
             })
         }

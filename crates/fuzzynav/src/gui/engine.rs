@@ -79,6 +79,10 @@ pub fn plan_msg(s: &Scenario, planned: &Planned) -> PlanMsg {
             .iter()
             .map(|g| g.polygon.vertices().iter().map(|v| [v.x, v.y]).collect())
             .collect(),
+        free_bounds: {
+            let b = planned.cspace.free_bounds();
+            [[b.min.x, b.min.y], [b.max.x, b.max.y]]
+        },
         millis: planned.millis,
     }
 }

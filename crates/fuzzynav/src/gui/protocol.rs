@@ -359,6 +359,9 @@ pub struct PlanMsg {
     pub length: f64,
     /// Grown (and merged) obstacles the planner saw, as polygons.
     pub grown: Vec<Vec<Point>>,
+    /// Where the robot's centre may be (the arena shrunk by the grown
+    /// walls): lower-left and upper-right corners.
+    pub free_bounds: [Point; 2],
     /// Planning time, milliseconds.
     pub millis: f64,
 }
