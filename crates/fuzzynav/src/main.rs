@@ -6,6 +6,7 @@
 mod cmd;
 mod figure;
 mod gui;
+mod plan_figure;
 
 use clap::{Parser, Subcommand};
 
