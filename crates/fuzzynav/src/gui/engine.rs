@@ -6,8 +6,8 @@ use super::protocol::{PlanMsg, Scene, ServerMsg};
 use super::scene::{scene_of, to_scenario};
 use anyhow::Context;
 use fuzzynav_plan::cspace::ConfigSpace;
-use fuzzynav_plan::planner::{build_planner, PlannerKind as Kind};
-use fuzzynav_plan::{Path as PlannedPath, PlanSpace};
+use fuzzynav_plan::planner::{planner_from_settings, PlannerKind as Kind};
+use fuzzynav_plan::Path as PlannedPath;
 use fuzzynav_world::{PlannerKind, Scenario};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -23,42 +23,16 @@ pub struct Planned {
     pub millis: f64,
 }
 
-/// The planner parameters a scenario's `[planner]` table gives.
-fn planner_params(s: &Scenario) -> Vec<(String, f64)> {
-    let p = &s.planner;
-    let mut out: Vec<(String, f64)> = match p.name {
-        PlannerKind::Warren => vec![
-            ("epsilon".into(), p.epsilon),
-            ("seed".into(), s.seed as f64),
-        ],
-        PlannerKind::Grid | PlannerKind::Theta => vec![("resolution".into(), p.resolution)],
-        _ => vec![],
-    };
-    for (k, v) in &p.options {
-        out.retain(|(name, _)| name != k);
-        out.push((k.clone(), *v));
-    }
-    out
-}
-
 /// Build the configuration space of `s` and plan from its start to its goal
-/// with the planner it names.
+/// with the planner and settings it names (as `fuzzynav plan` does).
 pub fn plan_scenario(s: &Scenario) -> Result<Planned, String> {
     let t0 = Instant::now();
     let cspace = ConfigSpace::from_scenario(s).map_err(|e| e.to_string())?;
-    let space = PlanSpace::new(
-        cspace
-            .obstacles()
-            .iter()
-            .map(|g| g.polygon.clone())
-            .collect(),
-        cspace.obstacles().iter().map(|g| g.label()).collect(),
-        cspace.free_bounds(),
-    );
     let kind: Kind = s.planner.name.name().parse().map_err(|e| format!("{e}"))?;
-    let planner = build_planner(kind, &planner_params(s)).map_err(|e| e.to_string())?;
+    let planner =
+        planner_from_settings(kind, &s.planner, s.seed, true).map_err(|e| e.to_string())?;
     let path = planner
-        .plan_in(&space, s.start().position(), s.goal())
+        .plan(&cspace, s.start().position(), s.goal())
         .map_err(|e| e.to_string())?;
     Ok(Planned {
         cspace,
