@@ -228,7 +228,13 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
         };
         v.defuzzifier = Defuzzifier::integral(kind, resolution)
             .or_else(|| Defuzzifier::weighted(kind, WeightedKind::Automatic));
-        v.aggregation = aggregation.unwrap_or(Some(SNorm::Maximum));
+        // MATLAB ignores AggMethod for weighted (Sugeno) outputs: every
+        // rule counts on its own (fuzzylite would group repeated terms).
+        v.aggregation = if v.defuzzifier.is_some_and(|d| d.resolution().is_none()) {
+            None
+        } else {
+            aggregation.unwrap_or(Some(SNorm::Maximum))
+        };
         outputs.push(v);
     }
 
@@ -342,13 +348,22 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
         rules.push(rule);
     }
 
+    // MATLAB ignores ImpMethod when no output is integrated (Sugeno).
+    let integral = outputs
+        .iter()
+        .any(|o| o.defuzzifier.is_some_and(|d| d.resolution().is_some()));
+    let implication = if integral {
+        implication.unwrap_or(Some(TNorm::Minimum))
+    } else {
+        None
+    };
     let block = RuleBlock {
         name: String::new(),
         description: String::new(),
         enabled: true,
         conjunction: conjunction.unwrap_or(Some(TNorm::Minimum)),
         disjunction: disjunction.unwrap_or(Some(SNorm::Maximum)),
-        implication: implication.unwrap_or(Some(TNorm::Minimum)),
+        implication,
         activation: Default::default(),
         rules,
     };
@@ -812,8 +827,25 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
     let conjunction = shared(blocks.iter().map(|b| b.conjunction), "AndMethod")?.flatten();
     let disjunction = shared(blocks.iter().map(|b| b.disjunction), "OrMethod")?.flatten();
     let implication = shared(blocks.iter().map(|b| b.implication), "ImpMethod")?.flatten();
-    let aggregation =
-        shared(engine.outputs().iter().map(|o| o.aggregation), "AggMethod")?.flatten();
+    for o in engine.outputs() {
+        let weighted = o.defuzzifier.is_some_and(|d| d.resolution().is_none());
+        if weighted && !matches!(o.aggregation, None | Some(SNorm::UnboundedSum)) {
+            return Err(WriteError::new(format!(
+                "output `{}`: FIS (MATLAB) Sugeno outputs count every rule on its own; this one aggregates repeated terms with {}",
+                o.name,
+                o.aggregation.map_or("none", |a| a.name())
+            )));
+        }
+    }
+    let aggregation = shared(
+        engine
+            .outputs()
+            .iter()
+            .filter(|o| o.defuzzifier.is_some_and(|d| d.resolution().is_some()))
+            .map(|o| o.aggregation),
+        "AggMethod",
+    )?
+    .flatten();
     let defuzz = shared(
         engine
             .outputs()
@@ -848,7 +880,16 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
     let _ = writeln!(out, "AndMethod='{}'", tnorm_name(conjunction));
     let _ = writeln!(out, "OrMethod='{}'", snorm_name(disjunction));
     let _ = writeln!(out, "ImpMethod='{}'", tnorm_name(implication));
-    let _ = writeln!(out, "AggMethod='{}'", snorm_name(aggregation));
+    // For Sugeno outputs `sum` is exact in both MATLAB and fuzzylite.
+    let _ = writeln!(
+        out,
+        "AggMethod='{}'",
+        if sugeno {
+            "sum"
+        } else {
+            snorm_name(aggregation)
+        }
+    );
     let _ = writeln!(
         out,
         "DefuzzMethod='{}'",

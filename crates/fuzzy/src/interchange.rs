@@ -128,10 +128,7 @@ pub fn load_str(text: &str, format: Format) -> Result<Engine, FormatError> {
     match format {
         Format::Fcl => crate::fcl::parse(text),
         Format::Fis => crate::fis::parse(text),
-        Format::Fll => Err(FormatError::invalid(
-            Pos { line: 1, column: 1 },
-            "FLL support is not merged yet",
-        )),
+        Format::Fll => crate::fll::parse(text).map_err(fll_error),
     }
 }
 
@@ -140,7 +137,7 @@ pub fn save_str(engine: &Engine, format: Format) -> Result<String, WriteError> {
     match format {
         Format::Fcl => crate::fcl::write(engine),
         Format::Fis => crate::fis::write(engine),
-        Format::Fll => Err(WriteError::new("FLL support is not merged yet")),
+        Format::Fll => Ok(crate::fll::write(engine)),
     }
 }
 
@@ -179,4 +176,15 @@ pub fn save_file(engine: &Engine, path: impl AsRef<Path>) -> Result<(), SaveErro
         path: path.to_path_buf(),
         source,
     })
+}
+
+/// The FLL reader's error as a positioned [`FormatError`].
+fn fll_error(e: crate::fll::FllError) -> FormatError {
+    FormatError::Invalid {
+        pos: Pos {
+            line: u32::try_from(e.line).unwrap_or(u32::MAX),
+            column: u32::try_from(e.column).unwrap_or(u32::MAX),
+        },
+        message: e.message,
+    }
 }

@@ -187,18 +187,19 @@ pub(crate) fn lower(block: &FunctionBlock) -> Result<Engine, FormatError> {
         let uses_or = rb.rules.iter().any(|r| uses(&r.condition, false));
         let and_given = rb.and.as_ref().map(tnorm).transpose()?;
         let or_given = rb.or.as_ref().map(|i| snorm(i, "OR")).transpose()?;
-        // IEC: AND and OR are De Morgan duals when only one is given.
+        // IEC: AND and OR are De Morgan duals when only one is given; an
+        // operator no rule uses stays unset.
         let conjunction = match (and_given, or_given) {
             (Some(a), _) => a,
+            _ if !uses_and => None,
             (None, Some(Some(o))) => Some(dual_of_snorm(o)),
-            _ if uses_and => Some(TNorm::Minimum),
-            _ => None,
+            _ => Some(TNorm::Minimum),
         };
         let disjunction = match (or_given, and_given) {
             (Some(o), _) => o,
+            _ if !uses_or => None,
             (None, Some(Some(a))) => Some(dual_of_tnorm(a)),
-            _ if uses_or => Some(SNorm::Maximum),
-            _ => None,
+            _ => Some(SNorm::Maximum),
         };
         let implication = match &rb.act {
             Some(act) => tnorm(act)?,

@@ -129,13 +129,14 @@ pub fn write_with(engine: &Engine, dialect: Dialect) -> Result<String, WriteErro
                         v.name
                     )));
                 }
-            } else {
+            } else if v.default_value.is_infinite() {
                 return Err(WriteError::new(format!(
-                    "output `{}`: jFuzzyLogic needs a finite DEFAULT (this one is {})",
+                    "output `{}`: jFuzzyLogic's DEFAULT must be finite (this one is {})",
                     v.name,
                     number(v.default_value)
                 )));
             }
+            // A NaN default is jFuzzyLogic's own: no DEFAULT line.
             if v.lock_range {
                 return Err(WriteError::new(format!(
                     "output `{}`: jFuzzyLogic has no LOCK : RANGE",

@@ -4,6 +4,7 @@
 use crate::figure;
 use crate::fuzzy_plot::{self, CurveShape, SurfacePlot, TermCurve, VariablePlot};
 use anyhow::{bail, Context};
+use fuzzynav_fuzzy::fld::relative_error;
 use fuzzynav_fuzzy::{fcl, Engine, Format, Term};
 use std::path::{Path, PathBuf};
 
@@ -165,32 +166,30 @@ fn format_value(v: f64) -> String {
 }
 
 fn check(args: CheckArgs) -> anyhow::Result<()> {
-    if !(args.tolerance >= 0.0) {
+    if args.tolerance.is_nan() || args.tolerance < 0.0 {
         bail!("--tolerance must be a number ≥ 0");
     }
     let mut engine = load(&args.engine)?;
     let text = std::fs::read_to_string(&args.data)
         .with_context(|| format!("cannot read {}", args.data.display()))?;
     let data = fuzzynav_fuzzy::fld::parse(&text)
-        .map_err(|e| anyhow::anyhow!("{}:{e}", args.data.display()))?;
+        .map_err(|e| anyhow::anyhow!("{}: {e}", args.data.display()))?;
+    let column = |name: &str| data.names.iter().position(|n| n == name);
     // Columns by name: every input must be there; outputs that are present are compared.
     let mut input_columns = Vec::new();
     for v in engine.inputs() {
-        let Some(c) = data.column(&v.name) else {
+        let Some(c) = column(&v.name) else {
             bail!(
                 "{}: no column for input `{}` (columns: {})",
                 args.data.display(),
                 v.name,
-                data.header().join(", ")
+                data.names.join(", ")
             );
         };
         input_columns.push(c);
     }
-    let output_columns: Vec<Option<usize>> = engine
-        .outputs()
-        .iter()
-        .map(|v| data.column(&v.name))
-        .collect();
+    let output_columns: Vec<Option<usize>> =
+        engine.outputs().iter().map(|v| column(&v.name)).collect();
     if output_columns.iter().all(Option::is_none) {
         bail!(
             "{}: no column names any output of the engine",
@@ -202,7 +201,7 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
     let mut worst_row: Option<(f64, usize)> = None;
     let mut inputs = vec![0.0; engine.inputs().len()];
     let mut outputs = vec![0.0; n_out];
-    let rows = data.rows();
+    let rows = &data.rows;
     for (r, row) in rows.iter().enumerate() {
         for (i, &c) in input_columns.iter().enumerate() {
             inputs[i] = row[c];
@@ -242,7 +241,7 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
     if let Some((error, r)) = worst_row {
         let row = &rows[r];
         let values: Vec<String> = data
-            .header()
+            .names
             .iter()
             .zip(row.iter())
             .map(|(name, value)| format!("{name}={}", format_value(*value)))
@@ -269,20 +268,6 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
     }
     println!("all within tolerance {:.3e}", args.tolerance);
     Ok(())
-}
-
-/// |computed − reference| / max(1, |reference|); NaN matches NaN, equal infinities match.
-fn relative_error(computed: f64, reference: f64) -> f64 {
-    if computed.is_nan() && reference.is_nan() {
-        return 0.0;
-    }
-    if computed.is_nan() || reference.is_nan() {
-        return f64::INFINITY;
-    }
-    if computed == reference {
-        return 0.0;
-    }
-    (computed - reference).abs() / reference.abs().max(1.0)
 }
 
 fn convert(args: ConvertArgs) -> anyhow::Result<()> {
