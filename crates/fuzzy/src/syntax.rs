@@ -33,14 +33,16 @@ pub enum FormatError {
         expected: String,
     },
     /// A rule or block names a variable, term or hedge the engine does not have.
-    #[error("{pos}: unknown {kind} `{name}`{}", known_list(.known))]
+    #[error("{pos}: unknown {kind} `{name}`{}{}", owner.as_ref().map(|o| format!(" of `{o}`")).unwrap_or_default(), known_list(.known))]
     Unknown {
         /// Where the name appears.
         pos: Pos,
-        /// "variable", "input variable", "output variable", "term of `X`", "hedge", ...
+        /// "variable", "input variable", "output variable", "term", "hedge", ...
         kind: String,
         /// The name as written.
         name: String,
+        /// The variable a term was looked up in, if any.
+        owner: Option<String>,
         /// The names that would have been accepted there (may be empty).
         known: Vec<String>,
     },
@@ -104,6 +106,17 @@ impl FormatError {
             pos,
             kind: kind.into(),
             name: name.into(),
+            owner: None,
+            known,
+        }
+    }
+
+    pub(crate) fn unknown_term(pos: Pos, name: &str, variable: &str, known: Vec<String>) -> Self {
+        FormatError::Unknown {
+            pos,
+            kind: "term".into(),
+            name: name.into(),
+            owner: Some(variable.into()),
             known,
         }
     }

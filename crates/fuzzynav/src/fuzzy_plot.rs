@@ -338,7 +338,7 @@ pub fn surface_svg(title: &str, surface: &SurfacePlot) -> String {
             // Row j is y = ys[j]; y grows upwards.
             let _ = writeln!(
                 svg,
-                "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"{fill}\"/>",
+                "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"{fill}\" shape-rendering=\"crispEdges\"/>",
                 left + i as f64 * cell_w,
                 bottom - (j + 1) as f64 * cell_h,
                 cell_w + 0.3,

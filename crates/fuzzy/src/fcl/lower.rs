@@ -491,10 +491,10 @@ fn check_term(term: &Ident, variable: &str, terms: &[NamedTerm]) -> Result<(), F
     if terms.iter().any(|t| t.name == term.name) {
         Ok(())
     } else {
-        Err(FormatError::unknown(
+        Err(FormatError::unknown_term(
             term.pos,
-            format!("term of `{variable}`"),
             &term.name,
+            variable,
             terms.iter().map(|t| t.name.clone()).collect(),
         ))
     }

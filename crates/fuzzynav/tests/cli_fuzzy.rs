@@ -1,0 +1,222 @@
+//! `fuzzynav fuzzy ...` end to end: the binary run as a user runs it, on
+//! the conformance engines (`$FUZZYNAV_CONFORMANCE`, default
+//! `<workspace>/../shared/conformance`; missing → the tests fail).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn conformance() -> PathBuf {
+    let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/conformance")));
+    assert!(
+        root.join("fuzzylite").is_dir(),
+        "conformance data missing: {} (set FUZZYNAV_CONFORMANCE)",
+        root.join("fuzzylite").display()
+    );
+    root
+}
+
+fn tipper(ext: &str) -> PathBuf {
+    conformance().join(format!("fuzzylite/mamdani/matlab/tipper.{ext}"))
+}
+
+/// A fresh scratch folder for one test.
+fn scratch(test: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("fuzzynav-cli-fuzzy-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn fuzzynav(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fuzzynav"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn path(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// `tip = 18.0...` → 18.0...
+fn printed(stdout: &str, name: &str) -> f64 {
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with(&format!("{name} = ")))
+        .unwrap_or_else(|| panic!("no `{name} = ` in {stdout}"));
+    line[name.len() + 3..].trim().parse().unwrap()
+}
+
+fn library_tip(file: &Path, service: f64, food: f64) -> f64 {
+    let mut engine = fuzzynav_fuzzy::load_file(file).unwrap();
+    let mut out = [0.0];
+    engine.evaluate(&[service, food], &mut out).unwrap();
+    out[0]
+}
+
+#[test]
+fn eval_prints_the_outputs_in_every_format() {
+    for ext in ["fll", "fis", "fcl"] {
+        let file = tipper(ext);
+        let out = fuzzynav(&["fuzzy", "eval", path(&file), "--set", "service=3", "--set", "food=8"]);
+        assert!(out.status.success(), "{ext}: {}", text(&out.stderr));
+        let tip = printed(&text(&out.stdout), "tip");
+        assert!((tip - library_tip(&file, 3.0, 8.0)).abs() < 1e-8, "{ext}: {tip}");
+        assert!(tip > 10.0 && tip < 25.0, "{ext}: good food, fair service: {tip}");
+    }
+}
+
+#[test]
+fn eval_names_a_missing_or_unknown_input() {
+    let file = tipper("fll");
+    let out = fuzzynav(&["fuzzy", "eval", path(&file), "--set", "service=3"]);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("food"), "{}", text(&out.stderr));
+
+    let out = fuzzynav(&["fuzzy", "eval", path(&file), "--set", "service=3", "--set", "fod=1"]);
+    assert!(!out.status.success());
+    let err = text(&out.stderr);
+    assert!(err.contains("fod") && err.contains("service, food"), "{err}");
+}
+
+#[test]
+fn check_passes_and_fails_by_tolerance() {
+    let fld = tipper("fld");
+    let out = fuzzynav(&["fuzzy", "check", path(&tipper("fll")), path(&fld)]);
+    assert!(out.status.success(), "{}{}", text(&out.stdout), text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("1024 rows") && stdout.contains("tip") && stdout.contains("worst row"), "{stdout}");
+
+    // The .fcl fuzzylite exported has no resolution, so it integrates
+    // exactly and differs from the sampled dataset by ~2e-4.
+    let out = fuzzynav(&["fuzzy", "check", path(&tipper("fcl")), path(&fld), "--tolerance", "1e-9"]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out.stdout));
+    assert!(text(&out.stderr).contains("above the tolerance"), "{}", text(&out.stderr));
+    let out = fuzzynav(&["fuzzy", "check", path(&tipper("fcl")), path(&fld), "--tolerance", "1e-3"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+}
+
+#[test]
+fn check_works_on_an_engine_outside_the_conformance_folder() {
+    let dir = scratch("check");
+    // An engine of our own, with a dataset computed elsewhere (by hand:
+    // singletons give exact weighted averages).
+    let engine = dir.join("dimmer.fcl");
+    std::fs::write(
+        &engine,
+        "FUNCTION_BLOCK dimmer\nVAR_INPUT light : REAL; END_VAR\nVAR_OUTPUT power : REAL; END_VAR\n\
+         FUZZIFY light\n RANGE := (0 .. 1);\n TERM dark := TRIAN 0 0 1;\n TERM bright := TRIAN 0 1 1;\nEND_FUZZIFY\n\
+         DEFUZZIFY power\n RANGE := (0 .. 1);\n TERM low := 0.2;\n TERM high := 0.8;\n METHOD : COGS;\nEND_DEFUZZIFY\n\
+         RULEBLOCK r\n RULE 1 : IF light IS dark THEN power IS high;\n RULE 2 : IF light IS bright THEN power IS low;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n",
+    )
+    .unwrap();
+    let data = dir.join("dimmer.fld");
+    // power = 0.8 (1 - x) + 0.2 x
+    std::fs::write(&data, "light power\n0 0.8\n0.25 0.65\n0.5 0.5\n1 0.2\n").unwrap();
+    let out = fuzzynav(&["fuzzy", "check", path(&engine), path(&data)]);
+    assert!(out.status.success(), "{}{}", text(&out.stdout), text(&out.stderr));
+    std::fs::write(&data, "light power\n0 0.8\n0.5 0.55\n").unwrap();
+    let out = fuzzynav(&["fuzzy", "check", path(&engine), path(&data)]);
+    assert!(!out.status.success());
+    assert!(text(&out.stdout).contains("worst row 2"), "{}", text(&out.stdout));
+}
+
+#[test]
+fn convert_round_trip_keeps_the_outputs() {
+    let dir = scratch("convert");
+    let fcl = dir.join("tipper.fcl");
+    let fis = dir.join("tipper.fis");
+    let fll = dir.join("tipper.fll");
+    for (from, to) in [(tipper("fll"), &fcl), (fcl.clone(), &fis), (fis.clone(), &fll)] {
+        let out = fuzzynav(&["fuzzy", "convert", path(&from), path(to)]);
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        assert!(to.is_file());
+    }
+    for (service, food) in [(0.0, 0.0), (3.0, 8.0), (7.5, 2.0), (10.0, 10.0)] {
+        let expected = library_tip(&tipper("fll"), service, food);
+        let got = library_tip(&fll, service, food);
+        assert!((expected - got).abs() < 1e-12, "({service}, {food}): {expected} vs {got}");
+    }
+    // The jFuzzyLogic dialect reads back too.
+    let jfl = dir.join("jfl.fcl");
+    let out = fuzzynav(&["fuzzy", "convert", path(&tipper("fll")), path(&jfl), "--dialect", "jfuzzylogic"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(std::fs::read_to_string(&jfl).unwrap().contains("TRAPE"));
+}
+
+#[test]
+fn convert_refuses_what_the_format_cannot_hold_and_writes_nothing() {
+    let dir = scratch("refuse");
+    let chained = conformance().join("fuzzylite/mamdani/SimpleDimmerChained.fll");
+    let target = dir.join("chained.fis");
+    let out = fuzzynav(&["fuzzy", "convert", path(&chained), path(&target)]);
+    assert!(!out.status.success());
+    let err = text(&out.stderr);
+    assert!(err.contains("Power") && err.contains("not an input"), "{err}");
+    assert!(!target.exists(), "nothing may be written");
+
+    let out = fuzzynav(&["fuzzy", "convert", path(&tipper("fll")), path(&dir.join("x.txt"))]);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains(".fcl, .fis or .fll"));
+}
+
+#[test]
+fn plot_writes_valid_svg_and_png() {
+    let dir = scratch("plot");
+    let stem = dir.join("tipper");
+    let out = fuzzynav(&[
+        "fuzzy", "plot", path(&tipper("fis")), "--surface", "service", "food", "tip", "--out", path(&stem), "--samples", "21",
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    for name in ["tipper", "tipper-surface"] {
+        let svg = std::fs::read_to_string(dir.join(format!("{name}.svg"))).unwrap();
+        resvg::usvg::Tree::from_str(&svg, &resvg::usvg::Options::default()).expect("valid SVG");
+        let png = std::fs::read(dir.join(format!("{name}.png"))).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{name}.png is a PNG");
+        let width = u32::from_be_bytes(png[16..20].try_into().unwrap());
+        assert!(width > 300, "{name}.png is {width} px wide");
+    }
+    let svg = std::fs::read_to_string(dir.join("tipper.svg")).unwrap();
+    for label in ["service", "food", "tip", "poor", "rancid", "generous"] {
+        assert!(svg.contains(&format!(">{label}")), "membership figure labels `{label}`");
+    }
+    let surface = std::fs::read_to_string(dir.join("tipper-surface.svg")).unwrap();
+    assert!(surface.matches("<rect").count() > 21 * 21, "one cell per sample");
+
+    let out = fuzzynav(&["fuzzy", "plot", path(&tipper("fis")), "--surface", "service", "nope", "tip", "--out", path(&dir.join("bad"))]);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("nope"));
+    assert!(!dir.join("bad.svg").exists(), "nothing written on bad input");
+}
+
+#[test]
+fn a_bad_file_gives_one_error_with_line_and_column() {
+    let dir = scratch("bad");
+    let file = dir.join("bad.fcl");
+    std::fs::write(
+        &file,
+        "FUNCTION_BLOCK b\nVAR_INPUT x : REAL; END_VAR\nFUZZIFY x\n  TERM low = TRIAN 0 1 2;\nEND_FUZZIFY\nEND_FUNCTION_BLOCK\n",
+    )
+    .unwrap();
+    let out = fuzzynav(&["fuzzy", "eval", path(&file), "--set", "x=1"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+    assert!(err.contains("bad.fcl:4:12:"), "{err}");
+    assert!(err.contains("expected `:=`") && err.contains("found `=`"), "{err}");
+
+    // An unknown term in a rule is named, where it is written.
+    let fcl_file = dir.join("unknown.fcl");
+    let fcl = std::fs::read_to_string(tipper("fcl")).unwrap().replace("service is excellent", "service is superb");
+    std::fs::write(&fcl_file, &fcl).unwrap();
+    let out = fuzzynav(&["fuzzy", "eval", path(&fcl_file), "--set", "service=1", "--set", "food=1"]);
+    assert!(!out.status.success());
+    let err = text(&out.stderr);
+    assert!(err.contains("unknown term `superb` of `service`") && err.contains("unknown.fcl:"), "{err}");
+}
