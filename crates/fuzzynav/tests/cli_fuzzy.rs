@@ -8,7 +8,12 @@ use std::process::{Command, Output};
 fn conformance() -> PathBuf {
     let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/conformance")));
+        .unwrap_or_else(|| {
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../../shared/conformance"
+            ))
+        });
     assert!(
         root.join("fuzzylite").is_dir(),
         "conformance data missing: {} (set FUZZYNAV_CONFORMANCE)",
@@ -23,7 +28,8 @@ fn tipper(ext: &str) -> PathBuf {
 
 /// A fresh scratch folder for one test.
 fn scratch(test: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("fuzzynav-cli-fuzzy-{}-{test}", std::process::id()));
+    let dir =
+        std::env::temp_dir().join(format!("fuzzynav-cli-fuzzy-{}-{test}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     dir
@@ -64,11 +70,25 @@ fn library_tip(file: &Path, service: f64, food: f64) -> f64 {
 fn eval_prints_the_outputs_in_every_format() {
     for ext in ["fll", "fis", "fcl"] {
         let file = tipper(ext);
-        let out = fuzzynav(&["fuzzy", "eval", path(&file), "--set", "service=3", "--set", "food=8"]);
+        let out = fuzzynav(&[
+            "fuzzy",
+            "eval",
+            path(&file),
+            "--set",
+            "service=3",
+            "--set",
+            "food=8",
+        ]);
         assert!(out.status.success(), "{ext}: {}", text(&out.stderr));
         let tip = printed(&text(&out.stdout), "tip");
-        assert!((tip - library_tip(&file, 3.0, 8.0)).abs() < 1e-8, "{ext}: {tip}");
-        assert!(tip > 10.0 && tip < 25.0, "{ext}: good food, fair service: {tip}");
+        assert!(
+            (tip - library_tip(&file, 3.0, 8.0)).abs() < 1e-8,
+            "{ext}: {tip}"
+        );
+        assert!(
+            tip > 10.0 && tip < 25.0,
+            "{ext}: good food, fair service: {tip}"
+        );
     }
 }
 
@@ -79,26 +99,63 @@ fn eval_names_a_missing_or_unknown_input() {
     assert!(!out.status.success());
     assert!(text(&out.stderr).contains("food"), "{}", text(&out.stderr));
 
-    let out = fuzzynav(&["fuzzy", "eval", path(&file), "--set", "service=3", "--set", "fod=1"]);
+    let out = fuzzynav(&[
+        "fuzzy",
+        "eval",
+        path(&file),
+        "--set",
+        "service=3",
+        "--set",
+        "fod=1",
+    ]);
     assert!(!out.status.success());
     let err = text(&out.stderr);
-    assert!(err.contains("fod") && err.contains("service, food"), "{err}");
+    assert!(
+        err.contains("fod") && err.contains("service, food"),
+        "{err}"
+    );
 }
 
 #[test]
 fn check_passes_and_fails_by_tolerance() {
     let fld = tipper("fld");
     let out = fuzzynav(&["fuzzy", "check", path(&tipper("fll")), path(&fld)]);
-    assert!(out.status.success(), "{}{}", text(&out.stdout), text(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}{}",
+        text(&out.stdout),
+        text(&out.stderr)
+    );
     let stdout = text(&out.stdout);
-    assert!(stdout.contains("1024 rows") && stdout.contains("tip") && stdout.contains("worst row"), "{stdout}");
+    assert!(
+        stdout.contains("1024 rows") && stdout.contains("tip") && stdout.contains("worst row"),
+        "{stdout}"
+    );
 
     // The .fcl fuzzylite exported has no resolution, so it integrates
     // exactly and differs from the sampled dataset by ~2e-4.
-    let out = fuzzynav(&["fuzzy", "check", path(&tipper("fcl")), path(&fld), "--tolerance", "1e-9"]);
+    let out = fuzzynav(&[
+        "fuzzy",
+        "check",
+        path(&tipper("fcl")),
+        path(&fld),
+        "--tolerance",
+        "1e-9",
+    ]);
     assert_eq!(out.status.code(), Some(1), "{}", text(&out.stdout));
-    assert!(text(&out.stderr).contains("above the tolerance"), "{}", text(&out.stderr));
-    let out = fuzzynav(&["fuzzy", "check", path(&tipper("fcl")), path(&fld), "--tolerance", "1e-3"]);
+    assert!(
+        text(&out.stderr).contains("above the tolerance"),
+        "{}",
+        text(&out.stderr)
+    );
+    let out = fuzzynav(&[
+        "fuzzy",
+        "check",
+        path(&tipper("fcl")),
+        path(&fld),
+        "--tolerance",
+        "1e-3",
+    ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
 }
 
@@ -120,11 +177,20 @@ fn check_works_on_an_engine_outside_the_conformance_folder() {
     // power = 0.8 (1 - x) + 0.2 x
     std::fs::write(&data, "light power\n0 0.8\n0.25 0.65\n0.5 0.5\n1 0.2\n").unwrap();
     let out = fuzzynav(&["fuzzy", "check", path(&engine), path(&data)]);
-    assert!(out.status.success(), "{}{}", text(&out.stdout), text(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}{}",
+        text(&out.stdout),
+        text(&out.stderr)
+    );
     std::fs::write(&data, "light power\n0 0.8\n0.5 0.55\n").unwrap();
     let out = fuzzynav(&["fuzzy", "check", path(&engine), path(&data)]);
     assert!(!out.status.success());
-    assert!(text(&out.stdout).contains("worst row 2"), "{}", text(&out.stdout));
+    assert!(
+        text(&out.stdout).contains("worst row 2"),
+        "{}",
+        text(&out.stdout)
+    );
 }
 
 #[test]
@@ -133,7 +199,11 @@ fn convert_round_trip_keeps_the_outputs() {
     let fcl = dir.join("tipper.fcl");
     let fis = dir.join("tipper.fis");
     let fll = dir.join("tipper.fll");
-    for (from, to) in [(tipper("fll"), &fcl), (fcl.clone(), &fis), (fis.clone(), &fll)] {
+    for (from, to) in [
+        (tipper("fll"), &fcl),
+        (fcl.clone(), &fis),
+        (fis.clone(), &fll),
+    ] {
         let out = fuzzynav(&["fuzzy", "convert", path(&from), path(to)]);
         assert!(out.status.success(), "{}", text(&out.stderr));
         assert!(to.is_file());
@@ -141,11 +211,21 @@ fn convert_round_trip_keeps_the_outputs() {
     for (service, food) in [(0.0, 0.0), (3.0, 8.0), (7.5, 2.0), (10.0, 10.0)] {
         let expected = library_tip(&tipper("fll"), service, food);
         let got = library_tip(&fll, service, food);
-        assert!((expected - got).abs() < 1e-12, "({service}, {food}): {expected} vs {got}");
+        assert!(
+            (expected - got).abs() < 1e-12,
+            "({service}, {food}): {expected} vs {got}"
+        );
     }
     // The jFuzzyLogic dialect reads back too.
     let jfl = dir.join("jfl.fcl");
-    let out = fuzzynav(&["fuzzy", "convert", path(&tipper("fll")), path(&jfl), "--dialect", "jfuzzylogic"]);
+    let out = fuzzynav(&[
+        "fuzzy",
+        "convert",
+        path(&tipper("fll")),
+        path(&jfl),
+        "--dialect",
+        "jfuzzylogic",
+    ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert!(std::fs::read_to_string(&jfl).unwrap().contains("TRAPE"));
 }
@@ -158,10 +238,18 @@ fn convert_refuses_what_the_format_cannot_hold_and_writes_nothing() {
     let out = fuzzynav(&["fuzzy", "convert", path(&chained), path(&target)]);
     assert!(!out.status.success());
     let err = text(&out.stderr);
-    assert!(err.contains("Power") && err.contains("not an input"), "{err}");
+    assert!(
+        err.contains("Power") && err.contains("not an input"),
+        "{err}"
+    );
     assert!(!target.exists(), "nothing may be written");
 
-    let out = fuzzynav(&["fuzzy", "convert", path(&tipper("fll")), path(&dir.join("x.txt"))]);
+    let out = fuzzynav(&[
+        "fuzzy",
+        "convert",
+        path(&tipper("fll")),
+        path(&dir.join("x.txt")),
+    ]);
     assert!(!out.status.success());
     assert!(text(&out.stderr).contains(".fcl, .fis or .fll"));
 }
@@ -171,7 +259,17 @@ fn plot_writes_valid_svg_and_png() {
     let dir = scratch("plot");
     let stem = dir.join("tipper");
     let out = fuzzynav(&[
-        "fuzzy", "plot", path(&tipper("fis")), "--surface", "service", "food", "tip", "--out", path(&stem), "--samples", "21",
+        "fuzzy",
+        "plot",
+        path(&tipper("fis")),
+        "--surface",
+        "service",
+        "food",
+        "tip",
+        "--out",
+        path(&stem),
+        "--samples",
+        "21",
     ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     for name in ["tipper", "tipper-surface"] {
@@ -184,15 +282,34 @@ fn plot_writes_valid_svg_and_png() {
     }
     let svg = std::fs::read_to_string(dir.join("tipper.svg")).unwrap();
     for label in ["service", "food", "tip", "poor", "rancid", "generous"] {
-        assert!(svg.contains(&format!(">{label}")), "membership figure labels `{label}`");
+        assert!(
+            svg.contains(&format!(">{label}")),
+            "membership figure labels `{label}`"
+        );
     }
     let surface = std::fs::read_to_string(dir.join("tipper-surface.svg")).unwrap();
-    assert!(surface.matches("<rect").count() > 21 * 21, "one cell per sample");
+    assert!(
+        surface.matches("<rect").count() > 21 * 21,
+        "one cell per sample"
+    );
 
-    let out = fuzzynav(&["fuzzy", "plot", path(&tipper("fis")), "--surface", "service", "nope", "tip", "--out", path(&dir.join("bad"))]);
+    let out = fuzzynav(&[
+        "fuzzy",
+        "plot",
+        path(&tipper("fis")),
+        "--surface",
+        "service",
+        "nope",
+        "tip",
+        "--out",
+        path(&dir.join("bad")),
+    ]);
     assert!(!out.status.success());
     assert!(text(&out.stderr).contains("nope"));
-    assert!(!dir.join("bad.svg").exists(), "nothing written on bad input");
+    assert!(
+        !dir.join("bad.svg").exists(),
+        "nothing written on bad input"
+    );
 }
 
 #[test]
@@ -209,14 +326,30 @@ fn a_bad_file_gives_one_error_with_line_and_column() {
     let err = text(&out.stderr);
     assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
     assert!(err.contains("bad.fcl:4:12:"), "{err}");
-    assert!(err.contains("expected `:=`") && err.contains("found `=`"), "{err}");
+    assert!(
+        err.contains("expected `:=`") && err.contains("found `=`"),
+        "{err}"
+    );
 
     // An unknown term in a rule is named, where it is written.
     let fcl_file = dir.join("unknown.fcl");
-    let fcl = std::fs::read_to_string(tipper("fcl")).unwrap().replace("service is excellent", "service is superb");
+    let fcl = std::fs::read_to_string(tipper("fcl"))
+        .unwrap()
+        .replace("service is excellent", "service is superb");
     std::fs::write(&fcl_file, &fcl).unwrap();
-    let out = fuzzynav(&["fuzzy", "eval", path(&fcl_file), "--set", "service=1", "--set", "food=1"]);
+    let out = fuzzynav(&[
+        "fuzzy",
+        "eval",
+        path(&fcl_file),
+        "--set",
+        "service=1",
+        "--set",
+        "food=1",
+    ]);
     assert!(!out.status.success());
     let err = text(&out.stderr);
-    assert!(err.contains("unknown term `superb` of `service`") && err.contains("unknown.fcl:"), "{err}");
+    assert!(
+        err.contains("unknown term `superb` of `service`") && err.contains("unknown.fcl:"),
+        "{err}"
+    );
 }
