@@ -5,7 +5,6 @@
 
 mod cmd;
 mod figure;
-#[allow(dead_code)] // until `fuzzy plot` lands
 mod fuzzy_plot;
 mod gui;
 mod plan_figure;
