@@ -46,6 +46,8 @@ struct Grid {
     /// Per term: the sample index range outside which its table is 0.
     support: Vec<(usize, usize)>,
     mu: Vec<f64>,
+    /// `mu` is zero outside this range (what the last fill touched).
+    dirty: (usize, usize),
     tmp: Vec<f64>,
     min: f64,
     max: f64,
@@ -98,6 +100,7 @@ impl Scratch {
                     max,
                     support,
                     tmp: vec![0.0; n],
+                    dirty: (0, 0),
                     mu: vec![0.0; n],
                     xs,
                     tables,
@@ -131,6 +134,7 @@ fn fill_grid(
         support,
         mu,
         tmp,
+        dirty,
         ..
     } = grid;
     let n = xs.len();
@@ -139,7 +143,8 @@ fn fill_grid(
             agg,
             SNorm::Maximum | SNorm::AlgebraicSum | SNorm::EinsteinSum | SNorm::UnboundedSum
         );
-    mu.fill(0.0);
+    // Only what the previous fill touched needs clearing.
+    mu[dirty.0..dirty.1].fill(0.0);
     let (mut lo_all, mut hi_all) = (n, 0);
     for a in act {
         let d = a.degree;
@@ -199,6 +204,10 @@ fn fill_grid(
                     Some(TNorm::AlgebraicProduct) => {
                         tmp.iter_mut().zip(tab).for_each(|(v, &t)| *v = t * d)
                     }
+                    Some(TNorm::EinsteinProduct) => tmp
+                        .iter_mut()
+                        .zip(tab)
+                        .for_each(|(v, &t)| *v = (t * d) / (2.0 - (t + d - t * d))),
                     Some(i) => tmp
                         .iter_mut()
                         .zip(tab)
@@ -230,11 +239,13 @@ fn fill_grid(
             }
         }
     }
-    if skip_zeros {
+    let range = if skip_zeros {
         (lo_all.min(hi_all), hi_all)
     } else {
         (0, n)
-    }
+    };
+    *dirty = range;
+    range
 }
 
 /// fuzzylite 6.0's integral defuzzifiers over a tabulated grid.
@@ -247,6 +258,7 @@ fn sampled_grid(
 ) -> f64 {
     let sum = matches!(d, Defuzzifier::CenterOfSums(_));
     let (lo, hi) = fill_grid(grid, terms, act, agg, sum);
+    let finite = act.iter().all(|a| grid.tables[a.term as usize].is_some());
     let (xs, mu) = (&grid.xs, &grid.mu);
     let n = xs.len();
     match d {
@@ -301,16 +313,33 @@ fn sampled_grid(
         Defuzzifier::MeanOfMaximum(_) => {
             let (mut ymax, mut xs_, mut xl) = (-1.0, grid.min, grid.max);
             let mut same = false;
-            for (&x, &y) in xs.iter().zip(mu) {
-                if op::is_gt(y, ymax) {
-                    ymax = y;
-                    xs_ = x;
-                    xl = x;
-                    same = true;
-                } else if same && op::is_eq(y, ymax) {
-                    xl = x;
-                } else if op::is_lt(y, ymax) {
-                    same = false;
+            if finite {
+                // fuzzylite's tolerant comparisons without NaN cases:
+                // is_gt(y, m) ⟺ y − m ≥ ε, is_lt(y, m) ⟺ m − y ≥ ε.
+                for (&x, &y) in xs.iter().zip(mu) {
+                    if y - ymax >= op::MACHEPS {
+                        ymax = y;
+                        xs_ = x;
+                        xl = x;
+                        same = true;
+                    } else if ymax - y >= op::MACHEPS {
+                        same = false;
+                    } else if same {
+                        xl = x;
+                    }
+                }
+            } else {
+                for (&x, &y) in xs.iter().zip(mu) {
+                    if op::is_gt(y, ymax) {
+                        ymax = y;
+                        xs_ = x;
+                        xl = x;
+                        same = true;
+                    } else if same && op::is_eq(y, ymax) {
+                        xl = x;
+                    } else if op::is_lt(y, ymax) {
+                        same = false;
+                    }
                 }
             }
             0.5 * (xs_ + xl)
