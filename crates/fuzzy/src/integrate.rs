@@ -316,16 +316,44 @@ fn sampled_grid(
             if finite {
                 // fuzzylite's tolerant comparisons without NaN cases:
                 // is_gt(y, m) ⟺ y − m ≥ ε, is_lt(y, m) ⟺ m − y ≥ ε.
-                for (&x, &y) in xs.iter().zip(mu) {
-                    if y - ymax >= op::MACHEPS {
-                        ymax = y;
-                        xs_ = x;
-                        xl = x;
-                        same = true;
-                    } else if ymax - y >= op::MACHEPS {
-                        same = false;
-                    } else if same {
-                        xl = x;
+                // Whole chunks where nothing can change are skipped, which
+                // is exact: off a plateau only y ≥ m + ε matters, on one
+                // only a departure by ε.
+                const EPS: f64 = op::MACHEPS;
+                const W: usize = 8;
+                let n = mu.len();
+                let mut i = 0;
+                while i < n {
+                    while i + W <= n {
+                        let chunk = &mu[i..i + W];
+                        let hi = chunk.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+                        if same {
+                            let lo = chunk.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+                            if hi - ymax < EPS && ymax - lo < EPS {
+                                xl = xs[i + W - 1];
+                                i += W;
+                                continue;
+                            }
+                        } else if hi - ymax < EPS {
+                            i += W;
+                            continue;
+                        }
+                        break;
+                    }
+                    let end = (i + W).min(n);
+                    while i < end {
+                        let (x, y) = (xs[i], mu[i]);
+                        if y - ymax >= EPS {
+                            ymax = y;
+                            xs_ = x;
+                            xl = x;
+                            same = true;
+                        } else if ymax - y >= EPS {
+                            same = false;
+                        } else if same {
+                            xl = x;
+                        }
+                        i += 1;
                     }
                 }
             } else {
