@@ -75,7 +75,7 @@ pub enum LoadError {
         /// The format it was read as.
         format: Format,
         /// What is wrong, and where.
-        error: FormatError,
+        error: Box<FormatError>,
     },
 }
 
@@ -153,7 +153,7 @@ pub fn load_file(path: impl AsRef<Path>) -> Result<Engine, LoadError> {
     load_str(&text, format).map_err(|error| LoadError::Format {
         path: path.to_path_buf(),
         format,
-        error,
+        error: Box::new(error),
     })
 }
 
