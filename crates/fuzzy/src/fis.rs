@@ -1118,3 +1118,117 @@ fn flatten<'a>(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FIS: &str = "[System]
+Name='t'
+Type='mamdani'
+NumInputs=2
+NumOutputs=1
+NumRules=3
+AndMethod='min'
+OrMethod='max'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='centroid'
+
+[Input1]
+Name='a'
+Range=[0 10]
+NumMFs=2
+MF1='lo':'trimf',[0 0 10]
+MF2='hi':'gaussmf',[2 10]
+
+[Input2]
+Name='b'
+Range=[0 1]
+NumMFs=1
+MF1='mid':'gbellmf',[0.2 2 0.5]
+
+[Output1]
+Name='y'
+Range=[0 1]
+NumMFs=2
+MF1='small':'trimf',[0 0 1]
+MF2='big':'trimf',[0 1 1]
+
+[Rules]
+1 1, 1 (1) : 1
+-2.2 0, 2 (0.5) : 1
+2.3 -1.05, 2 (1) : 2
+";
+
+    #[test]
+    fn matlab_orders_and_hedge_codes() {
+        let engine = parse(FIS).unwrap();
+        assert_eq!(
+            engine.inputs()[1].terms[0].term,
+            Term::Bell {
+                center: 0.5,
+                width: 0.2,
+                slope: 2.0
+            }
+        );
+        assert_eq!(
+            engine.inputs()[0].terms[1].term,
+            Term::Gaussian {
+                mean: 10.0,
+                sd: 2.0
+            }
+        );
+        let rules: Vec<String> = engine.rule_blocks()[0]
+            .rules
+            .iter()
+            .map(|r| r.to_string())
+            .collect();
+        assert_eq!(rules[1], "if a is not very hi then y is big with 0.5");
+        assert_eq!(
+            rules[2],
+            "if a is extremely hi or b is not somewhat mid then y is big"
+        );
+    }
+
+    #[test]
+    fn writes_what_it_reads() {
+        let engine = parse(FIS).unwrap();
+        let text = write(&engine).unwrap();
+        // Debug text: NaN defaults make `==` false on equal engines.
+        assert_eq!(
+            format!("{:?}", parse(&text).unwrap()),
+            format!("{engine:?}"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn errors_name_the_place() {
+        let err = parse(&FIS.replace("NumMFs=1", "NumMFs=2")).unwrap_err();
+        assert!(err.to_string().contains("NumMFs=2, but `b` has 1"), "{err}");
+        let err = parse(&FIS.replace("-2.2 0, 2", "-3.2 0, 2")).unwrap_err();
+        assert_eq!(err.pos().line, 35);
+        assert!(err.to_string().contains("term number of `a`"), "{err}");
+        let err = parse(&FIS.replace("'gbellmf'", "'gbelmf'")).unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("unknown membership function type `gbelmf`"),
+            "{err}"
+        );
+        assert_eq!(err.pos().line, 24);
+        let err = parse(&FIS.replace("1 1, 1 (1) : 1", "1 1 1, 1 (1) : 1")).unwrap_err();
+        assert!(err.to_string().contains("3 input codes"), "{err}");
+        let err = parse(&FIS.replace("AndMethod", "AndMetod")).unwrap_err();
+        assert!(err.to_string().contains("[System] key `AndMetod`"), "{err}");
+    }
+
+    #[test]
+    fn refuses_rules_fis_cannot_hold() {
+        let mut engine = parse(FIS).unwrap();
+        let rule = Rule::parse("if a is lo and (b is mid or a is hi) then y is small").unwrap();
+        engine.rule_blocks_mut()[0].rules.push(rule);
+        let err = write(&engine).unwrap_err();
+        assert!(err.to_string().contains("mixes `and` and `or`"), "{err}");
+    }
+}

@@ -464,7 +464,8 @@ fn jfl_round_trips(root: &Path, failures: &mut Vec<String>) {
                 .unwrap_or_else(|e| panic!("{file} {dialect:?}: {e}"));
             let mut back = fcl::parse(&text)
                 .unwrap_or_else(|e| panic!("{file} {dialect:?} reads back: {e}\n{text}"));
-            if back != engine {
+            // Debug text, since NaN defaults make `==` false on equal engines.
+            if format!("{back:?}") != format!("{engine:?}") {
                 failures.push(format!("{file}: {dialect:?} write/read changes the engine"));
             }
             let again: Vec<Vec<f64>> = grid
