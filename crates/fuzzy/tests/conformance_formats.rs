@@ -464,8 +464,10 @@ fn jfl_round_trips(root: &Path, failures: &mut Vec<String>) {
                 .unwrap_or_else(|e| panic!("{file} {dialect:?}: {e}"));
             let mut back = fcl::parse(&text)
                 .unwrap_or_else(|e| panic!("{file} {dialect:?} reads back: {e}\n{text}"));
-            // Debug text, since NaN defaults make `==` false on equal engines.
-            if format!("{back:?}") != format!("{engine:?}") {
+            // Debug text of unevaluated engines, since NaN defaults make `==`
+            // false on equal engines.
+            let pristine = load_file(dir.join(file)).unwrap();
+            if format!("{back:?}") != format!("{pristine:?}") {
                 failures.push(format!("{file}: {dialect:?} write/read changes the engine"));
             }
             let again: Vec<Vec<f64>> = grid
