@@ -36,11 +36,13 @@
 //!   after `IS`, any hedges of this crate (`very`, `somewhat`, `extremely`,
 //!   `seldom`, `not`, `any`), conclusions joined by `,` or `and`.
 //!
-//! fuzzynav extensions, written only when an engine needs them so that a
-//! round trip loses nothing: a resolution after an integral method
-//! (`METHOD : COG 200;`, `METHOD : COG EXACT;`; without one, fuzzylite's
-//! default of 100 samples), `ACTIVATION : Threshold >= 0.5;` (fuzzylite's
-//! activation methods), and `LOCK : RANGE;` in `FUZZIFY`.
+//! A plain integral method (`METHOD : COG;`) means the true centroid and is
+//! integrated exactly (fuzzylite would sample 100 points). fuzzynav
+//! extensions, written only when an engine needs them so that a round trip
+//! loses nothing: a resolution after an integral method (`METHOD : COG
+//! 200;`: fuzzylite's midpoint sampling with 200 samples; `EXACT` is also
+//! accepted), `ACTIVATION : Threshold >= 0.5;` (fuzzylite's activation
+//! methods), and `LOCK : RANGE;` in `FUZZIFY`.
 //!
 //! Errors give the line and column, what was found and what was expected;
 //! names are resolved with their positions (an unknown variable, term or
