@@ -6,6 +6,8 @@
 mod cmd;
 mod figure;
 mod fuzzy_plot;
+mod gui;
+mod plan_figure;
 
 use clap::{Parser, Subcommand};
 

@@ -1,0 +1,253 @@
+//! The real [`Backend`]: scenario files through `fuzzynav-world`, planning
+//! through `fuzzynav-plan`, runs through the binary's `Mission`.
+
+use super::backend::{Backend, Drive};
+use super::protocol::{PlanMsg, Scene, ServerMsg};
+use super::scene::{scene_of, to_scenario};
+use anyhow::Context;
+use fuzzynav_plan::cspace::ConfigSpace;
+use fuzzynav_plan::planner::{planner_from_settings, PlannerKind as Kind};
+use fuzzynav_plan::Path as PlannedPath;
+use fuzzynav_world::{PlannerKind, Scenario};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::Instant;
+
+/// A scenario's configuration space and the path planned in it.
+pub struct Planned {
+    /// Grown, merged known obstacles.
+    pub cspace: ConfigSpace,
+    /// The path.
+    pub path: PlannedPath,
+    /// Planning time, milliseconds (configuration space included).
+    pub millis: f64,
+}
+
+/// Build the configuration space of `s` and plan from its start to its goal
+/// with the planner and settings it names (as `fuzzynav plan` does).
+pub fn plan_scenario(s: &Scenario) -> Result<Planned, String> {
+    let t0 = Instant::now();
+    let cspace = ConfigSpace::from_scenario(s).map_err(|e| e.to_string())?;
+    let kind: Kind = s.planner.name.name().parse().map_err(|e| format!("{e}"))?;
+    let planner =
+        planner_from_settings(kind, &s.planner, s.seed, true).map_err(|e| e.to_string())?;
+    let path = planner
+        .plan(&cspace, s.start().position(), s.goal())
+        .map_err(|e| e.to_string())?;
+    Ok(Planned {
+        cspace,
+        path,
+        millis: t0.elapsed().as_secs_f64() * 1e3,
+    })
+}
+
+/// What the page shows of a plan.
+pub fn plan_msg(s: &Scenario, planned: &Planned) -> PlanMsg {
+    PlanMsg {
+        planner: s.planner.name.name().to_owned(),
+        points: planned.path.waypoints.iter().map(|p| [p.x, p.y]).collect(),
+        length: planned.path.length,
+        grown: planned
+            .cspace
+            .obstacles()
+            .iter()
+            .map(|g| g.polygon.vertices().iter().map(|v| [v.x, v.y]).collect())
+            .collect(),
+        free_bounds: {
+            let b = planned.cspace.free_bounds();
+            [[b.min.x, b.min.y], [b.max.x, b.max.y]]
+        },
+        millis: planned.millis,
+    }
+}
+
+/// Scenarios tried, in order, when none is given.
+const DEFAULT_SCENARIOS: [&str; 2] = [
+    "scenarios/fig24_unmapped_box.toml",
+    "scenarios/example.toml",
+];
+
+/// The default scenario: looked up in `./scenarios/`, then in the source
+/// tree the binary was built from.
+pub fn default_scenario() -> Option<PathBuf> {
+    let source_tree = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    [Path::new("."), source_tree.as_path()]
+        .iter()
+        .flat_map(|root| DEFAULT_SCENARIOS.iter().map(move |f| root.join(f)))
+        .find(|p| p.is_file())
+}
+
+/// The scenario text that a scene is written into (see [`super::scene`]).
+struct Base {
+    text: String,
+}
+
+/// The backend of `fuzzynav gui`.
+pub struct Engine {
+    base: Mutex<Base>,
+}
+
+impl Engine {
+    /// Open on a scenario file (or the default scenario).
+    pub fn open(path: Option<PathBuf>) -> anyhow::Result<(Engine, Scene)> {
+        let path = match path {
+            Some(p) => p,
+            None => default_scenario().context(
+                "no scenario given and no default scenario (scenarios/example.toml) found: \
+                 pass a scenario file",
+            )?,
+        };
+        let text = std::fs::read_to_string(&path)
+            .with_context(|| format!("cannot read scenario {}", path.display()))?;
+        let scenario = Scenario::from_toml_str(&text, &path.display().to_string())
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        Ok((
+            Engine {
+                base: Mutex::new(Base { text }),
+            },
+            scene_of(&scenario),
+        ))
+    }
+
+    fn base_text(&self) -> String {
+        self.base
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .text
+            .clone()
+    }
+
+    /// The scene as a validated scenario.
+    pub fn scenario(&self, scene: &Scene) -> Result<Scenario, String> {
+        to_scenario(&self.base_text(), scene).map(|(s, _)| s)
+    }
+}
+
+const NOT_YET: &str = "not available in this build yet";
+
+impl Backend for Engine {
+    fn robot_name(&self) -> String {
+        "simulator".into()
+    }
+    fn planners(&self) -> Vec<String> {
+        PlannerKind::ALL
+            .iter()
+            .map(|k| k.name().to_owned())
+            .collect()
+    }
+    fn controllers(&self) -> Vec<String> {
+        vec![]
+    }
+    fn plan(&self, scene: &Scene) -> Result<PlanMsg, String> {
+        let s = self.scenario(scene)?;
+        Ok(plan_msg(&s, &plan_scenario(&s)?))
+    }
+    fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String> {
+        self.scenario(scene)?;
+        Err(format!("running is {NOT_YET}"))
+    }
+    fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String> {
+        let scenario = Scenario::from_toml_str(text, name).map_err(|e| e.to_string())?;
+        self.base.lock().unwrap_or_else(|p| p.into_inner()).text = text.to_owned();
+        Ok(scene_of(&scenario))
+    }
+    fn export_toml(&self, scene: &Scene) -> Result<String, String> {
+        // Validated before it is offered for saving.
+        to_scenario(&self.base_text(), scene).map(|(_, text)| text)
+    }
+    fn fuzzy(&self, _controller: &str, _resolution: usize) -> Result<ServerMsg, String> {
+        Err(format!("the fuzzy viewer is {NOT_YET}"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gui::protocol::{Obstacle, PoseMsg, ShapeMsg};
+
+    #[test]
+    fn opens_the_default_scenario() {
+        let (engine, scene) = Engine::open(None).unwrap();
+        assert!(!scene.name.is_empty());
+        assert!(engine.scenario(&scene).is_ok());
+    }
+
+    #[test]
+    fn plans_around_a_mapped_obstacle_and_not_an_unmapped_one() {
+        let (engine, mut scene) = Engine::open(None).unwrap();
+        scene.obstacles.clear();
+        scene.arena.max = [8.0, 5.0];
+        scene.start = PoseMsg {
+            x: 1.0,
+            y: 2.5,
+            theta: 0.0,
+        };
+        scene.goal = [7.0, 2.5];
+        scene.planner = "visibility".into();
+        let straight = engine.plan(&scene).unwrap();
+        assert!((straight.length - 6.0).abs() < 1e-9, "{}", straight.length);
+        assert!(straight.grown.is_empty());
+        let box_at = |mapped| Obstacle {
+            id: "box".into(),
+            mapped,
+            shape: ShapeMsg::Polygon {
+                points: vec![[3.8, 2.2], [4.2, 2.2], [4.2, 2.8], [3.8, 2.8]],
+            },
+        };
+        scene.obstacles.push(box_at(false));
+        assert!((engine.plan(&scene).unwrap().length - 6.0).abs() < 1e-9);
+        scene.obstacles[0] = box_at(true);
+        let around = engine.plan(&scene).unwrap();
+        assert!(around.length > 6.0 + 1e-3, "{}", around.length);
+        assert_eq!(around.grown.len(), 1);
+        for planner in ["warren", "grid", "theta", "quadtree"] {
+            scene.planner = planner.into();
+            let p = engine.plan(&scene).unwrap();
+            assert!(p.length > 6.0, "{planner}: {}", p.length);
+        }
+    }
+
+    #[test]
+    fn planner_failures_come_back_as_messages() {
+        let (engine, mut scene) = Engine::open(None).unwrap();
+        scene.obstacles.clear();
+        scene.arena.max = [8.0, 5.0];
+        scene.start = PoseMsg {
+            x: 1.0,
+            y: 2.5,
+            theta: 0.0,
+        };
+        scene.goal = [7.0, 2.5];
+        // A wall across the room, floor to ceiling: no path.
+        scene.obstacles.push(Obstacle {
+            id: "wall".into(),
+            mapped: true,
+            shape: ShapeMsg::Polygon {
+                points: vec![[3.9, 0.0], [4.1, 0.0], [4.1, 5.0], [3.9, 5.0]],
+            },
+        });
+        scene.planner = "visibility".into();
+        let err = engine.plan(&scene).unwrap_err();
+        assert!(err.contains("no path"), "{err}");
+        scene.planner = "nonsense".into();
+        assert!(engine.plan(&scene).is_err());
+    }
+
+    #[test]
+    fn a_malformed_import_is_refused_with_its_place_and_keeps_the_base() {
+        let (engine, scene) = Engine::open(None).unwrap();
+        let err = engine
+            .import_toml("broken.toml", "goal = [1.0, \n[arena]\nwidth = 3")
+            .unwrap_err();
+        assert!(err.contains("broken.toml"), "{err}");
+        let err = engine
+            .import_toml(
+                "typo.toml",
+                "goal = [1, 1]\n[arena]\nwidht = 3.0\nheight = 2.0\n",
+            )
+            .unwrap_err();
+        assert!(err.contains("typo.toml:3"), "{err}");
+        // The base is unchanged: the scene still exports.
+        assert!(engine.export_toml(&scene).is_ok());
+    }
+}
