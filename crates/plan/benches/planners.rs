@@ -8,6 +8,7 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fuzzynav_geom::{Polygon, Rect, Vec2};
+use fuzzynav_plan::bridge;
 use fuzzynav_plan::grid::OccupancyGrid;
 use fuzzynav_plan::grid_search::GridSearch;
 use fuzzynav_plan::movingai::{load_map, load_scen, Problem};
@@ -148,10 +149,13 @@ fn grid_astar(c: &mut Criterion) {
     g.finish();
 }
 
-/// Random scenes of `n` non-overlapping-ish convex obstacles in 20 × 20 m.
+/// A random scene of `n` convex obstacles (0.3–0.9 m, 3–8 sides) in a
+/// 20 × 20 m walled arena, grown by 0.2 m (round corners, 5 mm chord error)
+/// and merged by the configuration space; start and goal in opposite
+/// corners.
 pub fn random_space(n: usize, seed: u64) -> (PlanSpace, Vec2, Vec2) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let bounds = Rect::new(Vec2::new(0.0, 0.0), Vec2::new(20.0, 20.0)).unwrap();
+    let arena = Rect::new(Vec2::new(0.0, 0.0), Vec2::new(20.0, 20.0)).unwrap();
     let mut obstacles = Vec::new();
     while obstacles.len() < n {
         let c = Vec2::new(rng.gen_range(1.5..18.5), rng.gen_range(1.5..18.5));
@@ -160,13 +164,20 @@ pub fn random_space(n: usize, seed: u64) -> (PlanSpace, Vec2, Vec2) {
         let p = Polygon::regular(c, r, sides, rng.gen_range(0.0..std::f64::consts::TAU)).unwrap();
         obstacles.push(p);
     }
-    let space = PlanSpace::new(obstacles, vec![], bounds);
-    let (a, b) = (Vec2::new(0.5, 0.5), Vec2::new(19.5, 19.5));
-    (space, a, b)
+    let (_, space) = bridge::space_from_obstacles(&obstacles, arena, 0.2, 0.1).unwrap();
+    (space, Vec2::new(0.5, 0.5), Vec2::new(19.5, 19.5))
 }
 
 fn visibility(c: &mut Criterion) {
     let scenes: Vec<_> = (0..16).map(|s| random_space(50, s)).collect();
+    let vertices: usize = scenes
+        .iter()
+        .map(|(s, _, _)| s.obstacles().iter().map(|p| p.len()).sum::<usize>())
+        .sum();
+    eprintln!(
+        "visibility scenes: {} grown vertices on average",
+        vertices / scenes.len()
+    );
     let planner = build_planner(PlannerKind::Visibility, &[]).unwrap();
     for (s, a, b) in &scenes {
         planner.plan_in(s, *a, *b).expect("random scene solvable");

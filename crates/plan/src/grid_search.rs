@@ -7,6 +7,7 @@
 //! keeps its per-cell arrays between searches, invalidated by a generation
 //! stamp instead of being cleared, so a query costs only the cells it touches.
 
+use crate::budget::{Budget, BudgetExceeded};
 use crate::grid::{Cell, OccupancyGrid};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -119,23 +120,40 @@ impl<'a> GridSearch<'a> {
     /// Shortest 8-connected path (diagonal √2, no corner cutting), or `None`
     /// if the goal cannot be reached or either end is blocked or off the grid.
     pub fn astar(&mut self, start: Cell, goal: Cell) -> Option<GridPath> {
-        self.search(start, goal, false)
+        self.search(start, goal, false, None).unwrap_or(None)
     }
 
     /// Theta*: A* whose nodes may take any visible ancestor as parent, giving
     /// shorter any-angle paths (not always the shortest). Line of sight
     /// follows [`OccupancyGrid::segment_clear_half`] between cell centres.
     pub fn theta_star(&mut self, start: Cell, goal: Cell) -> Option<GridPath> {
-        self.search(start, goal, true)
+        self.search(start, goal, true, None).unwrap_or(None)
     }
 
-    fn search(&mut self, start: Cell, goal: Cell, any_angle: bool) -> Option<GridPath> {
+    /// A* (or Theta* with `any_angle`) counting expansions against `budget`.
+    pub fn search_within(
+        &mut self,
+        start: Cell,
+        goal: Cell,
+        any_angle: bool,
+        budget: &Budget,
+    ) -> Result<Option<GridPath>, BudgetExceeded> {
+        self.search(start, goal, any_angle, Some(budget))
+    }
+
+    fn search(
+        &mut self,
+        start: Cell,
+        goal: Cell,
+        any_angle: bool,
+        budget: Option<&Budget>,
+    ) -> Result<Option<GridPath>, BudgetExceeded> {
         if !self.in_grid(start) || !self.in_grid(goal) {
-            return None;
+            return Ok(None);
         }
         let (s, t) = (self.pidx(start), self.pidx(goal));
         if !self.free[s] || !self.free[t] {
-            return None;
+            return Ok(None);
         }
         let gen = self.begin();
         let pw = self.pw as isize;
@@ -174,7 +192,10 @@ impl<'a> GridSearch<'a> {
             self.closed[u] = gen;
             expanded += 1;
             if u == t {
-                return Some(self.reconstruct(s, t, expanded));
+                return Ok(Some(self.reconstruct(s, t, expanded)));
+            }
+            if let Some(b) = budget {
+                b.check(expanded)?;
             }
             let relax = |me: &mut Self, v: usize, step: f64| {
                 if me.closed[v] == gen {
@@ -220,7 +241,7 @@ impl<'a> GridSearch<'a> {
                 }
             }
         }
-        None
+        Ok(None)
     }
 
     fn dist(&self, a: usize, b: usize) -> f64 {

@@ -150,7 +150,7 @@ impl Planner for GridPlanner {
         space: &PlanSpace,
         start: Vec2,
         goal: Vec2,
-        _budget: &Budget,
+        budget: &Budget,
     ) -> Result<Vec<Vec2>, PlanError> {
         if space.is_segment_free(start, goal) {
             return Ok(vec![start, goal]);
@@ -170,11 +170,12 @@ impl Planner for GridPlanner {
             .entry_cell(space, goal)
             .ok_or_else(|| no_cell("goal"))?;
         let mut search = GridSearch::new(&raster.grid);
-        let found = if self.any_angle {
-            search.theta_star(s, g)
-        } else {
-            search.astar(s, g)
-        };
+        let found = search
+            .search_within(s, g, self.any_angle, budget)
+            .map_err(|source| PlanError::Budget {
+                planner: self.name(),
+                source,
+            })?;
         let found = found.ok_or_else(|| PlanError::NoPath {
             planner: self.name(),
             proof: format!(

@@ -16,6 +16,117 @@ pub struct PlanSpace {
     boxes: Vec<Rect>,
     labels: Vec<String>,
     bounds: Rect,
+    index: EdgeIndex,
+}
+
+/// A uniform grid over the obstacles' extent holding, per cell, the
+/// obstacle edges whose boxes overlap it: a segment test looks only at the
+/// edges near the segment.
+#[derive(Clone, Debug)]
+struct EdgeIndex {
+    origin: Vec2,
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    /// Per cell: (obstacle, edge start vertex).
+    cells: Vec<Vec<(u32, u32)>>,
+}
+
+impl EdgeIndex {
+    fn new(obstacles: &[Polygon]) -> EdgeIndex {
+        let edges: usize = obstacles.iter().map(|p| p.len()).sum();
+        let ext = Rect::bounding(obstacles.iter().flat_map(|p| p.vertices().iter().copied()));
+        let Some(ext) = ext.filter(|_| edges > 0) else {
+            return EdgeIndex {
+                origin: Vec2::ZERO,
+                cell: 1.0,
+                nx: 0,
+                ny: 0,
+                cells: Vec::new(),
+            };
+        };
+        let side = ((edges as f64).sqrt() * 1.5).clamp(1.0, 256.0);
+        let cell = (ext.width().max(ext.height()) / side).max(1e-9);
+        let nx = ((ext.width() / cell).floor() as usize + 1).min(512);
+        let ny = ((ext.height() / cell).floor() as usize + 1).min(512);
+        let mut cells = vec![Vec::new(); nx * ny];
+        let origin = ext.min;
+        for (i, p) in obstacles.iter().enumerate() {
+            let v = p.vertices();
+            for k in 0..v.len() {
+                let (a, b) = (v[k], v[(k + 1) % v.len()]);
+                let (x0, y0) = Self::coord(origin, cell, nx, ny, a.min(b));
+                let (x1, y1) = Self::coord(origin, cell, nx, ny, a.max(b));
+                for y in y0..=y1 {
+                    for x in x0..=x1 {
+                        cells[y * nx + x].push((i as u32, k as u32));
+                    }
+                }
+            }
+        }
+        EdgeIndex {
+            origin,
+            cell,
+            nx,
+            ny,
+            cells,
+        }
+    }
+
+    fn coord(origin: Vec2, cell: f64, nx: usize, ny: usize, p: Vec2) -> (usize, usize) {
+        let x = ((p.x - origin.x) / cell)
+            .floor()
+            .clamp(0.0, (nx - 1) as f64) as usize;
+        let y = ((p.y - origin.y) / cell)
+            .floor()
+            .clamp(0.0, (ny - 1) as f64) as usize;
+        (x, y)
+    }
+
+    /// Candidate edges near the segment (a superset of those it touches).
+    fn near_segment(&self, a: Vec2, b: Vec2, out: &mut Vec<(u32, u32)>) {
+        out.clear();
+        if self.nx == 0 {
+            return;
+        }
+        let (lo, hi) = (a.min(b), a.max(b));
+        let (x0, _) = Self::coord(self.origin, self.cell, self.nx, self.ny, lo);
+        let (x1, _) = Self::coord(self.origin, self.cell, self.nx, self.ny, hi);
+        let d = b - a;
+        let slack = 1e-9 * (1.0 + self.cell);
+        for x in x0..=x1 {
+            // The segment's y range within this column (padded).
+            let cx0 = self.origin.x + x as f64 * self.cell - slack;
+            let cx1 = cx0 + self.cell + 2.0 * slack;
+            let (ya, yb) = if d.x.abs() < 1e-300 {
+                (lo.y, hi.y)
+            } else {
+                let ta = ((cx0 - a.x) / d.x).clamp(0.0, 1.0);
+                let tb = ((cx1 - a.x) / d.x).clamp(0.0, 1.0);
+                let (p, q) = (a.y + d.y * ta, a.y + d.y * tb);
+                (p.min(q) - slack, p.max(q) + slack)
+            };
+            let (_, y0) = Self::coord(
+                self.origin,
+                self.cell,
+                self.nx,
+                self.ny,
+                Vec2::new(lo.x, ya),
+            );
+            let (_, y1) = Self::coord(
+                self.origin,
+                self.cell,
+                self.nx,
+                self.ny,
+                Vec2::new(lo.x, yb),
+            );
+            for y in y0..=y1 {
+                out.extend_from_slice(&self.cells[y * self.nx + x]);
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+    }
 }
 
 /// Where a segment first runs into an obstacle.
@@ -50,11 +161,13 @@ impl PlanSpace {
         for i in labels.len()..obstacles.len() {
             labels.push(format!("obstacle #{i}"));
         }
+        let index = EdgeIndex::new(&obstacles);
         PlanSpace {
             obstacles,
             boxes,
             labels,
             bounds,
+            index,
         }
     }
 
@@ -98,8 +211,20 @@ impl PlanSpace {
         if !self.boxes[i].intersects(&seg.bounding_box()) {
             return Vec::new();
         }
+        let (lo, hi) = (a.min(b), a.max(b));
         let mut ts = vec![0.0, 1.0];
-        for e in poly.edges() {
+        let v = poly.vertices();
+        for k in 0..v.len() {
+            let (p, q) = (v[k], v[(k + 1) % v.len()]);
+            // Cheap box rejection before the exact intersection.
+            if p.x.max(q.x) < lo.x
+                || p.x.min(q.x) > hi.x
+                || p.y.max(q.y) < lo.y
+                || p.y.min(q.y) > hi.y
+            {
+                continue;
+            }
+            let e = Segment::new(p, q);
             match seg.intersection(&e) {
                 SegmentIntersection::None => {}
                 SegmentIntersection::Point(p) => ts.push(param(a, b, p)),
@@ -153,10 +278,39 @@ impl PlanSpace {
     }
 
     /// Some obstacle whose interior `a→b` enters (not necessarily the first).
+    ///
+    /// Uses the edge index: a proper crossing of an edge is a hit at once;
+    /// obstacles only touched get the exact interval test; a segment that
+    /// meets no edge is inside an obstacle only if its midpoint is.
     pub fn blocking_obstacle(&self, a: Vec2, b: Vec2) -> Option<usize> {
-        let sb = Segment::new(a, b).bounding_box();
+        let seg = Segment::new(a, b);
+        let mut near = Vec::new();
+        self.index.near_segment(a, b, &mut near);
+        let mut touched: Vec<usize> = Vec::new();
+        for &(i, k) in &near {
+            let v = self.obstacles[i as usize].vertices();
+            let e = Segment::new(v[k as usize], v[(k as usize + 1) % v.len()]);
+            if !e.bounding_box().intersects(&seg.bounding_box()) {
+                continue;
+            }
+            if seg.crosses_properly(&e) {
+                return Some(i as usize);
+            }
+            if seg.intersects(&e) && touched.last() != Some(&(i as usize)) {
+                touched.push(i as usize);
+            }
+        }
+        touched.dedup();
+        for &i in &touched {
+            if !self.interior_intervals(i, a, b).is_empty() {
+                return Some(i);
+            }
+        }
+        let mid = a.lerp(b, 0.5);
         (0..self.obstacles.len()).find(|&i| {
-            self.boxes[i].intersects(&sb) && !self.interior_intervals(i, a, b).is_empty()
+            !touched.contains(&i)
+                && self.boxes[i].contains(mid)
+                && self.obstacles[i].locate(mid) == PointLocation::Inside
         })
     }
 
@@ -227,5 +381,34 @@ mod tests {
         assert_eq!(s.obstacle_at(Vec2::new(3.0, 3.0)), Some(0));
         assert_eq!(s.obstacle_at(Vec2::new(4.0, 3.0)), None, "boundary is free");
         assert!((s.clearance(Vec2::new(5.0, 3.0)) - 1.0).abs() < 1e-12);
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig { cases: 64, ..Default::default() })]
+        /// The indexed segment test agrees with the brute-force exact one.
+        #[test]
+        fn indexed_segment_test_matches_brute_force(
+            seed in 0u64..1000,
+            a in (0.0f64..10.0, 0.0f64..10.0),
+            b in (0.0f64..10.0, 0.0f64..10.0),
+        ) {
+            use rand::{Rng, SeedableRng};
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+            let polys: Vec<Polygon> = (0..12)
+                .filter_map(|_| {
+                    let c = Vec2::new(rng.gen_range(1.0..9.0), rng.gen_range(1.0..9.0));
+                    Polygon::regular(c, rng.gen_range(0.2..1.5), rng.gen_range(3..12), rng.gen_range(0.0..6.0)).ok()
+                })
+                .collect();
+            let bounds = Rect::new(Vec2::new(0.0, 0.0), Vec2::new(10.0, 10.0)).unwrap();
+            let s = PlanSpace::new(polys, vec![], bounds);
+            let (a, b) = (Vec2::new(a.0, a.1), Vec2::new(b.0, b.1));
+            // Also segments between polygon vertices (touching cases).
+            let v0 = s.obstacles()[0].vertices()[0];
+            for (p, q) in [(a, b), (a, v0), (v0, b)] {
+                let brute = (0..s.obstacles().len()).any(|i| !s.interior_intervals(i, p, q).is_empty());
+                proptest::prop_assert_eq!(s.blocking_obstacle(p, q).is_some(), brute);
+            }
+        }
     }
 }
