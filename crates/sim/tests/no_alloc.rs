@@ -2,6 +2,7 @@
 //! (logging off): a counting global allocator checks it.
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
@@ -12,9 +13,17 @@ use fuzzynav_sim::{Mapping, RobotBody, SimConfig, Simulator, StaticObstacle};
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Count only this test thread's allocations (the test harness has
+    /// threads of its own).
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        if COUNTING.with(Cell::get) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -63,9 +72,11 @@ fn control_cycles_do_not_allocate() {
         cycle(&mut sim); // warm-up: scratch buffers reach their size
     }
     let before = ALLOCATIONS.load(Ordering::Relaxed);
+    COUNTING.with(|c| c.set(true));
     for _ in 0..150 {
         cycle(&mut sim); // drives into the wall and pushes on
     }
+    COUNTING.with(|c| c.set(false));
     let after = ALLOCATIONS.load(Ordering::Relaxed);
     assert!(
         !sim.collisions().is_empty(),
