@@ -99,6 +99,9 @@ pub struct Simulator {
     pub(crate) sensor_rng: ChaCha8Rng,
     log: Option<SimLog>,
     logged_collisions: usize,
+    /// Scenario ids of the known, unmapped and moving obstacles (empty when
+    /// built from a bare configuration).
+    names: [Vec<String>; 3],
 }
 
 fn outline_of(shape: &Shape) -> Outline {
@@ -147,7 +150,14 @@ impl Simulator {
     /// A simulator of `scenario`'s true world, its random processes (sonar
     /// spread, slip and speed noise, cross-talk) seeded with `seed`.
     pub fn new(scenario: &fuzzynav_world::Scenario, seed: u64) -> Result<Simulator, SimError> {
-        Simulator::from_config(SimConfig::from_scenario(scenario), seed)
+        let mut sim = Simulator::from_config(SimConfig::from_scenario(scenario), seed)?;
+        let ids = |v: &[fuzzynav_world::Obstacle]| v.iter().map(|o| o.id.clone()).collect();
+        sim.names = [
+            ids(&scenario.known),
+            ids(&scenario.unmapped),
+            scenario.moving.iter().map(|m| m.id.clone()).collect(),
+        ];
+        Ok(sim)
     }
 
     /// A simulator of `config`, its random processes seeded with `seed`.
@@ -251,6 +261,7 @@ impl Simulator {
             sensor_rng,
             log: None,
             logged_collisions: 0,
+            names: Default::default(),
         };
         let pose = sim.pose;
         let c = sim.clearance_at(pose);
@@ -315,6 +326,43 @@ impl Simulator {
     /// whatever the robot side has read and cleared.
     pub fn total_pulses(&self) -> (u64, u64) {
         (self.pulses_total[0], self.pulses_total[1])
+    }
+
+    /// A readable name for an obstacle: its id in the scenario file, or
+    /// `wall south` / `east` / `north` / `west` for a rectangular arena's
+    /// walls (else the [`ObstacleId`] itself, e.g. `known[2]`).
+    pub fn obstacle_name(&self, id: ObstacleId) -> String {
+        let list = match id.kind {
+            ObstacleKind::Known => Some(&self.names[0]),
+            ObstacleKind::Unmapped => Some(&self.names[1]),
+            ObstacleKind::Moving => Some(&self.names[2]),
+            ObstacleKind::Wall => None,
+        };
+        if let Some(name) = list.and_then(|l| l.get(id.index)) {
+            return name.clone();
+        }
+        if id.kind == ObstacleKind::Wall && self.config.arena.len() == 4 && id.index < 4 {
+            return format!("wall {}", ["south", "east", "north", "west"][id.index]);
+        }
+        id.to_string()
+    }
+
+    /// Ground truth: the footprint's outline at the true pose, world frame
+    /// (for figures; a circular footprint is given as a polygon).
+    pub fn true_footprint(&self) -> Vec<Vec2> {
+        let (s, c) = self.pose.theta.sin_cos();
+        let at = self.pose.position();
+        match &self.footprint {
+            Footprint::Polygon(v) => v.iter().map(|p| at + rot(*p, c, s)).collect(),
+            Footprint::Circle { offset, radius } => {
+                let centre = at + rot(*offset, c, s);
+                (0..32)
+                    .map(|k| {
+                        centre + Vec2::from_angle(k as f64 * std::f64::consts::TAU / 32.0) * *radius
+                    })
+                    .collect()
+            }
+        }
     }
 
     /// Is the robot touching something now?

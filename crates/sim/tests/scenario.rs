@@ -145,3 +145,36 @@ fn a_start_on_a_moving_obstacle_is_an_error() {
         }
     }
 }
+
+#[test]
+fn collisions_name_the_scenarios_obstacles() {
+    use fuzzynav_hal::{MotorCommand, RobotIo};
+    use std::time::Duration;
+    let s = scenario(
+        r#"
+        [[unmapped]]
+        id = "crate"
+        rectangle = { center = [2.5, 1.0], size = [0.4, 1.0], angle = 0 }
+        "#,
+    )
+    .unwrap();
+    let mut sim = Simulator::new(&s, 0).unwrap();
+    sim.write_motors(MotorCommand::forward(0x50, 0x50)).unwrap();
+    for _ in 0..50 {
+        sim.wait(Duration::from_millis(200)).unwrap();
+    }
+    let hit = sim.collisions()[0].obstacle;
+    assert_eq!(sim.obstacle_name(hit), "crate");
+    // The footprint ends at the crate's face, x = 2.3.
+    let front = sim
+        .true_footprint()
+        .iter()
+        .map(|p| p.x)
+        .fold(f64::MIN, f64::max);
+    assert!(front <= 2.3 && front > 2.299, "{front}");
+    let wall = fuzzynav_sim::ObstacleId {
+        kind: fuzzynav_sim::ObstacleKind::Wall,
+        index: 1,
+    };
+    assert_eq!(sim.obstacle_name(wall), "wall east");
+}
