@@ -29,14 +29,17 @@
 //!   exceeds the farthest any footprint point can move), and a blocked step
 //!   is bisected to the moment of contact: the robot stops there, the
 //!   tactile switch of the pod facing the contact closes, and the
-//!   collision is recorded.
+//!   collision is recorded. Once touching, it may scrape along the surface
+//!   but never into it.
 //! * **Fast.** The world is compiled into flat segments and circles in a
 //!   uniform grid; each sonar cone gathers its candidates once; no
 //!   allocation per step (see `docs/benchmarks/sim.md`).
 //!
 //! The robot side cannot see: the true pose, track slip (the encoder wheels
 //! ride on the tracks), which obstacles are unmapped, or whether a sonar
-//! echo came by a multi-path bounce.
+//! echo came by a multi-path bounce. The models, their parameters and their
+//! calibration are described in `docs/simulator.md`; [`SimConfig`] builds
+//! worlds without a scenario file (tests, experiments).
 //!
 //! # Example
 //!
