@@ -83,18 +83,20 @@ pub struct SonarInputs {
 /// Which side of the robot a pod looks to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Side {
-    /// Within ±30° of straight ahead.
+    /// Within ±25° of straight ahead.
     Front,
-    /// Looking left (30°…150°).
+    /// Looking left (25°…150°).
     Left,
-    /// Looking right (−150°…−30°).
+    /// Looking right (−150°…−25°).
     Right,
     /// Looking backwards: not used by the pilot.
     Rear,
 }
 
-/// Half-width of the sector a pod must look into to count as "front".
-const FRONT_SECTOR_DEG: f64 = 30.0;
+/// Half-width of the sector a pod must look into to count as "front"
+/// (less than 30° so that side pods at ±30° count as sides, more than
+/// 22.5° so that a 16-pod ring has one front pod).
+const FRONT_SECTOR_DEG: f64 = 25.0;
 const SIDE_SECTOR_END_DEG: f64 = 150.0;
 
 impl Side {
@@ -102,11 +104,11 @@ impl Side {
     /// belongs to.
     pub fn of(direction: f64) -> Side {
         let d = wrap_angle(direction).to_degrees();
-        if d.abs() <= FRONT_SECTOR_DEG {
+        if d.abs() < FRONT_SECTOR_DEG {
             Side::Front
-        } else if d > FRONT_SECTOR_DEG && d <= SIDE_SECTOR_END_DEG {
+        } else if (FRONT_SECTOR_DEG..=SIDE_SECTOR_END_DEG).contains(&d) {
             Side::Left
-        } else if (-SIDE_SECTOR_END_DEG..-FRONT_SECTOR_DEG).contains(&d) {
+        } else if (-SIDE_SECTOR_END_DEG..=-FRONT_SECTOR_DEG).contains(&d) {
             Side::Right
         } else {
             Side::Rear
@@ -242,5 +244,67 @@ mod tests {
                 df2: 200.0
             }
         );
+    }
+}
+
+/// Default fall of a held sonar reading per control cycle, raw counts.
+///
+/// 25 counts per 200 ms: a saturated reading (255) falls below the side
+/// sets' "Near" (120) in about a second.
+pub const DEFAULT_ECHO_HOLD_FALL: f64 = 25.0;
+
+/// Echo hold: each pod's reading is the larger of what it hears now and
+/// what it held last cycle less a fixed fall.
+///
+/// Not in the thesis, which feeds the raw readings straight in. In
+/// simulation (and on any real sonar) an obstacle does not vanish when one
+/// echo is lost: a face struck obliquely reflects the ping away
+/// (specular reflection, thesis ch. 4 §3.1.2), and an obstacle leaving the
+/// front beam is unseen for a moment before a side beam picks it up. Read
+/// raw, each such gap drops K and hands the robot back to the path
+/// follower, which turns it into the obstacle it was going round. Holding
+/// the reading for about a second bridges those gaps; a new, nearer echo is
+/// taken at once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EchoHold {
+    fall: f64,
+    held: Vec<f64>,
+}
+
+impl EchoHold {
+    /// A hold whose readings fall by `fall` counts per cycle (0 holds
+    /// forever; `f64::INFINITY` turns the hold off).
+    pub fn new(fall: f64) -> EchoHold {
+        EchoHold {
+            fall: if fall.is_nan() {
+                DEFAULT_ECHO_HOLD_FALL
+            } else {
+                fall.max(0.0)
+            },
+            held: Vec::new(),
+        }
+    }
+
+    /// Fold in one read of every pod (in mount order), in place.
+    pub fn apply(&mut self, readings: &mut [PodReading]) {
+        if self.held.len() != readings.len() {
+            self.held = vec![0.0; readings.len()];
+        }
+        for (h, r) in self.held.iter_mut().zip(readings.iter_mut()) {
+            let now = f64::from(r.sonar);
+            *h = now.max(*h - self.fall);
+            r.sonar = h.round().clamp(0.0, 255.0) as u8;
+        }
+    }
+
+    /// Forget what was held.
+    pub fn reset(&mut self) {
+        self.held.clear();
+    }
+}
+
+impl Default for EchoHold {
+    fn default() -> Self {
+        EchoHold::new(DEFAULT_ECHO_HOLD_FALL)
     }
 }

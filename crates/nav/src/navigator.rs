@@ -1,0 +1,618 @@
+//! The navigator (thesis ch. 5 §4, appendix C `run_controller`): hands the
+//! path's segments to the pilot one at a time, decides when a segment is
+//! done and when the goal is reached, and switches between tracing and
+//! avoidance mode.
+//!
+//! One [`Navigator::step`] is one 200 ms control cycle of the robot code:
+//!
+//! 1. read and clear the encoders, update the dead-reckoning pose;
+//! 2. segment switching: the next way-point is reached when the robot is
+//!    within the arrival radius (0.2 m, the listing's `2.0` decimetres) of
+//!    it, or has passed the end of the current segment;
+//! 3. when the last way-point is reached: stop the motors, report arrival;
+//! 4. in avoidance mode: resume from the nearest path segment
+//!    (`fndnearstseg`), and leave avoidance once K < 0.4;
+//! 5. read the pods, compute A, D and the sonar inputs;
+//! 6. enter avoidance mode when K > 0.6 and |A| > 40° (K as left by the
+//!    previous cycle, as in `test_controller`);
+//! 7. run the pilot, write the motor DACs, wait out the cycle.
+//!
+//! The listing's `if (avoidance = 1)` is an assignment (always true); the
+//! evident intent, a test, is implemented. `fndnearstseg` compares the
+//! robot with the segments' start points only; we use the distance to each
+//! whole segment from the current one onwards (never backwards), which is
+//! what "the nearest path segment" means and cannot pick a segment whose
+//! start is near but which runs away from the robot.
+
+use std::time::Duration;
+
+use fuzzynav_geom::{Pose, Vec2};
+use fuzzynav_hal::{constants, HalError, MotorCommand, PodReading, RobotIo};
+
+use crate::input::{
+    path_inputs, EchoHold, PathInputs, SonarInputs, SonarLayout, DEFAULT_ECHO_HOLD_FALL,
+};
+use crate::motor::calc_motor_value;
+use crate::odometry::{Odometry, OdometryConfig};
+use crate::pilot::{Pilot, PilotInputs, PilotOutputs};
+
+/// Tunable constants of the navigator; the defaults are the thesis's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NavigatorConfig {
+    /// A way-point (and the goal) counts as reached within this distance of
+    /// the estimated position, metres (the listing's 2 dm).
+    pub arrival_radius: f64,
+    /// Avoidance mode starts when K exceeds this …
+    pub avoid_enter_k: f64,
+    /// … and |A| exceeds this many degrees.
+    pub avoid_enter_a_deg: f64,
+    /// Avoidance mode ends when K falls below this.
+    pub avoid_exit_k: f64,
+    /// Length of one control cycle.
+    pub cycle: Duration,
+    /// Robot geometry for dead reckoning.
+    pub odometry: OdometryConfig,
+    /// How fast a held sonar reading falls, counts per cycle (see
+    /// [`EchoHold`]; `f64::INFINITY` feeds the raw readings as the thesis
+    /// did).
+    pub echo_hold_fall: f64,
+}
+
+impl Default for NavigatorConfig {
+    fn default() -> Self {
+        NavigatorConfig {
+            arrival_radius: 0.2,
+            avoid_enter_k: 0.6,
+            avoid_enter_a_deg: 40.0,
+            avoid_exit_k: 0.4,
+            cycle: Duration::from_secs_f64(constants::CONTROL_PERIOD),
+            odometry: OdometryConfig::default(),
+            echo_hold_fall: DEFAULT_ECHO_HOLD_FALL,
+        }
+    }
+}
+
+/// What the navigator is doing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Mode {
+    /// Following the path (the weighted pilot output, K mostly small).
+    Tracing,
+    /// Going round an obstacle; the segment is re-chosen every cycle.
+    Avoiding,
+    /// The goal is reached; the motors are stopped.
+    Arrived,
+}
+
+impl Mode {
+    /// Lower-case name, as written in logs.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Mode::Tracing => "tracing",
+            Mode::Avoiding => "avoiding",
+            Mode::Arrived => "arrived",
+        }
+    }
+}
+
+impl std::fmt::Display for Mode {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Why the navigator cannot start or go on.
+#[derive(Debug, thiserror::Error, Clone, PartialEq)]
+pub enum NavError {
+    /// A path needs a start and a goal.
+    #[error("a path needs at least 2 way-points, got {0}")]
+    PathTooShort(usize),
+    /// A way-point or the start pose is NaN or infinite.
+    #[error("the path or start pose has a non-finite coordinate (way-point {0})")]
+    NonFinite(usize),
+    /// The robot lacks a front, a left or a right sonar.
+    #[error("the pilot needs sonars looking front, left and right; this robot's {0} pod(s) do not cover all three")]
+    SensorLayout(usize),
+    /// The hardware failed.
+    #[error(transparent)]
+    Hal(#[from] HalError),
+}
+
+/// Everything one control cycle saw and did: the telemetry of the robot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CycleReport {
+    /// Cycle number, from 0.
+    pub cycle: u64,
+    /// Robot clock at the start of the cycle.
+    pub time: Duration,
+    /// Dead-reckoning pose estimate after this cycle's encoder update.
+    pub pose: Pose,
+    /// Index of the path segment being traced (segment i runs from
+    /// way-point i to i + 1).
+    pub segment: usize,
+    /// A, D (and the unclipped offset) against that segment.
+    pub path: PathInputs,
+    /// DF, DL, DR, DF2 as given to the pilot.
+    pub sonar: SonarInputs,
+    /// Any tactile switch pressed.
+    pub touching: bool,
+    /// Any infrared detector sees something.
+    pub infrared: bool,
+    /// K, the two rule bases' outputs and the blended S, V.
+    pub pilot: PilotOutputs,
+    /// The DAC values written this cycle.
+    pub motors: MotorCommand,
+    /// Mode after this cycle.
+    pub mode: Mode,
+    /// The goal has been reached (the motors are stopped).
+    pub arrived: bool,
+}
+
+/// The navigator: path, pose estimate, mode, and the pilot it drives.
+#[derive(Debug, Clone)]
+pub struct Navigator {
+    config: NavigatorConfig,
+    pilot: Pilot,
+    path: Vec<Vec2>,
+    segment: usize,
+    odometry: Odometry,
+    mode: Mode,
+    k: f64,
+    command: MotorCommand,
+    layout: Option<SonarLayout>,
+    readings: Vec<PodReading>,
+    hold: EchoHold,
+    cycle: u64,
+}
+
+impl Navigator {
+    /// A navigator that will take the robot from `start` along `path`
+    /// (way-points in metres; the first is normally the start position).
+    pub fn new(
+        pilot: Pilot,
+        path: &[Vec2],
+        start: Pose,
+        config: NavigatorConfig,
+    ) -> Result<Navigator, NavError> {
+        if path.len() < 2 {
+            return Err(NavError::PathTooShort(path.len()));
+        }
+        if let Some(i) = path
+            .iter()
+            .position(|p| !(p.x.is_finite() && p.y.is_finite()))
+        {
+            return Err(NavError::NonFinite(i));
+        }
+        if !(start.x.is_finite() && start.y.is_finite() && start.theta.is_finite()) {
+            return Err(NavError::NonFinite(0));
+        }
+        Ok(Navigator {
+            config,
+            pilot,
+            path: path.to_vec(),
+            segment: 0,
+            odometry: Odometry::new(start, config.odometry),
+            mode: Mode::Tracing,
+            k: 0.0,
+            command: MotorCommand::STOP,
+            layout: None,
+            readings: Vec::new(),
+            hold: EchoHold::new(config.echo_hold_fall),
+            cycle: 0,
+        })
+    }
+
+    /// The path being followed.
+    pub fn path(&self) -> &[Vec2] {
+        &self.path
+    }
+
+    /// The current pose estimate.
+    pub fn pose(&self) -> Pose {
+        self.odometry.pose()
+    }
+
+    /// The dead reckoning.
+    pub fn odometry(&self) -> &Odometry {
+        &self.odometry
+    }
+
+    /// The current mode.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// Index of the segment being traced.
+    pub fn segment(&self) -> usize {
+        self.segment
+    }
+
+    /// The pilot.
+    pub fn pilot(&self) -> &Pilot {
+        &self.pilot
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &NavigatorConfig {
+        &self.config
+    }
+
+    /// Whether the goal has been reached.
+    pub fn arrived(&self) -> bool {
+        self.mode == Mode::Arrived
+    }
+
+    /// Run one control cycle against the robot (see the module docs).
+    pub fn step(&mut self, io: &mut dyn RobotIo) -> Result<CycleReport, NavError> {
+        let time = io.now();
+        if self.layout.is_none() {
+            let layout = SonarLayout::new(io.pod_mounts());
+            if !layout.covers_front_left_right() {
+                return Err(NavError::SensorLayout(layout.len()));
+            }
+            self.readings = vec![PodReading::default(); layout.len()];
+            self.layout = Some(layout);
+        }
+
+        // 1. Position estimation.
+        let counts = io.read_and_clear_encoders()?;
+        self.odometry.update(counts, &self.command);
+        let pose = self.odometry.pose();
+
+        // 2.–3. Segment switching and goal arrival.
+        if self.mode != Mode::Arrived {
+            self.switch_segment(pose);
+        }
+
+        // 5. Sensors (read even after arrival, for the telemetry).
+        let layout = self.layout.as_ref().expect("layout set above");
+        let (mut touching, mut infrared) = (false, false);
+        for (i, slot) in self.readings.iter_mut().enumerate() {
+            *slot = io.read_pod(i)?;
+            touching |= slot.tactile;
+            infrared |= slot.infrared;
+        }
+        self.hold.apply(&mut self.readings);
+        let sonar = layout.inputs(&self.readings);
+
+        let report = if self.mode == Mode::Arrived {
+            self.command = MotorCommand::STOP;
+            io.write_motors(self.command)?;
+            let (from, to) = self.segment_ends();
+            CycleReport {
+                cycle: self.cycle,
+                time,
+                pose,
+                segment: self.segment,
+                path: path_inputs(pose, from, to),
+                sonar,
+                touching,
+                infrared,
+                pilot: PilotOutputs::default(),
+                motors: self.command,
+                mode: Mode::Arrived,
+                arrived: true,
+            }
+        } else {
+            // 4. Avoidance: resume from the nearest segment; leave at K < 0.4.
+            if self.mode == Mode::Avoiding {
+                self.segment = self.nearest_segment(pose);
+                if self.k < self.config.avoid_exit_k {
+                    self.mode = Mode::Tracing;
+                }
+            }
+            let (from, to) = self.segment_ends();
+            let path = path_inputs(pose, from, to);
+            // 6. Entry into avoidance, with the previous cycle's K.
+            if self.k > self.config.avoid_enter_k
+                && path.a_deg.abs() > self.config.avoid_enter_a_deg
+            {
+                self.mode = Mode::Avoiding;
+            }
+            // 7. Pilot and motors.
+            let outputs = self.pilot.evaluate(&PilotInputs {
+                a_deg: path.a_deg,
+                d_cm: path.d_cm,
+                sonar,
+            });
+            self.k = outputs.k;
+            self.command = calc_motor_value(outputs.s, outputs.v);
+            io.write_motors(self.command)?;
+            CycleReport {
+                cycle: self.cycle,
+                time,
+                pose,
+                segment: self.segment,
+                path,
+                sonar,
+                touching,
+                infrared,
+                pilot: outputs,
+                motors: self.command,
+                mode: self.mode,
+                arrived: false,
+            }
+        };
+        self.cycle += 1;
+        io.wait(self.config.cycle)?;
+        Ok(report)
+    }
+
+    fn segment_ends(&self) -> (Vec2, Vec2) {
+        let i = self.segment.min(self.path.len() - 2);
+        (self.path[i], self.path[i + 1])
+    }
+
+    /// Advance past way-points that are reached; mark arrival at the last.
+    fn switch_segment(&mut self, pose: Pose) {
+        let here = Vec2::new(pose.x, pose.y);
+        let last = self.path.len() - 1;
+        while self.segment < last {
+            let (a, b) = (self.path[self.segment], self.path[self.segment + 1]);
+            let near = dist(here, b) < self.config.arrival_radius;
+            let passed = projection(here, a, b) > 1.0;
+            if !(near || passed) {
+                break;
+            }
+            if self.segment + 1 == last && !near {
+                // Past the end of the final segment but not at the goal: keep
+                // tracing it; the pilot turns the robot back onto its line.
+                break;
+            }
+            self.segment += 1;
+        }
+        if self.segment >= last {
+            self.segment = last - 1;
+            self.mode = Mode::Arrived;
+        }
+    }
+
+    /// The segment, from the current one on, nearest to `pose`.
+    fn nearest_segment(&self, pose: Pose) -> usize {
+        let here = Vec2::new(pose.x, pose.y);
+        let mut best = (f64::INFINITY, self.segment);
+        for i in self.segment..self.path.len() - 1 {
+            let d = dist_to_segment(here, self.path[i], self.path[i + 1]);
+            if d < best.0 {
+                best = (d, i);
+            }
+        }
+        best.1
+    }
+}
+
+fn dist(a: Vec2, b: Vec2) -> f64 {
+    (a.x - b.x).hypot(a.y - b.y)
+}
+
+/// Position of `p` along `a → b` as a fraction of its length (0 at a, 1 at b).
+fn projection(p: Vec2, a: Vec2, b: Vec2) -> f64 {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let len2 = dx * dx + dy * dy;
+    if len2 == 0.0 {
+        return 1.0;
+    }
+    ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2
+}
+
+fn dist_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f64 {
+    let t = projection(p, a, b).clamp(0.0, 1.0);
+    dist(p, Vec2::new(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fuzzynav_hal::{EncoderCounts, PodMount};
+    use std::f64::consts::FRAC_PI_2;
+
+    /// A scripted robot: an ideal tracked vehicle whose track speed is
+    /// linear in the DAC count (0x20 → 0, 0x55 → 0.28 m/s), with encoders
+    /// that count whole pulses, and sonar readings set by the test.
+    struct FakeRobot {
+        mounts: Vec<PodMount>,
+        pose: Pose,
+        command: MotorCommand,
+        carry: (f64, f64),
+        counts: EncoderCounts,
+        sonar: [u8; 3],
+        time: Duration,
+    }
+
+    impl FakeRobot {
+        fn new(pose: Pose) -> FakeRobot {
+            let m = |direction| PodMount {
+                x: 0.1,
+                y: 0.0,
+                direction,
+                beam_width: 0.5,
+                max_range: 2.0,
+            };
+            FakeRobot {
+                mounts: vec![m(FRAC_PI_2), m(0.0), m(-FRAC_PI_2)],
+                pose,
+                command: MotorCommand::STOP,
+                carry: (0.0, 0.0),
+                counts: EncoderCounts::default(),
+                sonar: [6; 3],
+                time: Duration::ZERO,
+            }
+        }
+
+        fn track_speed(forward: u8, reverse: u8) -> f64 {
+            let net = f64::from(forward) - f64::from(reverse);
+            net / f64::from(constants::DAC_FULL - constants::DAC_STOP) * constants::MAX_SPEED
+        }
+    }
+
+    impl RobotIo for FakeRobot {
+        fn pod_mounts(&self) -> &[PodMount] {
+            &self.mounts
+        }
+        fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
+            Ok(PodReading {
+                sonar: self.sonar[index],
+                ..Default::default()
+            })
+        }
+        fn read_and_clear_encoders(&mut self) -> Result<EncoderCounts, HalError> {
+            Ok(std::mem::take(&mut self.counts))
+        }
+        fn write_motors(&mut self, command: MotorCommand) -> Result<(), HalError> {
+            self.command = command;
+            Ok(())
+        }
+        fn now(&self) -> Duration {
+            self.time
+        }
+        fn wait(&mut self, duration: Duration) -> Result<(), HalError> {
+            let c = self.command;
+            let vl = Self::track_speed(c.left_forward, c.left_reverse);
+            let vr = Self::track_speed(c.right_forward, c.right_reverse);
+            let dt = duration.as_secs_f64();
+            let mut odo = Odometry::new(self.pose, OdometryConfig::default());
+            odo.advance(vl * dt, vr * dt);
+            self.pose = odo.pose();
+            // Whole pulses only; the remainder carries to the next cycle.
+            let per = constants::METRES_PER_PULSE;
+            self.carry.0 += (vl * dt).abs() / per;
+            self.carry.1 += (vr * dt).abs() / per;
+            self.counts.left += self.carry.0.floor() as u32;
+            self.counts.right += self.carry.1.floor() as u32;
+            self.carry.0 = self.carry.0.fract();
+            self.carry.1 = self.carry.1.fract();
+            self.time += duration;
+            Ok(())
+        }
+    }
+
+    fn v(x: f64, y: f64) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    fn drive(nav: &mut Navigator, robot: &mut FakeRobot, max_cycles: usize) -> Vec<CycleReport> {
+        let mut out = Vec::new();
+        for _ in 0..max_cycles {
+            let r = nav.step(robot).unwrap();
+            out.push(r);
+            if r.arrived {
+                break;
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn follows_a_dogleg_and_stops_at_the_goal() {
+        let path = [v(0.0, 0.0), v(2.0, 0.0), v(2.0, 2.0)];
+        let start = Pose::new(0.0, 0.0, 0.0);
+        let mut nav =
+            Navigator::new(Pilot::thesis(), &path, start, NavigatorConfig::default()).unwrap();
+        let mut robot = FakeRobot::new(start);
+        let reports = drive(&mut nav, &mut robot, 400);
+        let last = reports.last().unwrap();
+        assert!(last.arrived, "not arrived after {} cycles", reports.len());
+        assert_eq!(last.motors, MotorCommand::STOP);
+        assert_eq!(nav.mode(), Mode::Arrived);
+        // The segment index only ever moves forward, through both segments.
+        assert!(reports.windows(2).all(|w| w[0].segment <= w[1].segment));
+        assert!(reports.iter().any(|r| r.segment == 1 && !r.arrived));
+        // Arrived within the radius of the goal (by the estimate).
+        let p = nav.pose();
+        assert!((p.x - 2.0).hypot(p.y - 2.0) < 0.2);
+        // Ideal robot, ideal encoders up to whole pulses: the estimate and
+        // the truth agree closely.
+        assert!((robot.pose.x - p.x).hypot(robot.pose.y - p.y) < 0.05);
+        // A further step keeps the robot stopped.
+        let again = nav.step(&mut robot).unwrap();
+        assert!(again.arrived && again.motors == MotorCommand::STOP);
+    }
+
+    #[test]
+    fn avoidance_mode_needs_high_k_and_a_large_angle_and_ends_below_0_4() {
+        let path = [v(0.0, 0.0), v(10.0, 0.0)];
+        // Rotated 60° from the path, obstacle very close ahead.
+        let start = Pose::new(0.0, 0.0, 60f64.to_radians());
+        let mut nav =
+            Navigator::new(Pilot::thesis(), &path, start, NavigatorConfig::default()).unwrap();
+        let mut robot = FakeRobot::new(start);
+        robot.sonar = [6, 255, 6];
+        let first = nav.step(&mut robot).unwrap();
+        // K was 0 before the first cycle, so no avoidance yet.
+        assert_eq!(first.mode, Mode::Tracing);
+        assert!(first.pilot.k > 0.9);
+        let second = nav.step(&mut robot).unwrap();
+        assert_eq!(second.mode, Mode::Avoiding, "A = {}", second.path.a_deg);
+        // Obstacle gone: the held echo fades over about a second, K drops
+        // below 0.4, and the next cycle leaves avoidance.
+        robot.sonar = [6, 6, 6];
+        let mut faded = None;
+        for i in 0..20 {
+            let r = nav.step(&mut robot).unwrap();
+            if r.pilot.k < 0.4 {
+                faded = Some(i);
+                break;
+            }
+            assert_eq!(r.mode, Mode::Avoiding);
+        }
+        let faded = faded.expect("K never fell below 0.4");
+        assert!(faded >= 3, "the echo hold bridged only {faded} cycles");
+        let after = nav.step(&mut robot).unwrap();
+        assert_eq!(after.mode, Mode::Tracing);
+    }
+
+    #[test]
+    fn high_k_with_a_small_angle_stays_in_tracing() {
+        let path = [v(0.0, 0.0), v(10.0, 0.0)];
+        let start = Pose::new(0.0, 0.0, 0.0);
+        let mut nav =
+            Navigator::new(Pilot::thesis(), &path, start, NavigatorConfig::default()).unwrap();
+        let mut robot = FakeRobot::new(start);
+        robot.sonar = [6, 150, 6];
+        let a = nav.step(&mut robot).unwrap();
+        let b = nav.step(&mut robot).unwrap();
+        assert!(a.pilot.k > 0.6 && b.path.a_deg.abs() < 40.0);
+        assert_eq!(b.mode, Mode::Tracing);
+    }
+
+    #[test]
+    fn resumes_from_the_nearest_segment_after_avoidance() {
+        let path = [
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(2.0, 0.0),
+            v(3.0, 0.0),
+            v(4.0, 0.0),
+        ];
+        let nav = Navigator::new(
+            Pilot::thesis(),
+            &path,
+            Pose::new(0.0, 0.0, 0.0),
+            NavigatorConfig::default(),
+        )
+        .unwrap();
+        assert_eq!(nav.nearest_segment(Pose::new(2.6, 0.7, 0.0)), 2);
+        assert_eq!(nav.nearest_segment(Pose::new(-1.0, 0.7, 0.0)), 0);
+    }
+
+    #[test]
+    fn bad_paths_and_robots_are_rejected() {
+        let p = Pilot::thesis;
+        let start = Pose::new(0.0, 0.0, 0.0);
+        let cfg = NavigatorConfig::default();
+        assert_eq!(
+            Navigator::new(p(), &[v(0.0, 0.0)], start, cfg).unwrap_err(),
+            NavError::PathTooShort(1)
+        );
+        assert_eq!(
+            Navigator::new(p(), &[v(0.0, 0.0), v(f64::NAN, 1.0)], start, cfg).unwrap_err(),
+            NavError::NonFinite(1)
+        );
+        let mut nav = Navigator::new(p(), &[v(0.0, 0.0), v(1.0, 0.0)], start, cfg).unwrap();
+        let mut robot = FakeRobot::new(start);
+        robot.mounts.truncate(2);
+        assert!(matches!(
+            nav.step(&mut robot),
+            Err(NavError::SensorLayout(2))
+        ));
+    }
+}

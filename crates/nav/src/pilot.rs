@@ -1,0 +1,332 @@
+//! The fuzzy pilot (thesis ch. 5 §4.1, fig. 16–18): three rule bases and
+//! the blend of their outputs.
+//!
+//! ```text
+//!   A, D ───────────► tracing   ──► St, Vt ─┐
+//!   DF, DL, DR, DF2 ─► avoidance ──► Sa, Va ─┼─► S = Sa·K + St·(1−K)
+//!   DF, DL, DR ─────► weight    ──► K ──────┘   V = Va·K + Vt·(1−K)
+//! ```
+//!
+//! The rule bases are data: FCL files, by default the thesis's
+//! (`controllers/tracing.fcl`, `avoidance.fcl`, `weight.fcl`, built into
+//! the crate); [`Pilot::load_dir`] takes another folder with the same three
+//! file names, so a user can swap controllers without recompiling.
+//!
+//! The variables are found by name once, when the pilot is built; each
+//! cycle then evaluates the three engines through fixed-size input and
+//! output buffers, with no allocation.
+
+use std::path::{Path, PathBuf};
+
+use fuzzynav_fuzzy::Engine;
+
+use crate::input::SonarInputs;
+use crate::motor::{S_MAX, V_MAX};
+
+/// The thesis's tracing rule base (ch. 5 §4.4), as shipped.
+pub const TRACING_FCL: &str = include_str!("../../../controllers/tracing.fcl");
+/// The thesis's avoidance rule base (ch. 5 §4.4), as shipped.
+pub const AVOIDANCE_FCL: &str = include_str!("../../../controllers/avoidance.fcl");
+/// The thesis's weight (K) rule base (ch. 5 §4.4), as shipped.
+pub const WEIGHT_FCL: &str = include_str!("../../../controllers/weight.fcl");
+
+/// File names a controller folder must hold.
+pub const FILE_NAMES: [&str; 3] = ["tracing.fcl", "avoidance.fcl", "weight.fcl"];
+
+/// Why a pilot could not be built.
+#[derive(Debug, thiserror::Error)]
+pub enum PilotError {
+    /// A rule-base file could not be read or parsed.
+    #[error("cannot load the {role} rule base from {path}: {message}")]
+    Load {
+        /// tracing, avoidance or weight.
+        role: &'static str,
+        /// Where it was looked for.
+        path: PathBuf,
+        /// What went wrong (the reader's message, with line and column).
+        message: String,
+    },
+    /// A rule base loaded but cannot be evaluated (unknown term in a rule,
+    /// missing defuzzifier, ...).
+    #[error("the {role} rule base is not usable: {message}")]
+    Invalid {
+        /// tracing, avoidance or weight.
+        role: &'static str,
+        /// The engine's complaint.
+        message: String,
+    },
+    /// A rule base lacks a variable the pilot feeds or reads.
+    #[error("the {role} rule base has no {kind} variable named `{name}` (it needs {needs})")]
+    MissingVariable {
+        /// tracing, avoidance or weight.
+        role: &'static str,
+        /// "input" or "output".
+        kind: &'static str,
+        /// The missing name.
+        name: &'static str,
+        /// All the names that rule base must have.
+        needs: &'static str,
+    },
+}
+
+/// What the pilot is given each cycle.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PilotInputs {
+    /// Heading relative to the path, degrees (+ = CCW).
+    pub a_deg: f64,
+    /// Distance from the path, cm, clipped ±40 (+ = left).
+    pub d_cm: f64,
+    /// Raw sonar readings.
+    pub sonar: SonarInputs,
+}
+
+/// What the pilot decided, with the intermediate outputs for telemetry.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PilotOutputs {
+    /// The weight of avoidance, 0…1.
+    pub k: f64,
+    /// Tracing steering.
+    pub st: f64,
+    /// Tracing speed.
+    pub vt: f64,
+    /// Avoidance steering.
+    pub sa: f64,
+    /// Avoidance speed.
+    pub va: f64,
+    /// Blended steering, ±85 (+ = CCW).
+    pub s: f64,
+    /// Blended speed, 0…30.
+    pub v: f64,
+}
+
+#[derive(Debug, Clone)]
+struct Block<const I: usize, const O: usize> {
+    engine: Engine,
+    inputs: [usize; I],
+    outputs: [usize; O],
+    in_buf: Vec<f64>,
+    out_buf: Vec<f64>,
+}
+
+impl<const I: usize, const O: usize> Block<I, O> {
+    fn new(
+        engine: Engine,
+        role: &'static str,
+        input_names: [&'static str; I],
+        output_names: [&'static str; O],
+        needs: &'static str,
+    ) -> Result<Self, PilotError> {
+        let mut inputs = [0; I];
+        for (slot, name) in inputs.iter_mut().zip(input_names) {
+            *slot = engine
+                .input_index(name)
+                .ok_or(PilotError::MissingVariable {
+                    role,
+                    kind: "input",
+                    name,
+                    needs,
+                })?;
+        }
+        let mut outputs = [0; O];
+        for (slot, name) in outputs.iter_mut().zip(output_names) {
+            *slot = engine
+                .output_index(name)
+                .ok_or(PilotError::MissingVariable {
+                    role,
+                    kind: "output",
+                    name,
+                    needs,
+                })?;
+        }
+        let mut engine = engine;
+        exact_integration(&mut engine);
+        engine.build().map_err(|e| PilotError::Invalid {
+            role,
+            message: e.to_string(),
+        })?;
+        let in_buf = vec![0.0; engine.inputs().len()];
+        let out_buf = vec![0.0; engine.outputs().len()];
+        Ok(Block {
+            engine,
+            inputs,
+            outputs,
+            in_buf,
+            out_buf,
+        })
+    }
+
+    fn eval(&mut self, values: [f64; I]) -> [f64; O] {
+        for (&i, v) in self.inputs.iter().zip(values) {
+            self.in_buf[i] = v;
+        }
+        if self
+            .engine
+            .evaluate(&self.in_buf, &mut self.out_buf)
+            .is_err()
+        {
+            // Cannot happen: the buffers are sized from the engine and the
+            // engine was built when the pilot was. Fail safe regardless.
+            self.out_buf.fill(f64::NAN);
+        }
+        let mut out = [0.0; O];
+        for (o, &i) in out.iter_mut().zip(&self.outputs) {
+            *o = self.out_buf[i];
+        }
+        out
+    }
+}
+
+/// The fuzzy pilot: tracing, avoidance and weight rule bases.
+#[derive(Debug, Clone)]
+pub struct Pilot {
+    tracing: Block<2, 2>,
+    avoidance: Block<4, 2>,
+    weight: Block<3, 1>,
+    source: String,
+}
+
+impl Pilot {
+    /// The thesis's pilot, from the rule bases built into the crate.
+    pub fn thesis() -> Pilot {
+        Pilot::from_fcl(
+            TRACING_FCL,
+            AVOIDANCE_FCL,
+            WEIGHT_FCL,
+            "built-in controllers",
+        )
+        .expect("the shipped controllers load (tested)")
+    }
+
+    /// Build a pilot from the three rule bases' FCL texts.
+    pub fn from_fcl(
+        tracing: &str,
+        avoidance: &str,
+        weight: &str,
+        source: &str,
+    ) -> Result<Pilot, PilotError> {
+        let parse = |role: &'static str, name: &str, text: &str| {
+            fuzzynav_fuzzy::fcl::parse(text).map_err(|e| PilotError::Load {
+                role,
+                path: PathBuf::from(format!("{source}/{name}")),
+                message: e.to_string(),
+            })
+        };
+        Pilot::from_engines(
+            parse("tracing", FILE_NAMES[0], tracing)?,
+            parse("avoidance", FILE_NAMES[1], avoidance)?,
+            parse("weight", FILE_NAMES[2], weight)?,
+            source,
+        )
+    }
+
+    /// Load `tracing.fcl`, `avoidance.fcl` and `weight.fcl` from `dir`
+    /// (the `--controller DIR` of the command line).
+    pub fn load_dir(dir: &Path) -> Result<Pilot, PilotError> {
+        let load = |role: &'static str, name: &str| {
+            let path = dir.join(name);
+            fuzzynav_fuzzy::load_file(&path).map_err(|e| PilotError::Load {
+                role,
+                path: path.clone(),
+                message: e.to_string(),
+            })
+        };
+        Pilot::from_engines(
+            load("tracing", FILE_NAMES[0])?,
+            load("avoidance", FILE_NAMES[1])?,
+            load("weight", FILE_NAMES[2])?,
+            &dir.display().to_string(),
+        )
+    }
+
+    /// Build a pilot from three engines with the thesis's variable names.
+    pub fn from_engines(
+        tracing: Engine,
+        avoidance: Engine,
+        weight: Engine,
+        source: &str,
+    ) -> Result<Pilot, PilotError> {
+        Ok(Pilot {
+            tracing: Block::new(
+                tracing,
+                "tracing",
+                ["A", "D"],
+                ["St", "Vt"],
+                "inputs A, D and outputs St, Vt",
+            )?,
+            avoidance: Block::new(
+                avoidance,
+                "avoidance",
+                ["DF", "DL", "DR", "DF2"],
+                ["Sa", "Va"],
+                "inputs DF, DL, DR, DF2 and outputs Sa, Va",
+            )?,
+            weight: Block::new(
+                weight,
+                "weight",
+                ["DF", "DL", "DR"],
+                ["K"],
+                "inputs DF, DL, DR and output K",
+            )?,
+            source: source.to_string(),
+        })
+    }
+
+    /// Where the rule bases came from (a folder, or "built-in controllers").
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// The three engines (tracing, avoidance, weight), e.g. for plotting.
+    pub fn engines(&self) -> [&Engine; 3] {
+        [
+            &self.tracing.engine,
+            &self.avoidance.engine,
+            &self.weight.engine,
+        ]
+    }
+
+    /// One pilot cycle: K, (St, Vt), (Sa, Va) and the blend. Outputs are
+    /// clamped to the thesis's ranges (K 0…1, S ±85, V 0…30); a rule base
+    /// that gives NaN (no rule fired and no default) counts as 0.
+    pub fn evaluate(&mut self, inputs: &PilotInputs) -> PilotOutputs {
+        let s = &inputs.sonar;
+        let [k] = self.weight.eval([s.df, s.dl, s.dr]);
+        let [st, vt] = self.tracing.eval([inputs.a_deg, inputs.d_cm]);
+        let [sa, va] = self.avoidance.eval([s.df, s.dl, s.dr, s.df2]);
+        let k = finite_or_zero(k).clamp(0.0, 1.0);
+        let (st, vt) = (finite_or_zero(st), finite_or_zero(vt));
+        let (sa, va) = (finite_or_zero(sa), finite_or_zero(va));
+        let s = (sa * k + st * (1.0 - k)).clamp(-S_MAX, S_MAX);
+        let v = (va * k + vt * (1.0 - k)).clamp(0.0, V_MAX);
+        PilotOutputs {
+            k,
+            st,
+            vt,
+            sa,
+            va,
+            s,
+            v,
+        }
+    }
+}
+
+/// Integrate centroids exactly: the rule bases are piecewise linear, so the
+/// exact centroid costs less than sampling and has no sampling error. (An
+/// FCL `METHOD : COG` names the true centre of gravity; the 100-sample
+/// midpoint rule is only fuzzylite's way of approximating it.)
+fn exact_integration(engine: &mut Engine) {
+    use fuzzynav_fuzzy::{Defuzzifier, Resolution};
+    for output in engine.outputs_mut() {
+        if let Some(Defuzzifier::Centroid(r)) = &mut output.defuzzifier {
+            *r = Resolution::Exact;
+        }
+    }
+}
+
+fn finite_or_zero(x: f64) -> f64 {
+    if x.is_finite() {
+        x
+    } else {
+        0.0
+    }
+}
