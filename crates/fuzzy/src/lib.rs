@@ -104,3 +104,11 @@ pub use registry::{ActivationKind, DefuzzifierKind, TermKind};
 pub use rule::{Conclusion, Expression, Proposition, Rule, RuleParseError};
 pub use term::{Term, TermError};
 pub use variable::{InputVariable, NamedTerm, OutputVariable};
+
+pub mod fcl;
+pub mod fis;
+mod interchange;
+pub mod syntax;
+
+pub use interchange::{load_file, load_str, save_file, save_str, Format, LoadError, SaveError};
+pub use syntax::{FormatError, Pos, WriteError};
