@@ -759,8 +759,10 @@
     $("fuzzy").showModal();
     requestFuzzy();
   });
-  $("fuzzy-controller").addEventListener("change", requestFuzzy);
-  function requestFuzzy() {
+  $("fuzzy-controller").addEventListener("change", () => requestFuzzy(false));
+  $("fuzzy-x").addEventListener("change", () => requestFuzzy(true));
+  $("fuzzy-y").addEventListener("change", () => requestFuzzy(true));
+  function requestFuzzy(withAxes) {
     $("fuzzy-error").hidden = true;
     const c = $("fuzzy-controller").value;
     if (!c) {
@@ -768,10 +770,27 @@
       $("fuzzy-error").hidden = false;
       return;
     }
-    send({ type: "fuzzy", controller: c, resolution: 41 });
+    const msg = { type: "fuzzy", controller: c, resolution: 41 };
+    const x = Number($("fuzzy-x").value), y = Number($("fuzzy-y").value);
+    if (withAxes === true && x !== y) msg.axes = [x, y];
+    send(msg);
+  }
+  function fillAxes(msg) {
+    for (const [id, k] of [["fuzzy-x", 0], ["fuzzy-y", 1]]) {
+      const sel = $(id);
+      sel.innerHTML = "";
+      msg.inputs.forEach((v, i) => {
+        const o = document.createElement("option");
+        o.value = String(i); o.textContent = v.name;
+        sel.appendChild(o);
+      });
+      sel.value = String(msg.axes[k]);
+      sel.disabled = msg.inputs.length < 2;
+    }
   }
   const palette = ["#1f6feb", "#16a34a", "#d9822b", "#9333ea", "#c62828", "#0891b2", "#ca8a04", "#db2777", "#475569"];
   function showFuzzy(msg) {
+    fillAxes(msg);
     const body = $("fuzzy-body");
     body.innerHTML = "";
     const add = (title, cls) => {
@@ -789,7 +808,7 @@
     };
     for (const v of [...msg.inputs, ...msg.outputs]) {
       const [g, W, H] = add(`${v.name}  [${v.range[0]}, ${v.range[1]}]`);
-      const l = 30, r = 10, t = 18, b = 20;
+      const l = 30, r = 10, t = 30, b = 20;
       const X = (x) => l + ((x - v.range[0]) / (v.range[1] - v.range[0] || 1)) * (W - l - r);
       const Y = (m) => t + (1 - m) * (H - t - b);
       g.strokeStyle = "#dde3ea"; g.strokeRect(l, t, W - l - r, H - t - b);
@@ -802,15 +821,20 @@
         g.stroke();
         const peak = term.points.reduce((a, p) => (p[1] > a[1] ? p : a), term.points[0] || [0, 0]);
         g.fillStyle = palette[i % palette.length]; g.font = "600 10px system-ui, sans-serif";
-        g.fillText(term.name, Math.min(W - r - 18, Math.max(l, X(peak[0]) - 8)), t - 5 + (i % 2) * 0);
+        // Labels alternate between two rows so neighbours do not collide.
+        const tw = g.measureText(term.name).width;
+        g.fillText(term.name, Math.min(W - r - tw, Math.max(l, X(peak[0]) - tw / 2)), i % 2 ? t - 4 : t - 16);
       });
     }
     for (const s of msg.surfaces) {
-      const [g, W, H] = add(`${s.z} over ${s.x} (→) and ${s.y} (↑)`, "surface");
+      const held = msg.inputs.filter((_, i) => !msg.axes.includes(i)).map((v) => v.name);
+      const note = held.length ? `; ${held.join(", ")} at mid-range` : "";
+      const [g, W, H] = add(`${s.z} over ${s.x} (→)${s.y ? ` and ${s.y} (↑)` : ""}${note}`, "surface");
       const l = 40, r = 60, t = 10, b = 24;
       const cw = (W - l - r) / s.xs.length, ch = (H - t - b) / s.ys.length;
       const [z0, z1] = s.z_range;
       const color = (z) => {
+        if (z === null || !isFinite(z)) return "#c9ced6"; // no rule fired
         const u = Math.max(0, Math.min(1, (z - z0) / (z1 - z0 || 1)));
         // blue → white → orange diverging scale
         const a = [31, 111, 235], m = [247, 249, 251], c = [217, 130, 43];

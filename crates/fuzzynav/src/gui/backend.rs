@@ -49,7 +49,12 @@ pub trait Backend: Send + Sync {
     fn export_toml(&self, scene: &Scene) -> Result<String, String>;
     /// Membership functions and control surfaces of one controller
     /// (a [`ServerMsg::Fuzzy`]).
-    fn fuzzy(&self, controller: &str, resolution: usize) -> Result<ServerMsg, String>;
+    fn fuzzy(
+        &self,
+        controller: &str,
+        resolution: usize,
+        axes: Option<[usize; 2]>,
+    ) -> Result<ServerMsg, String>;
 }
 
 #[cfg(test)]
@@ -200,7 +205,12 @@ pub(crate) mod tests {
         fn export_toml(&self, scene: &Scene) -> Result<String, String> {
             Ok(format!("name = {:?}\n", scene.name))
         }
-        fn fuzzy(&self, controller: &str, _resolution: usize) -> Result<ServerMsg, String> {
+        fn fuzzy(
+            &self,
+            controller: &str,
+            _resolution: usize,
+            _axes: Option<[usize; 2]>,
+        ) -> Result<ServerMsg, String> {
             Err(format!("no controller {controller}"))
         }
     }

@@ -61,6 +61,33 @@ pub fn plan_msg(s: &Scenario, planned: &Planned) -> PlanMsg {
     }
 }
 
+/// Where the pilot's rule bases are: `./controllers/`, else the source
+/// tree's.
+pub fn controllers_dir() -> Option<PathBuf> {
+    let source_tree = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../controllers");
+    [PathBuf::from("controllers"), source_tree]
+        .into_iter()
+        .find(|p| p.is_dir())
+}
+
+/// Fuzzy engine files in `dir` (`.fcl`, `.fis`, `.fll`), by file stem.
+fn controller_files(dir: Option<&Path>) -> Vec<(String, PathBuf)> {
+    let Some(entries) = dir.and_then(|d| std::fs::read_dir(d).ok()) else {
+        return Vec::new();
+    };
+    let mut out: Vec<(String, PathBuf)> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| ["fcl", "fis", "fll"].contains(&e))
+        })
+        .filter_map(|p| Some((p.file_stem()?.to_str()?.to_owned(), p.clone())))
+        .collect();
+    out.sort();
+    out
+}
+
 /// Scenarios tried, in order, when none is given.
 const DEFAULT_SCENARIOS: [&str; 2] = [
     "scenarios/fig24_unmapped_box.toml",
@@ -85,6 +112,7 @@ struct Base {
 /// The backend of `fuzzynav gui`.
 pub struct Engine {
     base: Mutex<Base>,
+    controllers: Option<PathBuf>,
 }
 
 impl Engine {
@@ -104,6 +132,7 @@ impl Engine {
         Ok((
             Engine {
                 base: Mutex::new(Base { text }),
+                controllers: controllers_dir(),
             },
             scene_of(&scenario),
         ))
@@ -136,7 +165,10 @@ impl Backend for Engine {
             .collect()
     }
     fn controllers(&self) -> Vec<String> {
-        vec![]
+        controller_files(self.controllers.as_deref())
+            .into_iter()
+            .map(|(name, _)| name)
+            .collect()
     }
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String> {
         let s = self.scenario(scene)?;
@@ -155,8 +187,21 @@ impl Backend for Engine {
         // Validated before it is offered for saving.
         to_scenario(&self.base_text(), scene).map(|(_, text)| text)
     }
-    fn fuzzy(&self, _controller: &str, _resolution: usize) -> Result<ServerMsg, String> {
-        Err(format!("the fuzzy viewer is {NOT_YET}"))
+    fn fuzzy(
+        &self,
+        controller: &str,
+        resolution: usize,
+        axes: Option<[usize; 2]>,
+    ) -> Result<ServerMsg, String> {
+        // Only files listed in the controllers folder, by name: a page
+        // cannot make the server read any other path.
+        let files = controller_files(self.controllers.as_deref());
+        let (_, path) = files
+            .iter()
+            .find(|(name, _)| name == controller)
+            .ok_or_else(|| format!("no controller named `{controller}`"))?;
+        let mut engine = fuzzynav_fuzzy::load_file(path).map_err(|e| e.to_string())?;
+        super::fuzzyview::view(controller, &mut engine, resolution, axes)
     }
 }
 
@@ -231,6 +276,23 @@ mod tests {
         assert!(err.contains("no path"), "{err}");
         scene.planner = "nonsense".into();
         assert!(engine.plan(&scene).is_err());
+    }
+
+    #[test]
+    fn the_pilot_viewer_reads_the_three_rule_bases() {
+        let (engine, _) = Engine::open(None).unwrap();
+        let names = engine.controllers();
+        for name in ["avoidance", "tracing", "weight"] {
+            assert!(names.contains(&name.to_string()), "{names:?}");
+            let ServerMsg::Fuzzy {
+                inputs, surfaces, ..
+            } = engine.fuzzy(name, 9, None).unwrap()
+            else {
+                panic!()
+            };
+            assert!(!inputs.is_empty() && !surfaces.is_empty(), "{name}");
+        }
+        assert!(engine.fuzzy("../Cargo", 9, None).is_err());
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! The pilot viewer: a fuzzy engine's membership functions sampled for
-//! plotting, and its control surfaces (each output over the first two
-//! inputs, further inputs held at the middle of their ranges).
+//! plotting, and its control surfaces (each output over two chosen inputs,
+//! by default the first two, the other inputs held at the middle of their
+//! ranges).
 
 use super::protocol::{ServerMsg, SurfaceMsg, TermMsg, VariableMsg};
 use fuzzynav_fuzzy::{Engine, NamedTerm};
@@ -31,8 +32,14 @@ fn axis(min: f64, max: f64, n: usize) -> Vec<f64> {
 }
 
 /// Everything the viewer shows of `engine`, as a [`ServerMsg::Fuzzy`].
-/// `resolution` samples per surface axis (2..=81, checked by the protocol).
-pub fn view(controller: &str, engine: &mut Engine, resolution: usize) -> Result<ServerMsg, String> {
+/// `resolution` samples per surface axis (2..=81, checked by the protocol);
+/// `axes` the inputs on the surfaces' x and y axes.
+pub fn view(
+    controller: &str,
+    engine: &mut Engine,
+    resolution: usize,
+    axes: Option<[usize; 2]>,
+) -> Result<ServerMsg, String> {
     engine
         .validate()
         .map_err(|e| format!("{controller}: {e}"))?;
@@ -54,11 +61,19 @@ pub fn view(controller: &str, engine: &mut Engine, resolution: usize) -> Result<
             terms: sample_terms(v.minimum, v.maximum, &v.terms),
         })
         .collect();
+    let [ax, ay] = axes.unwrap_or([0, 1]);
+    let two = inputs.len() > 1;
+    if ax >= inputs.len().max(1) || (two && (ay >= inputs.len() || ax == ay)) {
+        return Err(format!(
+            "{controller} has {} inputs: no surface over inputs {ax} and {ay}",
+            inputs.len()
+        ));
+    }
     let mut surfaces = Vec::new();
     if !inputs.is_empty() && !outputs.is_empty() {
-        let xs = axis(inputs[0].range[0], inputs[0].range[1], resolution);
-        let ys = if inputs.len() > 1 {
-            axis(inputs[1].range[0], inputs[1].range[1], resolution)
+        let xs = axis(inputs[ax].range[0], inputs[ax].range[1], resolution);
+        let ys = if two {
+            axis(inputs[ay].range[0], inputs[ay].range[1], resolution)
         } else {
             vec![0.0]
         };
@@ -71,9 +86,9 @@ pub fn view(controller: &str, engine: &mut Engine, resolution: usize) -> Result<
         let mut values = vec![vec![vec![f64::NAN; xs.len()]; ys.len()]; outputs.len()];
         for (j, &y) in ys.iter().enumerate() {
             for (i, &x) in xs.iter().enumerate() {
-                x_in[0] = x;
-                if inputs.len() > 1 {
-                    x_in[1] = y;
+                x_in[ax] = x;
+                if two {
+                    x_in[ay] = y;
                 }
                 engine
                     .evaluate(&x_in, &mut out)
@@ -85,8 +100,12 @@ pub fn view(controller: &str, engine: &mut Engine, resolution: usize) -> Result<
         }
         for (o, vals) in values.into_iter().enumerate() {
             surfaces.push(SurfaceMsg {
-                x: inputs[0].name.clone(),
-                y: inputs.get(1).map(|v| v.name.clone()).unwrap_or_default(),
+                x: inputs[ax].name.clone(),
+                y: if two {
+                    inputs[ay].name.clone()
+                } else {
+                    String::new()
+                },
                 z: outputs[o].name.clone(),
                 xs: xs.clone(),
                 ys: ys.clone(),
@@ -101,6 +120,7 @@ pub fn view(controller: &str, engine: &mut Engine, resolution: usize) -> Result<
         inputs,
         outputs,
         surfaces,
+        axes: [ax, if two { ay } else { ax }],
     })
 }
 
@@ -142,7 +162,7 @@ mod tests {
             outputs,
             surfaces,
             ..
-        } = view("tracing", &mut e, 5).unwrap()
+        } = view("tracing", &mut e, 5, None).unwrap()
         else {
             panic!()
         };
@@ -157,5 +177,13 @@ mod tests {
         // Right of the path (D = -40) steers CCW (positive), left of it CW.
         assert!(s.values[2][0] > 20.0, "{:?}", s.values[2]);
         assert!(s.values[2][4] < -20.0);
+        // Axes swapped: D is now along y.
+        let ServerMsg::Fuzzy { surfaces, .. } = view("tracing", &mut e, 5, Some([1, 0])).unwrap()
+        else {
+            panic!()
+        };
+        assert_eq!(surfaces[0].x, "A");
+        assert!(surfaces[0].values[0][2] > 20.0);
+        assert!(view("tracing", &mut e, 5, Some([0, 2])).is_err());
     }
 }

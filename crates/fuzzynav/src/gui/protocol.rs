@@ -141,6 +141,9 @@ pub enum ClientMsg {
         controller: String,
         /// Surface resolution per axis (2..=81).
         resolution: usize,
+        /// Inputs on the surfaces' x and y axes (default: the first two).
+        #[serde(default)]
+        axes: Option<[usize; 2]>,
     },
 }
 
@@ -195,7 +198,11 @@ impl ClientMsg {
             ClientMsg::Fuzzy {
                 controller,
                 resolution,
+                axes,
             } => {
+                if axes.is_some_and(|[x, y]| x == y || x > 64 || y > 64) {
+                    return Err("surface axes must be two different inputs".into());
+                }
                 if controller.is_empty() || controller.len() > 64 {
                     return Err("controller name must be 1..=64 bytes".into());
                 }
@@ -485,8 +492,10 @@ pub enum ServerMsg {
         inputs: Vec<VariableMsg>,
         /// Outputs.
         outputs: Vec<VariableMsg>,
-        /// One surface per output over the first two inputs.
+        /// One surface per output over the two chosen inputs.
         surfaces: Vec<SurfaceMsg>,
+        /// The inputs on the surfaces' axes.
+        axes: [usize; 2],
     },
     /// A request failed; nothing changed.
     Error {

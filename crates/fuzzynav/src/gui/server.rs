@@ -212,7 +212,8 @@ pub async fn handle(app: &App, text: &str) -> Option<ServerMsg> {
             ClientMsg::Fuzzy {
                 controller,
                 resolution,
-            } => hub.backend().fuzzy(&controller, resolution).map(Some),
+                axes,
+            } => hub.backend().fuzzy(&controller, resolution, axes).map(Some),
         }
     })
     .await;
