@@ -40,8 +40,9 @@ pub trait Backend: Send + Sync {
     fn controllers(&self) -> Vec<String>;
     /// Plan a path on the scene's mapped obstacles.
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String>;
-    /// Plan and set up a robot to drive the path.
-    fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String>;
+    /// Plan and set up a robot to drive the path; returns the path it
+    /// will drive.
+    fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String>;
     /// Read scenario TOML into a scene (it becomes the base for the parts
     /// of a scenario the page does not edit).
     fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String>;
@@ -188,12 +189,15 @@ pub(crate) mod tests {
                 millis: 0.0,
             })
         }
-        fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String> {
-            self.plan(scene)?;
-            Ok(Box::new(FakeDrive {
-                left: self.cycles,
-                n: 0,
-            }))
+        fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
+            let plan = self.plan(scene)?;
+            Ok((
+                plan,
+                Box::new(FakeDrive {
+                    left: self.cycles,
+                    n: 0,
+                }),
+            ))
         }
         fn import_toml(&self, _name: &str, text: &str) -> Result<Scene, String> {
             if text.contains("bad") {

@@ -174,7 +174,7 @@ impl Backend for Engine {
         let s = self.scenario(scene)?;
         Ok(plan_msg(&s, &plan_scenario(&s)?))
     }
-    fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String> {
+    fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
         self.scenario(scene)?;
         Err(format!("running is {NOT_YET}"))
     }

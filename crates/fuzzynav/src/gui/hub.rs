@@ -117,14 +117,17 @@ impl Hub {
         if self.lock().run.running {
             return Err("the robot is already running: stop it first".into());
         }
-        self.plan(scene.clone())?;
-        let drive = self.backend.start(&scene)?;
+        let (plan, drive) = self.backend.start(&scene)?;
         let stop = Arc::new(AtomicBool::new(false));
         {
             let mut s = self.lock();
             if s.run.running {
                 return Err("the robot is already running: stop it first".into());
             }
+            s.scene = scene.clone();
+            s.plan = Some(plan.clone());
+            self.broadcast(&ServerMsg::Scene { scene });
+            self.broadcast(&ServerMsg::Plan { plan });
             s.run = RunState {
                 running: true,
                 pods: drive.pods(),
