@@ -1,7 +1,9 @@
 //! The real [`Backend`]: scenario files through `fuzzynav-world`, planning
-//! through `fuzzynav-plan`, runs through the binary's `Mission`.
+//! through `fuzzynav-plan` on the configuration space, runs through
+//! [`SimDrive`] (the navigator and pilot driving the simulator).
 
 use super::backend::{Backend, Drive};
+use super::drive::SimDrive;
 use super::protocol::{PlanMsg, Scene, ServerMsg};
 use super::scene::{scene_of, to_scenario};
 use anyhow::Context;
@@ -152,8 +154,6 @@ impl Engine {
     }
 }
 
-const NOT_YET: &str = "not available in this build yet";
-
 impl Backend for Engine {
     fn robot_name(&self) -> String {
         "simulator".into()
@@ -175,8 +175,14 @@ impl Backend for Engine {
         Ok(plan_msg(&s, &plan_scenario(&s)?))
     }
     fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
-        self.scenario(scene)?;
-        Err(format!("running is {NOT_YET}"))
+        let s = self.scenario(scene)?;
+        let planned = plan_scenario(&s)?;
+        let dir = self
+            .controllers
+            .as_deref()
+            .ok_or("no controllers/ folder with the pilot's rule bases was found")?;
+        let drive = SimDrive::new(&s, &planned.path.waypoints, dir)?;
+        Ok((plan_msg(&s, &planned), Box::new(drive)))
     }
     fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String> {
         let scenario = Scenario::from_toml_str(text, name).map_err(|e| e.to_string())?;

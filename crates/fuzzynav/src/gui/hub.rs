@@ -10,7 +10,7 @@
 //! trail so far.
 
 use super::backend::{Backend, Drive, Step};
-use super::protocol::{PlanMsg, RunState, RunSummary, Scene, ServerMsg};
+use super::protocol::{PlanMsg, RunState, Scene, ServerMsg};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
@@ -204,7 +204,8 @@ impl Hub {
     }
 
     /// Summary of the last finished run.
-    pub fn last_summary(&self) -> Option<RunSummary> {
+    #[cfg(test)]
+    pub fn last_summary(&self) -> Option<super::protocol::RunSummary> {
         self.lock().run.summary.clone()
     }
 }

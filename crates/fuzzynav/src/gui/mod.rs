@@ -14,15 +14,14 @@
 //! - [`scene`]: the page's scene to and from scenario TOML.
 //! - [`backend`]: what the server needs from the rest of fuzzynav.
 //! - [`engine`]: that, implemented with the world, plan, sim and nav crates.
+//! - [`drive`]: the simulated robot behind "Run".
 //! - [`fuzzyview`]: membership functions and control surfaces for the page.
 //! - [`server`]: HTTP routes and the per-page websocket loop.
-
-// Parts of the API are used only once every crate is wired in.
-#![allow(dead_code)]
 
 pub mod assets;
 pub mod auth;
 pub mod backend;
+pub mod drive;
 pub mod engine;
 pub mod fuzzyview;
 pub mod hub;
