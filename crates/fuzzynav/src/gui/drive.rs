@@ -14,7 +14,7 @@ use super::protocol::{Frame, PodMsg, PoseMsg, RunSummary, SonarMsg};
 use super::scene::shape_msg;
 use fuzzynav_geom::{Pose, Vec2};
 use fuzzynav_hal::{EncoderCounts, HalError, MotorCommand, PodMount, PodReading, RobotIo};
-use fuzzynav_nav::navigator::{Mode, Navigator, NavigatorConfig};
+use fuzzynav_nav::navigator::{Navigator, NavigatorConfig};
 use fuzzynav_nav::pilot::Pilot;
 use fuzzynav_sim::Simulator;
 use fuzzynav_world::Scenario;
@@ -186,11 +186,7 @@ impl Drive for SimDrive {
             v: report.pilot.v,
             a: report.path.a_deg,
             d: report.path.d_cm,
-            mode: match report.mode {
-                // The last frame of an arrival keeps the mode it drove in.
-                Mode::Arrived => "tracing".into(),
-                m => m.as_str().into(),
-            },
+            mode: report.mode.as_str().into(),
             segment: report.segment,
             collisions: self.io.sim.collisions().len() as u32,
             moving: if self.moving {

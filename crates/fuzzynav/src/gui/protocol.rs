@@ -327,7 +327,7 @@ pub struct Frame {
     pub a: f64,
     /// Pilot input D, centimetres.
     pub d: f64,
-    /// `tracing` or `avoiding`.
+    /// `tracing`, `avoiding` or (last frame) `arrived`.
     pub mode: String,
     /// Index of the path segment being traced.
     pub segment: usize,
