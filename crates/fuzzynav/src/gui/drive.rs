@@ -207,3 +207,62 @@ impl Drive for SimDrive {
         self.summary("stopped", "stopped from the page".into())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gui::engine::{controllers_dir, plan_scenario};
+
+    const ROOM: &str = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/browser/fixtures/open_room.toml"
+    );
+
+    fn room_with_box() -> Scenario {
+        let text = std::fs::read_to_string(ROOM).unwrap()
+            + "\n[[unmapped]]\nid = \"box\"\nrectangle = { center = [4.0, 2.5], size = [0.4, 0.6] }\n";
+        Scenario::from_toml_str(&text, "room.toml").unwrap()
+    }
+
+    #[test]
+    fn the_robot_passes_an_unmapped_box_and_arrives() {
+        let s = room_with_box();
+        let planned = plan_scenario(&s).unwrap();
+        let mut drive =
+            SimDrive::new(&s, &planned.path.waypoints, &controllers_dir().unwrap()).unwrap();
+        assert_eq!(drive.pods().len(), 3);
+        let mut modes = std::collections::BTreeSet::new();
+        let mut frames = 0;
+        let summary = loop {
+            match drive.step() {
+                Step::Frame(f) => {
+                    frames += 1;
+                    assert_eq!(f.sonar.len(), 3);
+                    assert!(f.true_pose.is_some());
+                    modes.insert(f.mode);
+                }
+                Step::Done(s) => break s,
+            }
+        };
+        assert_eq!(summary.outcome, "arrived", "{summary:?}");
+        assert_eq!(summary.collisions, 0);
+        assert!(summary.goal_error < 0.3, "{summary:?}");
+        assert!(summary.distance > 6.0);
+        assert!(modes.contains("avoiding"), "{modes:?}");
+        assert!((summary.time - frames as f64 * 0.2).abs() < 0.21);
+    }
+
+    #[test]
+    fn stop_ends_the_run_where_it_is() {
+        let s = room_with_box();
+        let planned = plan_scenario(&s).unwrap();
+        let mut drive =
+            SimDrive::new(&s, &planned.path.waypoints, &controllers_dir().unwrap()).unwrap();
+        for _ in 0..10 {
+            assert!(matches!(drive.step(), Step::Frame(_)));
+        }
+        let summary = drive.stop();
+        assert_eq!(summary.outcome, "stopped");
+        assert!(summary.goal_error > 4.0);
+    }
+}
