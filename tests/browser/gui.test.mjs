@@ -96,3 +96,33 @@ test("a malformed scenario file shows its error on the page", { timeout: 30000 }
     server.stop();
   }
 });
+
+test("two tabs on one server see the same robot", { timeout: 60000 }, async () => {
+  const server = await startServer([join(here, "fixtures/open_room.toml")]);
+  try {
+    const a = await openPage(server);
+    const b = await openPage(server);
+    // Tab a draws a mapped box and runs; tab b only watches.
+    await a.page.getByTestId("tool-rect").click();
+    await dragWorld(a.page, [3.8, 2.0], [4.2, 3.0]);
+    await a.page.getByTestId("speed").selectOption("100");
+    await a.page.getByTestId("run").click();
+    for (const { page } of [a, b]) {
+      await settled(page, "run-outcome", /^(arrived|failed|timeout|stopped)$/, 30000);
+      assert.equal(await page.getByTestId("run-outcome").textContent(), "arrived");
+    }
+    // b got a's scene and path, and the same trail.
+    const sb = await b.page.evaluate(() => window.fuzzynav.scene());
+    assert.equal(sb.obstacles.length, 1);
+    assert.equal(await b.page.getByTestId("path-length").textContent(), await a.page.getByTestId("path-length").textContent());
+    const [fa, fb] = [await a.page.evaluate(() => window.fuzzynav.frames()), await b.page.evaluate(() => window.fuzzynav.frames())];
+    assert.ok(fa > 50 && fa === fb, `frames ${fa} vs ${fb}`);
+    // A third tab opened afterwards draws the whole finished run.
+    const c = await openPage(server);
+    await settled(c.page, "run-outcome", /^arrived$/);
+    assert.equal(await c.page.evaluate(() => window.fuzzynav.frames()), fa);
+    assert.deepEqual([...a.problems, ...b.problems, ...c.problems], []);
+  } finally {
+    server.stop();
+  }
+});
