@@ -1,7 +1,9 @@
 //! The real [`Backend`]: scenario files through `fuzzynav-world`, planning
-//! through `fuzzynav-plan`, runs through the binary's `Mission`.
+//! through `fuzzynav-plan` on the configuration space, runs through
+//! [`SimDrive`] (the navigator and pilot driving the simulator).
 
 use super::backend::{Backend, Drive};
+use super::drive::SimDrive;
 use super::protocol::{PlanMsg, Scene, ServerMsg};
 use super::scene::{scene_of, to_scenario};
 use anyhow::Context;
@@ -61,6 +63,33 @@ pub fn plan_msg(s: &Scenario, planned: &Planned) -> PlanMsg {
     }
 }
 
+/// Where the pilot's rule bases are: `./controllers/`, else the source
+/// tree's.
+pub fn controllers_dir() -> Option<PathBuf> {
+    let source_tree = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../controllers");
+    [PathBuf::from("controllers"), source_tree]
+        .into_iter()
+        .find(|p| p.is_dir())
+}
+
+/// Fuzzy engine files in `dir` (`.fcl`, `.fis`, `.fll`), by file stem.
+fn controller_files(dir: Option<&Path>) -> Vec<(String, PathBuf)> {
+    let Some(entries) = dir.and_then(|d| std::fs::read_dir(d).ok()) else {
+        return Vec::new();
+    };
+    let mut out: Vec<(String, PathBuf)> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| ["fcl", "fis", "fll"].contains(&e))
+        })
+        .filter_map(|p| Some((p.file_stem()?.to_str()?.to_owned(), p.clone())))
+        .collect();
+    out.sort();
+    out
+}
+
 /// Scenarios tried, in order, when none is given.
 const DEFAULT_SCENARIOS: [&str; 2] = [
     "scenarios/fig24_unmapped_box.toml",
@@ -85,6 +114,7 @@ struct Base {
 /// The backend of `fuzzynav gui`.
 pub struct Engine {
     base: Mutex<Base>,
+    controllers: Option<PathBuf>,
 }
 
 impl Engine {
@@ -104,6 +134,7 @@ impl Engine {
         Ok((
             Engine {
                 base: Mutex::new(Base { text }),
+                controllers: controllers_dir(),
             },
             scene_of(&scenario),
         ))
@@ -123,8 +154,6 @@ impl Engine {
     }
 }
 
-const NOT_YET: &str = "not available in this build yet";
-
 impl Backend for Engine {
     fn robot_name(&self) -> String {
         "simulator".into()
@@ -136,15 +165,24 @@ impl Backend for Engine {
             .collect()
     }
     fn controllers(&self) -> Vec<String> {
-        vec![]
+        controller_files(self.controllers.as_deref())
+            .into_iter()
+            .map(|(name, _)| name)
+            .collect()
     }
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String> {
         let s = self.scenario(scene)?;
         Ok(plan_msg(&s, &plan_scenario(&s)?))
     }
-    fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String> {
-        self.scenario(scene)?;
-        Err(format!("running is {NOT_YET}"))
+    fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
+        let s = self.scenario(scene)?;
+        let planned = plan_scenario(&s)?;
+        let dir = self
+            .controllers
+            .as_deref()
+            .ok_or("no controllers/ folder with the pilot's rule bases was found")?;
+        let drive = SimDrive::new(&s, &planned.path.waypoints, dir)?;
+        Ok((plan_msg(&s, &planned), Box::new(drive)))
     }
     fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String> {
         let scenario = Scenario::from_toml_str(text, name).map_err(|e| e.to_string())?;
@@ -155,8 +193,21 @@ impl Backend for Engine {
         // Validated before it is offered for saving.
         to_scenario(&self.base_text(), scene).map(|(_, text)| text)
     }
-    fn fuzzy(&self, _controller: &str, _resolution: usize) -> Result<ServerMsg, String> {
-        Err(format!("the fuzzy viewer is {NOT_YET}"))
+    fn fuzzy(
+        &self,
+        controller: &str,
+        resolution: usize,
+        axes: Option<[usize; 2]>,
+    ) -> Result<ServerMsg, String> {
+        // Only files listed in the controllers folder, by name: a page
+        // cannot make the server read any other path.
+        let files = controller_files(self.controllers.as_deref());
+        let (_, path) = files
+            .iter()
+            .find(|(name, _)| name == controller)
+            .ok_or_else(|| format!("no controller named `{controller}`"))?;
+        let mut engine = fuzzynav_fuzzy::load_file(path).map_err(|e| e.to_string())?;
+        super::fuzzyview::view(controller, &mut engine, resolution, axes)
     }
 }
 
@@ -231,6 +282,23 @@ mod tests {
         assert!(err.contains("no path"), "{err}");
         scene.planner = "nonsense".into();
         assert!(engine.plan(&scene).is_err());
+    }
+
+    #[test]
+    fn the_pilot_viewer_reads_the_three_rule_bases() {
+        let (engine, _) = Engine::open(None).unwrap();
+        let names = engine.controllers();
+        for name in ["avoidance", "tracing", "weight"] {
+            assert!(names.contains(&name.to_string()), "{names:?}");
+            let ServerMsg::Fuzzy {
+                inputs, surfaces, ..
+            } = engine.fuzzy(name, 9, None).unwrap()
+            else {
+                panic!()
+            };
+            assert!(!inputs.is_empty() && !surfaces.is_empty(), "{name}");
+        }
+        assert!(engine.fuzzy("../Cargo", 9, None).is_err());
     }
 
     #[test]

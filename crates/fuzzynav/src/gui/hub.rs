@@ -10,7 +10,7 @@
 //! trail so far.
 
 use super::backend::{Backend, Drive, Step};
-use super::protocol::{PlanMsg, RunState, RunSummary, Scene, ServerMsg};
+use super::protocol::{PlanMsg, RunState, Scene, ServerMsg};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
@@ -117,14 +117,17 @@ impl Hub {
         if self.lock().run.running {
             return Err("the robot is already running: stop it first".into());
         }
-        self.plan(scene.clone())?;
-        let drive = self.backend.start(&scene)?;
+        let (plan, drive) = self.backend.start(&scene)?;
         let stop = Arc::new(AtomicBool::new(false));
         {
             let mut s = self.lock();
             if s.run.running {
                 return Err("the robot is already running: stop it first".into());
             }
+            s.scene = scene.clone();
+            s.plan = Some(plan.clone());
+            self.broadcast(&ServerMsg::Scene { scene });
+            self.broadcast(&ServerMsg::Plan { plan });
             s.run = RunState {
                 running: true,
                 pods: drive.pods(),
@@ -201,7 +204,8 @@ impl Hub {
     }
 
     /// Summary of the last finished run.
-    pub fn last_summary(&self) -> Option<RunSummary> {
+    #[cfg(test)]
+    pub fn last_summary(&self) -> Option<super::protocol::RunSummary> {
         self.lock().run.summary.clone()
     }
 }
