@@ -64,7 +64,7 @@ fn bench(c: &mut Criterion) {
     let cs = ConfigSpace::new(&known, &arena, &settings).unwrap();
     assert_eq!(cs.obstacles().len(), 100, "the bench scene must not merge");
     let f = cs.free_bounds();
-    let mut point = |rng: &mut ChaCha8Rng| {
+    let point = |rng: &mut ChaCha8Rng| {
         Vec2::new(
             rng.gen_range(f.min.x..f.max.x),
             rng.gen_range(f.min.y..f.max.y),
