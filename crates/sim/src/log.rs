@@ -4,7 +4,8 @@
 //! cycle, as the navigator drives it): true pose, track speeds, the motor
 //! command in force, cumulative encoder pulses, collisions, and the pods'
 //! latest readings. Write it as CSV (one row per record, three columns per
-//! pod) or JSON (an object with the pod count and the record array).
+//! pod) or JSON (an object with the pod count, the record array and the
+//! collisions in full).
 
 use std::io::{self, Write};
 
@@ -12,6 +13,7 @@ use fuzzynav_hal::PodReading;
 use serde::Serialize;
 
 use crate::scene::ObstacleId;
+use crate::simulator::Collision;
 
 /// A recorded pod reading.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -76,6 +78,9 @@ pub struct SimLog {
     pub pod_count: usize,
     /// The records, in time order.
     pub records: Vec<StepRecord>,
+    /// Every collision recorded while logging, in order (the CSV carries
+    /// only their counts per record; JSON carries these in full).
+    pub collisions: Vec<Collision>,
 }
 
 impl SimLog {
@@ -84,6 +89,7 @@ impl SimLog {
         SimLog {
             pod_count,
             records: Vec::new(),
+            collisions: Vec::new(),
         }
     }
 
@@ -132,7 +138,8 @@ impl SimLog {
         Ok(())
     }
 
-    /// Write as one JSON object: `{"pod_count": n, "records": [...]}`.
+    /// Write as one JSON object:
+    /// `{"pod_count": n, "records": [...], "collisions": [...]}`.
     pub fn write_json<W: Write>(&self, w: W) -> io::Result<()> {
         serde_json::to_writer(w, self).map_err(io::Error::other)
     }

@@ -281,6 +281,7 @@ impl Simulator {
     pub fn enable_log(&mut self) {
         if self.log.is_none() {
             self.log = Some(SimLog::new(self.config.robot.pods.len()));
+            self.logged_collisions = self.collisions.len();
         }
     }
 
@@ -625,6 +626,8 @@ impl Simulator {
             return;
         };
         let new = self.collisions.len() - self.logged_collisions;
+        log.collisions
+            .extend_from_slice(&self.collisions[self.logged_collisions..]);
         self.logged_collisions = self.collisions.len();
         log.records.push(StepRecord {
             time: self.t_ns as f64 * 1e-9,

@@ -72,4 +72,10 @@ fn log_has_a_row_per_cycle_and_parses() {
     assert_eq!(v["pod_count"], 3);
     assert_eq!(v["records"].as_array().unwrap().len(), 600);
     assert!((v["records"][599]["time"].as_f64().unwrap() - 120.0).abs() < 1e-9);
+    // Collisions appear in full, matching the records' counts.
+    let total = v["records"][599]["total_collisions"].as_u64().unwrap();
+    assert_eq!(v["collisions"].as_array().unwrap().len() as u64, total);
+    if total > 0 {
+        assert!(v["collisions"][0]["obstacle"]["kind"].is_string());
+    }
 }
