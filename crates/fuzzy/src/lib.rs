@@ -79,6 +79,7 @@
 #![deny(missing_docs)]
 
 mod activation;
+mod chain;
 mod defuzz;
 mod engine;
 pub mod fld;
@@ -90,11 +91,13 @@ mod norm;
 pub mod op;
 mod program;
 pub mod registry;
+pub mod relational;
 pub mod rule;
 mod term;
 mod variable;
 
 pub use activation::{Activation, Comparison};
+pub use chain::Chain;
 pub use defuzz::{Defuzzifier, Resolution, WeightedKind, DEFAULT_RESOLUTION};
 pub use engine::{Engine, EngineError, EngineKind, RuleBlock};
 pub use function::{Formula, FormulaError};

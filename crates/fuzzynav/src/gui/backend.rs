@@ -40,8 +40,9 @@ pub trait Backend: Send + Sync {
     fn controllers(&self) -> Vec<String>;
     /// Plan a path on the scene's mapped obstacles.
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String>;
-    /// Plan and set up a robot to drive the path.
-    fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String>;
+    /// Plan and set up a robot to drive the path; returns the path it
+    /// will drive.
+    fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String>;
     /// Read scenario TOML into a scene (it becomes the base for the parts
     /// of a scenario the page does not edit).
     fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String>;
@@ -49,7 +50,12 @@ pub trait Backend: Send + Sync {
     fn export_toml(&self, scene: &Scene) -> Result<String, String>;
     /// Membership functions and control surfaces of one controller
     /// (a [`ServerMsg::Fuzzy`]).
-    fn fuzzy(&self, controller: &str, resolution: usize) -> Result<ServerMsg, String>;
+    fn fuzzy(
+        &self,
+        controller: &str,
+        resolution: usize,
+        axes: Option<[usize; 2]>,
+    ) -> Result<ServerMsg, String>;
 }
 
 #[cfg(test)]
@@ -179,15 +185,19 @@ pub(crate) mod tests {
                 points: vec![a, scene.goal],
                 length: ((scene.goal[0] - a[0]).powi(2) + (scene.goal[1] - a[1]).powi(2)).sqrt(),
                 grown: vec![],
+                free_bounds: [scene.arena.min, scene.arena.max],
                 millis: 0.0,
             })
         }
-        fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String> {
-            self.plan(scene)?;
-            Ok(Box::new(FakeDrive {
-                left: self.cycles,
-                n: 0,
-            }))
+        fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
+            let plan = self.plan(scene)?;
+            Ok((
+                plan,
+                Box::new(FakeDrive {
+                    left: self.cycles,
+                    n: 0,
+                }),
+            ))
         }
         fn import_toml(&self, _name: &str, text: &str) -> Result<Scene, String> {
             if text.contains("bad") {
@@ -199,7 +209,12 @@ pub(crate) mod tests {
         fn export_toml(&self, scene: &Scene) -> Result<String, String> {
             Ok(format!("name = {:?}\n", scene.name))
         }
-        fn fuzzy(&self, controller: &str, _resolution: usize) -> Result<ServerMsg, String> {
+        fn fuzzy(
+            &self,
+            controller: &str,
+            _resolution: usize,
+            _axes: Option<[usize; 2]>,
+        ) -> Result<ServerMsg, String> {
             Err(format!("no controller {controller}"))
         }
     }
