@@ -232,3 +232,22 @@ fn sensor_reads_do_not_change_the_trajectory() {
     };
     assert_eq!(run(0), run(7));
 }
+
+#[test]
+fn a_gap_narrower_than_the_beam_looks_closed() {
+    // Thesis ch. 4 §3.1.2, fig. 2: a 0.3 m opening 1 m ahead is narrower
+    // than the 30° beam there (0.54 m), so the sonar reports the edges.
+    let mut cfg = one_pod(5, 30.0);
+    for (y0, y1) in [(3.0, 4.85), (5.15, 7.0)] {
+        cfg.obstacles.push(obstacle(Shape::Rect(
+            Rect::new(Vec2::new(3.0, y0), Vec2::new(3.2, y1)).unwrap(),
+        )));
+    }
+    let mut sim = Simulator::from_config(cfg.clone(), 1).unwrap();
+    let edge = 1.0 / 15f64.to_radians().cos();
+    assert_eq!(sim.read_pod(0).unwrap().sonar, mid_reading(edge));
+    // A single narrow ray sees straight through the opening.
+    cfg.robot.pods[0].mount.beam_width = 1f64.to_radians();
+    let mut narrow = Simulator::from_config(cfg, 1).unwrap();
+    assert_eq!(narrow.read_pod(0).unwrap().sonar, 6);
+}
