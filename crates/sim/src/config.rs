@@ -157,7 +157,8 @@ pub struct DriveParams {
     pub slip: f64,
     /// Standard deviation of the slip fraction, drawn per track per step.
     pub slip_noise: f64,
-    /// Relative standard deviation of each track's speed, per step.
+    /// Relative standard deviation of each track's target speed, drawn per
+    /// step (the motor lag smooths it).
     pub speed_noise: f64,
     /// The D/A card and amplifier.
     pub dac: DacCalibration,

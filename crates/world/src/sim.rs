@@ -48,7 +48,8 @@ pub struct SimSettings {
     pub infrared_rays: usize,
     /// Spread (standard deviation) of the slip fraction per track and step.
     pub slip_noise: f64,
-    /// Relative standard deviation of each track's speed per step.
+    /// Relative standard deviation of each track's target speed, drawn per
+    /// step (the motor lag smooths it).
     pub speed_noise: f64,
     /// Motor voltage at DAC count 0x20 (no motion), volts: the one
     /// assumption about the unknown amplifier (DESIGN.md), recalibratable.
