@@ -207,7 +207,7 @@ fn draw(dir: &std::path::Path) {
         (0.0, 0.3),
         (1.0, 0.05),
     );
-    let table: Vec<(f64, f64)> = TABLE_2.iter().copied().collect();
+    let table: Vec<(f64, f64)> = TABLE_2.to_vec();
     let mut sim = Vec::new();
     let mut v = 0.25;
     while v <= 13.0 {
