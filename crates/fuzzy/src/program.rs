@@ -13,6 +13,9 @@ use crate::op;
 use crate::rule::Expression;
 use crate::term::{self, Term};
 
+/// Deepest rule expression the evaluation stack holds.
+const STACK: usize = 64;
+
 #[derive(Debug, Clone, Copy)]
 enum ROp {
     /// Push hedged membership `mu[mu]`.
@@ -50,6 +53,8 @@ struct InTerm {
 struct CRule {
     op0: u32,
     op1: u32,
+    /// Pure `and`-of-inputs rules under Minimum: range into `fast_mu`.
+    fast: Option<(u32, u32)>,
     c0: u32,
     c1: u32,
     weight: f64,
@@ -117,7 +122,7 @@ pub(crate) struct Program {
     rules: Vec<CRule>,
     blocks: Vec<CBlock>,
     outs: Vec<COut>,
-    stack: Vec<f64>,
+    fast_mu: Vec<u32>,
     degrees: Vec<f64>,
     chosen: Vec<bool>,
 }
@@ -287,6 +292,7 @@ impl Program {
         let mut rules = Vec::new();
         let mut blocks = Vec::new();
         let mut max_depth = 1;
+        let mut fast_mu: Vec<u32> = Vec::new();
         let mut max_rules = 0;
         for b in e.rule_blocks() {
             let r0 = rules.len();
@@ -347,6 +353,23 @@ impl Program {
                     &mut needs_or,
                 );
                 let op1 = ops.len() as u32;
+                let body = &ops[op0 as usize..op1 as usize];
+                let has_and = body.iter().any(|o| matches!(o, ROp::And));
+                let pure = body.iter().all(|o| match o {
+                    ROp::Input { h0, h1, .. } => h0 == h1,
+                    ROp::And => true,
+                    _ => false,
+                });
+                let fast =
+                    (pure && (!has_and || b.conjunction == Some(TNorm::Minimum))).then(|| {
+                        let f0 = fast_mu.len() as u32;
+                        for o in body {
+                            if let ROp::Input { mu, .. } = o {
+                                fast_mu.push(*mu);
+                            }
+                        }
+                        (f0, fast_mu.len() as u32)
+                    });
                 let c0 = concl.len() as u32;
                 for c in &rule.conclusions {
                     let Some(oi) = e.output_index(&c.variable) else {
@@ -392,6 +415,7 @@ impl Program {
                 rules.push(CRule {
                     op0,
                     op1,
+                    fast,
                     c0,
                     c1: concl.len() as u32,
                     weight: rule.weight,
@@ -435,6 +459,12 @@ impl Program {
                 .unwrap_or(0);
             o.scratch = Scratch::new(n, points, &o.terms, o.defuzz, o.min, o.max);
         }
+        if max_depth > STACK {
+            return Err(EngineError::Block {
+                block: String::new(),
+                message: format!("a rule is nested too deeply ({max_depth} > {STACK} levels)"),
+            });
+        }
         let mu = vec![0.0; in_terms.len()];
         Ok(Program {
             n_in,
@@ -453,7 +483,7 @@ impl Program {
             rules,
             blocks,
             outs,
-            stack: Vec::with_capacity(max_depth + 1),
+            fast_mu,
             degrees: vec![0.0; max_rules],
             chosen: vec![false; max_rules],
         })
@@ -533,10 +563,20 @@ impl Program {
         v
     }
 
-    fn antecedent(&mut self, r: usize, conj: TNorm, disj: SNorm) -> f64 {
-        let (op0, op1) = (self.rules[r].op0 as usize, self.rules[r].op1 as usize);
-        self.stack.clear();
-        for k in op0..op1 {
+    fn antecedent(&self, r: usize, conj: TNorm, disj: SNorm) -> f64 {
+        let rule = &self.rules[r];
+        if let Some((f0, f1)) = rule.fast {
+            // min is associative and (NaN-ignoring) order-free: same value
+            // as the tree of pairwise conjunctions.
+            let mut v = f64::NAN;
+            for &m in &self.fast_mu[f0 as usize..f1 as usize] {
+                v = crate::op::min(v, self.mu[m as usize]);
+            }
+            return v;
+        }
+        let mut stack = [0.0f64; STACK];
+        let mut sp = 0usize;
+        for k in rule.op0 as usize..rule.op1 as usize {
             let v = match self.ops[k] {
                 ROp::Input { mu, h0, h1 } => self.hedge(self.mu[mu as usize], h0, h1),
                 ROp::Output { out, term, h0, h1 } => {
@@ -550,23 +590,26 @@ impl Program {
                 }
                 ROp::Any { h0, h1 } => self.hedge(1.0, h0, h1),
                 ROp::And => {
-                    let b = self.stack.pop().unwrap_or(f64::NAN);
-                    let a = self.stack.pop().unwrap_or(f64::NAN);
-                    conj.compute(a, b)
+                    sp -= 2;
+                    conj.compute(stack[sp], stack[sp + 1])
                 }
                 ROp::Or => {
-                    let b = self.stack.pop().unwrap_or(f64::NAN);
-                    let a = self.stack.pop().unwrap_or(f64::NAN);
-                    disj.compute(a, b)
+                    sp -= 2;
+                    disj.compute(stack[sp], stack[sp + 1])
                 }
                 ROp::Not => {
-                    let a = self.stack.pop().unwrap_or(f64::NAN);
-                    1.0 - a
+                    sp -= 1;
+                    1.0 - stack[sp]
                 }
             };
-            self.stack.push(v);
+            stack[sp] = v;
+            sp += 1;
         }
-        self.stack.pop().unwrap_or(f64::NAN)
+        if sp == 0 {
+            f64::NAN
+        } else {
+            stack[sp - 1]
+        }
     }
 
     fn degree(&mut self, r: usize, conj: TNorm, disj: SNorm) -> f64 {
