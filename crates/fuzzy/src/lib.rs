@@ -30,6 +30,23 @@
 //!   published datasets match to 1e-6; `Exact` integrates the clipped or
 //!   scaled piecewise-linear sets analytically, with no sampling error.
 //!
+//! ## Map of the crate
+//!
+//! | concept (thesis ch. 2) | where |
+//! |---|---|
+//! | membership functions, S/Π-functions (§2) | [`Term`], [`NamedTerm`] |
+//! | union, intersection, complement; T/S-norms | [`TNorm`], [`SNorm`] |
+//! | concentration, dilation, intensification (hedges) | [`Hedge`] |
+//! | linguistic variables | [`InputVariable`], [`OutputVariable`] |
+//! | rules `IF … THEN …` and their parser | [`rule`], [`Rule`] |
+//! | inference: max-min, max-dot (§3.2), Takagi–Sugeno, Tsukamoto | [`Engine`], [`RuleBlock`], [`Activation`] |
+//! | defuzzification (§3.3) | [`Defuzzifier`], [`Resolution`] |
+//! | hierarchical engines (outputs feeding inputs) | [`Chain`] |
+//! | relational identification (§4) | [`relational`] |
+//! | names shared by every file format | [`registry`] |
+//! | fuzzylite files and datasets | [`fll`], [`fld`] |
+//! | `Function` term formulas | [`function`] |
+//!
 //! ## Semantics worth knowing
 //!
 //! * A rule fires only if its activation degree (weight × antecedent)
@@ -43,6 +60,13 @@
 //!   the output's fuzzy result built so far (chaining inside one engine).
 //! * The thesis's S-function is implemented in the standard Zadeh form (the
 //!   printed third branch has a typo), see [`Term::SFunction`].
+//! * As in fuzzylite, hedges in a conclusion (`then y is very z`) modify the
+//!   rule's activation degree, and that modified degree carries on to the
+//!   rule's following conclusions.
+//! * fuzzylite compatibility is checked, not assumed: the conformance test
+//!   runs all 28 engines of fuzzylite's example set against the datasets
+//!   fuzzylite 6.0 wrote (worst relative error about 5e-9, the datasets'
+//!   printing precision).
 //!
 //! ## Example
 //!
