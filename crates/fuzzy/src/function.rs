@@ -333,13 +333,12 @@ impl Parser<'_> {
     }
     fn eat_word(&mut self, w: &str) -> bool {
         self.skip_ws();
-        let rest = &self.text[self.pos..];
+        let rest = &self.bytes[self.pos..];
         if rest.len() >= w.len()
-            && rest[..w.len()].eq_ignore_ascii_case(w)
-            && !rest[w.len()..]
-                .bytes()
-                .next()
-                .is_some_and(|c| c.is_ascii_alphanumeric() || c == b'_')
+            && rest[..w.len()].eq_ignore_ascii_case(w.as_bytes())
+            && !rest
+                .get(w.len())
+                .is_some_and(|c| c.is_ascii_alphanumeric() || *c == b'_')
         {
             self.pos += w.len();
             true

@@ -594,7 +594,9 @@ fn piece_integrals(xa: f64, xb: f64, ya: f64, yb: f64) -> (f64, f64) {
 #[inline]
 fn line_at(t: &OTerm, a: &Activated, m: f64) -> (f64, f64) {
     let (pts, left, right) = t.pl.as_ref().expect("piecewise linear");
-    let (s, b) = if m < pts[0].0 {
+    let (s, b) = if pts.len() == 1 {
+        (0.0, if m < pts[0].0 { *left } else { *right })
+    } else if m < pts[0].0 {
         (0.0, *left)
     } else if m > pts[pts.len() - 1].0 {
         (0.0, *right)

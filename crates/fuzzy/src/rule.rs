@@ -136,11 +136,16 @@ impl fmt::Display for Proposition {
                 hedges_str(f, &self.hedges)?;
                 f.write_str(t)
             }
-            None => {
-                let (last, rest) = self.hedges.split_last().expect("`any` hedge");
-                hedges_str(f, rest)?;
-                f.write_str(last.name())
-            }
+            None => match self.hedges.split_last() {
+                Some((last, rest)) if *last == Hedge::Any => {
+                    hedges_str(f, rest)?;
+                    f.write_str(last.name())
+                }
+                _ => {
+                    hedges_str(f, &self.hedges)?;
+                    f.write_str("any")
+                }
+            },
         }
     }
 }

@@ -437,3 +437,41 @@ fn fll_errors_name_line_and_column() {
     let e = fll::parse("Engine: x\nInputVariable: a\n  term: t Triangle 2 1 0\n").unwrap_err();
     assert!(e.message.contains("a ≤ b ≤ c"), "{e}");
 }
+
+#[test]
+fn hybrid_engine_mixes_mamdani_and_takagi_sugeno_outputs() {
+    let text = "Engine: hybrid
+InputVariable: x
+  range: 0 1
+  term: lo Ramp 1 0
+  term: hi Ramp 0 1
+OutputVariable: mamdani
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid exact
+  term: lo Triangle 0 0 1
+  term: hi Triangle 0 1 1
+OutputVariable: sugeno
+  range: 0 10
+  aggregation: none
+  defuzzifier: WeightedAverage TakagiSugeno
+  term: lo Constant 0
+  term: hi Linear 10 0
+RuleBlock: r
+  conjunction: Minimum
+  implication: Minimum
+  rule: if x is lo then mamdani is lo and sugeno is lo
+  rule: if x is hi then mamdani is hi and sugeno is hi
+";
+    let mut e = fll::parse(text).unwrap();
+    assert_eq!(e.kind(), EngineKind::Hybrid);
+    let mut out = [0.0; 2];
+    e.evaluate(&[1.0], &mut out).unwrap();
+    assert!(close(out[0], 2.0 / 3.0, 1e-12), "{out:?}");
+    assert!(close(out[1], 10.0, 1e-12), "{out:?}");
+    e.evaluate(&[0.5], &mut out).unwrap();
+    assert!(
+        close(out[0], 0.5, 1e-12) && close(out[1], 2.5, 1e-12),
+        "{out:?}"
+    );
+}
