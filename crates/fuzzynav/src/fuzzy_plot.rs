@@ -147,7 +147,7 @@ pub fn memberships_svg(title: &str, variables: &[VariablePlot]) -> String {
 }
 
 fn panel(svg: &mut String, var: &VariablePlot, ox: f64, oy: f64, w: f64, h: f64) {
-    let (left, right, top, bottom) = (ox + 50.0, ox + w - 20.0, oy + 38.0, oy + h - 45.0);
+    let (left, right, top, bottom) = (ox + 50.0, ox + w - 20.0, oy + 46.0, oy + h - 45.0);
     let (min, max) = if var.max > var.min {
         (var.min, var.max)
     } else {
@@ -159,7 +159,7 @@ fn panel(svg: &mut String, var: &VariablePlot, ox: f64, oy: f64, w: f64, h: f64)
         svg,
         "<text x=\"{}\" y=\"{}\" font-size=\"14\" text-anchor=\"middle\">{} ({})</text>",
         (left + right) / 2.0,
-        oy + 18.0,
+        oy + 14.0,
         escape(&var.name),
         var.role
     );
@@ -207,6 +207,7 @@ fn panel(svg: &mut String, var: &VariablePlot, ox: f64, oy: f64, w: f64, h: f64)
         (top + bottom) / 2.0
     );
     let mut unplottable = Vec::new();
+    let mut labels: Vec<(f64, f64, &str, &str)> = Vec::new();
     for (k, term) in var.terms.iter().enumerate() {
         let colour = PALETTE[k % PALETTE.len()];
         let label_at = match &term.shape {
@@ -225,13 +226,21 @@ fn panel(svg: &mut String, var: &VariablePlot, ox: f64, oy: f64, w: f64, h: f64)
                     svg,
                     "<path d=\"{path}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\"/>"
                 );
-                points.iter().filter(|(_, m)| m.is_finite()).fold(
-                    None::<(f64, f64)>,
-                    |best, &(x, m)| match best {
-                        Some((_, bm)) if bm >= m => best,
-                        _ => Some((x, m)),
-                    },
-                )
+                // Label over the middle of the highest plateau.
+                let top = points
+                    .iter()
+                    .map(|p| p.1)
+                    .filter(|m| m.is_finite())
+                    .fold(f64::NEG_INFINITY, f64::max);
+                let at_top: Vec<f64> = points
+                    .iter()
+                    .filter(|(_, m)| m.is_finite() && *m >= top - 1e-9)
+                    .map(|p| p.0)
+                    .collect();
+                match (at_top.first(), at_top.last()) {
+                    (Some(a), Some(b)) => Some(((a + b) / 2.0, top)),
+                    _ => None,
+                }
             }
             CurveShape::Spike { x, height } => {
                 let _ = writeln!(
@@ -249,14 +258,34 @@ fn panel(svg: &mut String, var: &VariablePlot, ox: f64, oy: f64, w: f64, h: f64)
             }
         };
         if let Some((x, mu)) = label_at {
-            let x = sx(x.clamp(min, max)).clamp(left + 12.0, right - 12.0);
-            let _ = writeln!(
-                svg,
-                "<text x=\"{x:.2}\" y=\"{:.2}\" font-size=\"11\" text-anchor=\"middle\" fill=\"{colour}\">{}</text>",
+            labels.push((
+                sx(x.clamp(min, max)),
                 sy(mu) - 5.0,
-                escape(&term.name)
-            );
+                term.name.as_str(),
+                colour,
+            ));
         }
+    }
+    // Labels that would overlap go up a row (greedy, left to right).
+    labels.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut placed: Vec<(f64, f64, usize)> = Vec::new();
+    for (x, y, name, colour) in labels {
+        let half = 3.3 * name.chars().count() as f64 + 3.0;
+        let x = x.clamp(left + half, right - half);
+        let row = (0..4)
+            .find(|r| {
+                !placed
+                    .iter()
+                    .any(|(a, b, pr)| pr == r && x - half < *b && x + half > *a)
+            })
+            .unwrap_or(3);
+        placed.push((x - half, x + half, row));
+        let _ = writeln!(
+            svg,
+            "<text x=\"{x:.2}\" y=\"{:.2}\" font-size=\"11\" text-anchor=\"middle\" fill=\"{colour}\">{}</text>",
+            y - 11.0 * row as f64,
+            escape(name)
+        );
     }
     for (i, line) in unplottable.iter().enumerate() {
         let _ = writeln!(
@@ -407,7 +436,7 @@ pub fn surface_svg(title: &str, surface: &SurfacePlot) -> String {
         let y = bottom - (k + 1) as f64 * (bottom - top) / steps as f64;
         let _ = writeln!(
             svg,
-            "<rect x=\"{bar_left}\" y=\"{y:.2}\" width=\"{bar_w}\" height=\"{:.2}\" fill=\"rgb({r},{g},{b})\"/>",
+            "<rect x=\"{bar_left}\" y=\"{y:.2}\" width=\"{bar_w}\" height=\"{:.2}\" fill=\"rgb({r},{g},{b})\" shape-rendering=\"crispEdges\"/>",
             (bottom - top) / steps as f64 + 0.3
         );
     }
