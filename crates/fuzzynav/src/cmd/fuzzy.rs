@@ -199,6 +199,7 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
     let n_out = engine.outputs().len();
     let mut worst = vec![(0.0f64, 0usize); n_out];
     let mut worst_row: Option<(f64, usize)> = None;
+    let mut worst_outputs = Vec::new();
     let mut inputs = vec![0.0; engine.inputs().len()];
     let mut outputs = vec![0.0; n_out];
     let rows = &data.rows;
@@ -218,6 +219,7 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
         }
         if worst_row.is_none_or(|(e, _)| row_error > e) {
             worst_row = Some((row_error, r));
+            worst_outputs.clone_from(&outputs);
         }
     }
     println!(
@@ -247,15 +249,10 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
             .map(|(name, value)| format!("{name}={}", format_value(*value)))
             .collect();
         println!("worst row {}: {}", r + 1, values.join(" "));
-        for (i, &c) in input_columns.iter().enumerate() {
-            inputs[i] = rows[r][c];
-        }
-        // Recompute (state-free engines give the same values as above).
-        engine.evaluate(&inputs, &mut outputs)?;
         let computed: Vec<String> = engine
             .outputs()
             .iter()
-            .zip(&outputs)
+            .zip(&worst_outputs)
             .map(|(v, value)| format!("{}={}", v.name, format_value(*value)))
             .collect();
         println!("  computed: {}", computed.join(" "));
