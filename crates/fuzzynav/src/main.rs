@@ -8,6 +8,7 @@ mod figure;
 #[allow(dead_code)] // until `fuzzy plot` lands
 mod fuzzy_plot;
 mod gui;
+mod scene_figure;
 
 use clap::{Parser, Subcommand};
 

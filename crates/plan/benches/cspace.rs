@@ -78,7 +78,10 @@ fn bench(c: &mut Criterion) {
             let a = point(&mut rng);
             let b = a + Vec2::from_angle(rng.gen_range(0.0..std::f64::consts::TAU))
                 * rng.gen_range(0.1..1.5);
-            (a, Vec2::new(b.x.clamp(f.min.x, f.max.x), b.y.clamp(f.min.y, f.max.y)))
+            (
+                a,
+                Vec2::new(b.x.clamp(f.min.x, f.max.x), b.y.clamp(f.min.y, f.max.y)),
+            )
         })
         .collect();
     // Free segments only: the worst case (no early exit), from free points.
@@ -94,7 +97,10 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("cspace/segment_free");
     g.throughput(Throughput::Elements(QUERIES as u64));
     for (name, set) in [("random", &random), ("local", &local), ("free_only", &free)] {
-        let blocked = set.iter().filter(|(a, b)| !cs.is_segment_free(*a, *b)).count();
+        let blocked = set
+            .iter()
+            .filter(|(a, b)| !cs.is_segment_free(*a, *b))
+            .count();
         eprintln!("{name}: {blocked} of {QUERIES} blocked");
         g.bench_with_input(BenchmarkId::from_parameter(name), set, |bch, set| {
             bch.iter(|| {
@@ -109,7 +115,11 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("cspace/point");
     g.throughput(Throughput::Elements(QUERIES as u64));
     g.bench_function("is_point_free", |bch| {
-        bch.iter(|| pts.iter().filter(|p| cs.is_point_free(black_box(**p))).count())
+        bch.iter(|| {
+            pts.iter()
+                .filter(|p| cs.is_point_free(black_box(**p)))
+                .count()
+        })
     });
     g.bench_function("clearance", |bch| {
         bch.iter(|| pts.iter().map(|p| cs.clearance(black_box(*p))).sum::<f64>())

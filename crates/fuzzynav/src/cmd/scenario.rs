@@ -1,19 +1,179 @@
-//! `fuzzynav check` and `fuzzynav draw` (being built: see their issue).
+//! `fuzzynav check` (validate a scenario and summarise it) and
+//! `fuzzynav draw` (draw it as SVG or PNG).
+//!
+//! Both validate the whole file first; nothing is written for a file that
+//! does not pass.
+
+use crate::scene_figure::SceneFigure;
+use anyhow::{bail, Context};
+use fuzzynav_plan::cspace::{ConfigSpace, Nearby};
+use fuzzynav_world::Scenario;
+use std::path::PathBuf;
 
 /// Arguments of `check`.
 #[derive(clap::Args)]
-pub struct CheckArgs {}
+pub struct CheckArgs {
+    /// The scenario file (TOML; see docs/scenario.md).
+    pub scenario: PathBuf,
+}
 
 /// Arguments of `draw`.
 #[derive(clap::Args)]
-pub struct DrawArgs {}
+pub struct DrawArgs {
+    /// The scenario file (TOML; see docs/scenario.md).
+    pub scenario: PathBuf,
+    /// Where to write the figure: `.svg` or `.png`.
+    #[arg(long, short)]
+    pub out: PathBuf,
+    /// Leave out the grown (configuration-space) obstacles.
+    #[arg(long)]
+    pub no_grown: bool,
+    /// Pixels per metre (default: the larger arena side is about 800 px).
+    #[arg(long)]
+    pub scale: Option<f64>,
+}
 
-/// Validate a scenario.
-pub fn check(_args: CheckArgs) -> anyhow::Result<()> {
-    anyhow::bail!("`check` is not built yet")
+/// Load and validate, then build the configuration space.
+fn load(path: &std::path::Path) -> anyhow::Result<(Scenario, ConfigSpace)> {
+    let s = Scenario::load(path)?;
+    let cs = ConfigSpace::from_scenario(&s)
+        .with_context(|| format!("{}: cannot build the configuration space", path.display()))?;
+    // The scenario checks use exact distances; the configuration space
+    // approximates rounded corners, so confirm start and goal there too.
+    let mut where_ = vec![("start", s.start().position())];
+    where_.extend(s.waypoints.iter().map(|&p| ("goal / way-point", p)));
+    for (what, p) in where_ {
+        if !cs.is_point_free(p) {
+            let by = match cs.nearest_obstacle(p).map(|n| n.what) {
+                Some(Nearby::Obstacle(i)) => {
+                    format!("grown obstacle `{}`", cs.obstacles()[i].label())
+                }
+                Some(Nearby::Wall(w)) => format!("the grown {w:?} wall"),
+                None => "the arena edge".into(),
+            };
+            bail!(
+                "{}: the {what} ({:.3}, {:.3}) is not free in the configuration space (inside {by}, within the {:.3} m chord error of its rounded corners); move it a little farther away",
+                path.display(),
+                p.x,
+                p.y,
+                cs.chord_error()
+            );
+        }
+    }
+    Ok((s, cs))
+}
+
+/// Validate a scenario and print a summary.
+pub fn check(args: CheckArgs) -> anyhow::Result<()> {
+    let (s, cs) = load(&args.scenario)?;
+    let r = &s.robot;
+    let fb = r.footprint.bounding_box();
+    println!("scenario  {} ({})", s.name, args.scenario.display());
+    if !s.description.is_empty() {
+        println!("          {}", s.description);
+    }
+    println!(
+        "arena     {} × {} m, {}",
+        s.arena.width,
+        s.arena.height,
+        if s.arena.walls {
+            "walled"
+        } else {
+            "open (no walls)"
+        }
+    );
+    println!(
+        "obstacles {} known, {} unmapped, {} moving",
+        s.known.len(),
+        s.unmapped.len(),
+        s.moving.len()
+    );
+    println!(
+        "robot     start ({:.2}, {:.2}) heading {:.1}°, footprint {:.2} × {:.2} m, track {:.3} m, max {:.2} m/s, {:.0}°/s, radius {:.3} m",
+        r.start.x,
+        r.start.y,
+        r.start.theta.to_degrees(),
+        fb.width(),
+        fb.height(),
+        r.track_width,
+        r.max_speed,
+        r.max_turn_rate.to_degrees(),
+        r.radius
+    );
+    let pods: Vec<String> = r
+        .pods
+        .iter()
+        .map(|p| format!("{} {:+.0}°", p.name, p.direction.to_degrees()))
+        .collect();
+    let shown = if pods.len() > 6 {
+        format!("{} …", pods[..6].join(", "))
+    } else {
+        pods.join(", ")
+    };
+    println!("pods      {}: {}", r.pods.len(), shown);
+    if let Some(p) = r.pods.first() {
+        println!(
+            "          beam {:.0}°, sonar {:.2} m, infrared {:.2} m",
+            p.beam_width.to_degrees(),
+            p.range,
+            p.infrared_range
+        );
+    }
+    println!(
+        "goal      ({:.2}, {:.2}){}",
+        s.goal().x,
+        s.goal().y,
+        if s.waypoints.len() > 1 {
+            format!(" after {} way-points", s.waypoints.len() - 1)
+        } else {
+            String::new()
+        }
+    );
+    println!(
+        "planner   {}, margin {:.3} m, ε {:.3} m, merge gap {:.3} m, seed {}",
+        s.planner.name, s.planner.margin, s.planner.epsilon, s.planner.merge_gap, s.seed
+    );
+    let merged: Vec<String> = cs
+        .obstacles()
+        .iter()
+        .filter(|o| o.is_merged())
+        .map(|o| o.label())
+        .collect();
+    println!(
+        "c-space   grown by {:.3} m (chord error {:.4} m): {} known → {} grown obstacles{}",
+        cs.growth(),
+        cs.chord_error(),
+        s.known.len(),
+        cs.obstacles().len(),
+        if merged.is_empty() {
+            String::new()
+        } else {
+            format!(", merged: {}", merged.join(", "))
+        }
+    );
+    println!(
+        "clearance start {:.3} m, goal {:.3} m (in the configuration space)",
+        cs.clearance(s.start().position()),
+        cs.clearance(s.goal())
+    );
+    println!("ok");
+    Ok(())
 }
 
 /// Draw a scenario.
-pub fn draw(_args: DrawArgs) -> anyhow::Result<()> {
-    anyhow::bail!("`draw` is not built yet")
+pub fn draw(args: DrawArgs) -> anyhow::Result<()> {
+    crate::figure::check_extension(&args.out)?;
+    if let Some(k) = args.scale {
+        if !(k.is_finite() && k > 0.0) {
+            bail!("--scale must be a positive number of pixels per metre, got {k}");
+        }
+    }
+    let (s, cs) = load(&args.scenario)?;
+    let mut fig = SceneFigure::of_scenario(&s, (!args.no_grown).then_some(&cs));
+    if let Some(k) = args.scale {
+        fig = fig.with_scale(k);
+    }
+    crate::figure::save(&fig.to_svg(), &args.out)?;
+    println!("wrote {}", args.out.display());
+    Ok(())
 }
