@@ -228,7 +228,13 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
         };
         v.defuzzifier = Defuzzifier::integral(kind, resolution)
             .or_else(|| Defuzzifier::weighted(kind, WeightedKind::Automatic));
-        v.aggregation = aggregation.unwrap_or(Some(SNorm::Maximum));
+        // MATLAB ignores AggMethod for weighted (Sugeno) outputs: every
+        // rule counts on its own (fuzzylite would group repeated terms).
+        v.aggregation = if v.defuzzifier.is_some_and(|d| d.resolution().is_none()) {
+            None
+        } else {
+            aggregation.unwrap_or(Some(SNorm::Maximum))
+        };
         outputs.push(v);
     }
 
@@ -342,13 +348,22 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
         rules.push(rule);
     }
 
+    // MATLAB ignores ImpMethod when no output is integrated (Sugeno).
+    let integral = outputs
+        .iter()
+        .any(|o| o.defuzzifier.is_some_and(|d| d.resolution().is_some()));
+    let implication = if integral {
+        implication.unwrap_or(Some(TNorm::Minimum))
+    } else {
+        None
+    };
     let block = RuleBlock {
         name: String::new(),
         description: String::new(),
         enabled: true,
         conjunction: conjunction.unwrap_or(Some(TNorm::Minimum)),
         disjunction: disjunction.unwrap_or(Some(SNorm::Maximum)),
-        implication: implication.unwrap_or(Some(TNorm::Minimum)),
+        implication,
         activation: Default::default(),
         rules,
     };
@@ -812,8 +827,25 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
     let conjunction = shared(blocks.iter().map(|b| b.conjunction), "AndMethod")?.flatten();
     let disjunction = shared(blocks.iter().map(|b| b.disjunction), "OrMethod")?.flatten();
     let implication = shared(blocks.iter().map(|b| b.implication), "ImpMethod")?.flatten();
-    let aggregation =
-        shared(engine.outputs().iter().map(|o| o.aggregation), "AggMethod")?.flatten();
+    for o in engine.outputs() {
+        let weighted = o.defuzzifier.is_some_and(|d| d.resolution().is_none());
+        if weighted && !matches!(o.aggregation, None | Some(SNorm::UnboundedSum)) {
+            return Err(WriteError::new(format!(
+                "output `{}`: FIS (MATLAB) Sugeno outputs count every rule on its own; this one aggregates repeated terms with {}",
+                o.name,
+                o.aggregation.map_or("none", |a| a.name())
+            )));
+        }
+    }
+    let aggregation = shared(
+        engine
+            .outputs()
+            .iter()
+            .filter(|o| o.defuzzifier.is_some_and(|d| d.resolution().is_some()))
+            .map(|o| o.aggregation),
+        "AggMethod",
+    )?
+    .flatten();
     let defuzz = shared(
         engine
             .outputs()
@@ -848,7 +880,16 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
     let _ = writeln!(out, "AndMethod='{}'", tnorm_name(conjunction));
     let _ = writeln!(out, "OrMethod='{}'", snorm_name(disjunction));
     let _ = writeln!(out, "ImpMethod='{}'", tnorm_name(implication));
-    let _ = writeln!(out, "AggMethod='{}'", snorm_name(aggregation));
+    // For Sugeno outputs `sum` is exact in both MATLAB and fuzzylite.
+    let _ = writeln!(
+        out,
+        "AggMethod='{}'",
+        if sugeno {
+            "sum"
+        } else {
+            snorm_name(aggregation)
+        }
+    );
     let _ = writeln!(
         out,
         "DefuzzMethod='{}'",
@@ -1075,5 +1116,119 @@ fn flatten<'a>(
             let c = flatten(a, out, Some(and))?;
             flatten(b, out, c)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FIS: &str = "[System]
+Name='t'
+Type='mamdani'
+NumInputs=2
+NumOutputs=1
+NumRules=3
+AndMethod='min'
+OrMethod='max'
+ImpMethod='min'
+AggMethod='max'
+DefuzzMethod='centroid'
+
+[Input1]
+Name='a'
+Range=[0 10]
+NumMFs=2
+MF1='lo':'trimf',[0 0 10]
+MF2='hi':'gaussmf',[2 10]
+
+[Input2]
+Name='b'
+Range=[0 1]
+NumMFs=1
+MF1='mid':'gbellmf',[0.2 2 0.5]
+
+[Output1]
+Name='y'
+Range=[0 1]
+NumMFs=2
+MF1='small':'trimf',[0 0 1]
+MF2='big':'trimf',[0 1 1]
+
+[Rules]
+1 1, 1 (1) : 1
+-2.2 0, 2 (0.5) : 1
+2.3 -1.05, 2 (1) : 2
+";
+
+    #[test]
+    fn matlab_orders_and_hedge_codes() {
+        let engine = parse(FIS).unwrap();
+        assert_eq!(
+            engine.inputs()[1].terms[0].term,
+            Term::Bell {
+                center: 0.5,
+                width: 0.2,
+                slope: 2.0
+            }
+        );
+        assert_eq!(
+            engine.inputs()[0].terms[1].term,
+            Term::Gaussian {
+                mean: 10.0,
+                sd: 2.0
+            }
+        );
+        let rules: Vec<String> = engine.rule_blocks()[0]
+            .rules
+            .iter()
+            .map(|r| r.to_string())
+            .collect();
+        assert_eq!(rules[1], "if a is not very hi then y is big with 0.5");
+        assert_eq!(
+            rules[2],
+            "if a is extremely hi or b is not somewhat mid then y is big"
+        );
+    }
+
+    #[test]
+    fn writes_what_it_reads() {
+        let engine = parse(FIS).unwrap();
+        let text = write(&engine).unwrap();
+        // Debug text: NaN defaults make `==` false on equal engines.
+        assert_eq!(
+            format!("{:?}", parse(&text).unwrap()),
+            format!("{engine:?}"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn errors_name_the_place() {
+        let err = parse(&FIS.replace("NumMFs=1", "NumMFs=2")).unwrap_err();
+        assert!(err.to_string().contains("NumMFs=2, but `b` has 1"), "{err}");
+        let err = parse(&FIS.replace("-2.2 0, 2", "-3.2 0, 2")).unwrap_err();
+        assert_eq!(err.pos().line, 35);
+        assert!(err.to_string().contains("term number of `a`"), "{err}");
+        let err = parse(&FIS.replace("'gbellmf'", "'gbelmf'")).unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("unknown membership function type `gbelmf`"),
+            "{err}"
+        );
+        assert_eq!(err.pos().line, 24);
+        let err = parse(&FIS.replace("1 1, 1 (1) : 1", "1 1 1, 1 (1) : 1")).unwrap_err();
+        assert!(err.to_string().contains("3 input codes"), "{err}");
+        let err = parse(&FIS.replace("AndMethod", "AndMetod")).unwrap_err();
+        assert!(err.to_string().contains("[System] key `AndMetod`"), "{err}");
+    }
+
+    #[test]
+    fn refuses_rules_fis_cannot_hold() {
+        let mut engine = parse(FIS).unwrap();
+        let rule = Rule::parse("if a is lo and (b is mid or a is hi) then y is small").unwrap();
+        engine.rule_blocks_mut()[0].rules.push(rule);
+        let err = write(&engine).unwrap_err();
+        assert!(err.to_string().contains("mixes `and` and `or`"), "{err}");
     }
 }
