@@ -8,6 +8,7 @@ mod figure;
 mod fuzzy_plot;
 mod gui;
 mod plan_figure;
+mod scene_figure;
 
 use clap::{Parser, Subcommand};
 
