@@ -39,6 +39,7 @@ pub fn polyline_length(points: &[Vec2]) -> f64 {
 /// later one it can see. Removes loops (fig. 11's path reversal) and the
 /// staircase of grid paths; never lengthens a path.
 pub fn shortcut(space: &PlanSpace, points: &[Vec2]) -> Vec<Vec2> {
+    let points = &drop_collinear(points);
     if points.len() <= 2 {
         return points.to_vec();
     }
@@ -51,6 +52,27 @@ pub fn shortcut(space: &PlanSpace, points: &[Vec2]) -> Vec<Vec2> {
         }
         out.push(points[j]);
         i = j;
+    }
+    out
+}
+
+/// Drop interior way-points that lie exactly on the segment joining their
+/// neighbours (grid paths are full of them).
+pub fn drop_collinear(points: &[Vec2]) -> Vec<Vec2> {
+    let mut out: Vec<Vec2> = Vec::with_capacity(points.len());
+    for &p in points {
+        if out.last() == Some(&p) {
+            continue;
+        }
+        while out.len() >= 2 {
+            let (a, b) = (out[out.len() - 2], out[out.len() - 1]);
+            if fuzzynav_geom::orient(a, b, p) == 0.0 && (b - a).dot(p - b) >= 0.0 {
+                out.pop();
+            } else {
+                break;
+            }
+        }
+        out.push(p);
     }
     out
 }

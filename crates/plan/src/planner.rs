@@ -342,6 +342,10 @@ pub fn build_planner(
             Box::new(p)
         }
         PlannerKind::Visibility => {
+            // Shortcutting a shortest path is wasted work: off unless asked.
+            if !params.iter().any(|(k, _)| k == "shortcut") {
+                opts.shortcut = false;
+            }
             let mut p = crate::visibility::VisibilityPlanner {
                 options: opts,
                 ..Default::default()

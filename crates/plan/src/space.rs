@@ -83,19 +83,19 @@ impl EdgeIndex {
         (x, y)
     }
 
-    /// Candidate edges near the segment (a superset of those it touches).
-    fn near_segment(&self, a: Vec2, b: Vec2, out: &mut Vec<(u32, u32)>) {
-        out.clear();
+    /// Visit the edges in the cells the segment crosses, column by column
+    /// from `a` towards `b` (an edge may be visited more than once); stop
+    /// when `visit` returns `true`. Returns whether it stopped.
+    fn walk(&self, a: Vec2, b: Vec2, mut visit: impl FnMut(u32, u32) -> bool) -> bool {
         if self.nx == 0 {
-            return;
+            return false;
         }
         let (lo, hi) = (a.min(b), a.max(b));
         let (x0, _) = Self::coord(self.origin, self.cell, self.nx, self.ny, lo);
         let (x1, _) = Self::coord(self.origin, self.cell, self.nx, self.ny, hi);
         let d = b - a;
         let slack = 1e-9 * (1.0 + self.cell);
-        for x in x0..=x1 {
-            // The segment's y range within this column (padded).
+        let column = |x: usize| {
             let cx0 = self.origin.x + x as f64 * self.cell - slack;
             let cx1 = cx0 + self.cell + 2.0 * slack;
             let (ya, yb) = if d.x.abs() < 1e-300 {
@@ -120,13 +120,45 @@ impl EdgeIndex {
                 self.ny,
                 Vec2::new(lo.x, yb),
             );
+            (y0, y1)
+        };
+        let forward = a.x <= b.x;
+        for step in 0..=(x1 - x0) {
+            let x = if forward { x0 + step } else { x1 - step };
+            let (y0, y1) = column(x);
             for y in y0..=y1 {
-                out.extend_from_slice(&self.cells[y * self.nx + x]);
+                for &(i, k) in &self.cells[y * self.nx + x] {
+                    if visit(i, k) {
+                        return true;
+                    }
+                }
             }
         }
-        out.sort_unstable();
-        out.dedup();
+        false
     }
+}
+
+/// Float orientation with a bound on its rounding error: `Some(sign)` when
+/// the sign is certain, `None` when the exact predicate must decide.
+#[inline]
+fn quick_orient(p: Vec2, q: Vec2, r: Vec2) -> Option<f64> {
+    let (u, v) = (q - p, r - p);
+    let det = u.x * v.y - u.y * v.x;
+    let bound = 1e-12 * (u.x.abs() + u.y.abs()) * (v.x.abs() + v.y.abs());
+    if det > bound {
+        Some(1.0)
+    } else if det < -bound {
+        Some(-1.0)
+    } else {
+        None
+    }
+}
+
+/// Whether two segments certainly do not meet (decided in floats).
+#[inline]
+fn surely_apart(a: Vec2, b: Vec2, p: Vec2, q: Vec2) -> bool {
+    matches!((quick_orient(p, q, a), quick_orient(p, q, b)), (Some(x), Some(y)) if x == y)
+        || matches!((quick_orient(a, b, p), quick_orient(a, b, q)), (Some(x), Some(y)) if x == y)
 }
 
 /// Where a segment first runs into an obstacle.
@@ -283,28 +315,55 @@ impl PlanSpace {
     /// obstacles only touched get the exact interval test; a segment that
     /// meets no edge is inside an obstacle only if its midpoint is.
     pub fn blocking_obstacle(&self, a: Vec2, b: Vec2) -> Option<usize> {
+        self.blocking(a, b, false)
+    }
+
+    /// [`PlanSpace::is_segment_free`] for a segment whose start `a` is
+    /// already known to be free (in bounds, in no obstacle): a segment
+    /// that meets no outline then cannot be inside one, which saves the
+    /// point-in-polygon test.
+    pub fn is_segment_free_from_free(&self, a: Vec2, b: Vec2) -> bool {
+        self.in_bounds(b) && self.blocking(a, b, true).is_none()
+    }
+
+    fn blocking(&self, a: Vec2, b: Vec2, a_free: bool) -> Option<usize> {
         let seg = Segment::new(a, b);
-        let mut near = Vec::new();
-        self.index.near_segment(a, b, &mut near);
+        let (lo, hi) = (a.min(b), a.max(b));
         let mut touched: Vec<usize> = Vec::new();
-        for &(i, k) in &near {
+        let mut crossed = None;
+        self.index.walk(a, b, |i, k| {
             let v = self.obstacles[i as usize].vertices();
-            let e = Segment::new(v[k as usize], v[(k as usize + 1) % v.len()]);
-            if !e.bounding_box().intersects(&seg.bounding_box()) {
-                continue;
+            let (p, q) = (v[k as usize], v[(k as usize + 1) % v.len()]);
+            if p.x.max(q.x) < lo.x
+                || p.x.min(q.x) > hi.x
+                || p.y.max(q.y) < lo.y
+                || p.y.min(q.y) > hi.y
+            {
+                return false;
             }
+            if surely_apart(a, b, p, q) {
+                return false;
+            }
+            let e = Segment::new(p, q);
             if seg.crosses_properly(&e) {
-                return Some(i as usize);
+                crossed = Some(i as usize);
+                return true;
             }
-            if seg.intersects(&e) && touched.last() != Some(&(i as usize)) {
+            if seg.intersects(&e) && !touched.contains(&(i as usize)) {
                 touched.push(i as usize);
             }
+            false
+        });
+        if crossed.is_some() {
+            return crossed;
         }
-        touched.dedup();
         for &i in &touched {
             if !self.interior_intervals(i, a, b).is_empty() {
                 return Some(i);
             }
+        }
+        if a_free {
+            return None;
         }
         let mid = a.lerp(b, 0.5);
         (0..self.obstacles.len()).find(|&i| {

@@ -25,8 +25,15 @@ pub trait VisibilityGraph {
     /// `other` while bending at `at` (the tangent test; `true` for start and
     /// goal). Must be cheap.
     fn tangent_at(&self, at: usize, other: usize) -> bool;
-    /// Whether the segment between two vertices lies in free space.
+    /// Whether the segment between two vertices lies in free space; `a` is
+    /// always a vertex the search has reached (so itself free).
     fn visible(&mut self, a: usize, b: usize) -> bool;
+    /// Index ranges of the vertices worth offering as successors of `u`
+    /// (a superset of those passing [`VisibilityGraph::tangent_at`]`(u, ·)`
+    /// when `reduced`); by default all of them.
+    fn candidates(&self, _u: usize, _reduced: bool, out: &mut Vec<(usize, usize)>) {
+        out.push((0, self.positions().len()));
+    }
 }
 
 #[derive(Clone, Copy, PartialEq)]
@@ -54,8 +61,8 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 /// Shortest path from vertex `start` to vertex `goal`; `Ok(None)` means the
 /// whole reachable graph was searched and the goal is not in it.
 /// `reduced` applies the tangent filter.
-pub fn shortest_path(
-    graph: &mut dyn VisibilityGraph,
+pub fn shortest_path<G: VisibilityGraph + ?Sized>(
+    graph: &mut G,
     start: usize,
     goal: usize,
     reduced: bool,
@@ -75,6 +82,7 @@ pub fn shortest_path(
         idx: start,
     });
     let mut iterations = 0usize;
+    let mut ranges = Vec::new();
     while let Some(Node { g: gu, idx: u, .. }) = heap.pop() {
         if closed[u] || gu > g[u] {
             continue;
@@ -93,8 +101,14 @@ pub fn shortest_path(
         iterations += 1;
         budget.check(iterations)?;
         let pu = pos[u];
-        for v in 0..n {
+        ranges.clear();
+        graph.candidates(u, reduced, &mut ranges);
+        for v in ranges.iter().flat_map(|&(a, b)| a..b) {
             if closed[v] {
+                continue;
+            }
+            // Most selective first: leaving u along a tangent.
+            if reduced && !graph.tangent_at(u, v) {
                 continue;
             }
             let step = dist(pu, pos[v]);
@@ -103,7 +117,7 @@ pub fn shortest_path(
             if gv >= g[v] || gv + h(v) >= g[goal] {
                 continue;
             }
-            if reduced && (!graph.tangent_at(u, v) || !graph.tangent_at(v, u)) {
+            if reduced && !graph.tangent_at(v, u) {
                 continue;
             }
             if !graph.visible(u, v) {

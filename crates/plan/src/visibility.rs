@@ -15,24 +15,61 @@ use crate::planner::{PlanOptions, Planner};
 use crate::space::PlanSpace;
 use crate::visgraph::{shortest_path, VisibilityGraph};
 use fuzzynav_geom::{orient, Vec2};
-
 /// Outward offset of graph vertices from the grown obstacles, metres.
 pub const VERTEX_OFFSET: f64 = 1e-7;
 
 /// Visibility graph + A*.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct VisibilityPlanner {
-    /// Search only the tangent (reduced) graph.
+    /// Test every edge instead of only the tangent (reduced) graph's.
     pub full_graph: bool,
-    /// Budgets and post-processing.
+    /// Budgets and post-processing (no shortcutting by default: the path is
+    /// already the shortest).
     pub options: PlanOptions,
+}
+
+impl Default for VisibilityPlanner {
+    fn default() -> Self {
+        VisibilityPlanner {
+            full_graph: false,
+            options: PlanOptions {
+                shortcut: false,
+                ..PlanOptions::default()
+            },
+        }
+    }
 }
 
 struct Graph<'s> {
     space: &'s PlanSpace,
     positions: Vec<[f64; 2]>,
-    /// For obstacle vertices: (previous, vertex, next) of the polygon.
-    corner: Vec<Option<(Vec2, Vec2, Vec2)>>,
+    /// For obstacle vertices: the vertex and the vectors to its polygon
+    /// neighbours (previous, next); NaN for start and goal.
+    corner: Vec<[f64; 6]>,
+    /// Per obstacle: its vertex index range and bounding circle.
+    groups: Vec<Group>,
+}
+
+struct Group {
+    range: (usize, usize),
+    center: Vec2,
+    radius: f64,
+}
+
+/// Distance from `c` to the cone of rays from the origin turning CCW from
+/// unit direction `a` to unit direction `b` (less than a half turn).
+fn cone_distance(a: Vec2, b: Vec2, c: Vec2) -> f64 {
+    if a.cross(c) >= 0.0 && c.cross(b) >= 0.0 {
+        return 0.0;
+    }
+    let ray = |d: Vec2| {
+        if c.dot(d) <= 0.0 {
+            c.length()
+        } else {
+            d.cross(c).abs()
+        }
+    };
+    ray(a).min(ray(b))
 }
 
 impl VisibilityGraph for Graph<'_> {
@@ -40,27 +77,65 @@ impl VisibilityGraph for Graph<'_> {
         &self.positions
     }
 
+    #[inline]
     fn tangent_at(&self, at: usize, other: usize) -> bool {
-        match self.corner[at] {
-            None => true,
-            Some((prev, v, next)) => {
-                let o = Vec2::from(self.positions[other]);
-                orient(v, o, prev) * orient(v, o, next) >= 0.0
+        let [vx, vy, e1x, e1y, e2x, e2y] = self.corner[at];
+        if vx.is_nan() {
+            return true;
+        }
+        // A pruning filter, so plain floats with a little slack in favour
+        // of keeping the edge (a wrong "keep" costs one segment test; only
+        // a wrong "drop" could lengthen a path).
+        let o = self.positions[other];
+        let (dx, dy) = (o[0] - vx, o[1] - vy);
+        let a = dx * e1y - dy * e1x;
+        let b = dx * e2y - dy * e2x;
+        let scale2 = (dx * dx + dy * dy) * (e1x * e1x + e1y * e1y).max(e2x * e2x + e2y * e2y);
+        a * b >= -1e-12 * scale2
+    }
+
+    fn candidates(&self, u: usize, reduced: bool, out: &mut Vec<(usize, usize)>) {
+        let [vx, vy, e1x, e1y, e2x, e2y] = self.corner[u];
+        out.push((0, 2));
+        if !reduced || vx.is_nan() {
+            out.push((2, self.positions.len()));
+            return;
+        }
+        // Lines tangent at u have directions from -e1 turning CCW to e2,
+        // or the opposite: a double cone. Offer only obstacles whose
+        // bounding circle comes within reach of it.
+        let (Some(ca), Some(cb)) = (
+            Vec2::new(-e1x, -e1y).normalized(),
+            Vec2::new(e2x, e2y).normalized(),
+        ) else {
+            out.push((2, self.positions.len()));
+            return;
+        };
+        let v = Vec2::new(vx, vy);
+        for g in &self.groups {
+            let c = g.center - v;
+            let r = g.radius * (1.0 + 1e-9) + 1e-9;
+            if cone_distance(ca, cb, c) <= r || cone_distance(ca, cb, -c) <= r {
+                out.push(g.range);
             }
         }
     }
 
     fn visible(&mut self, a: usize, b: usize) -> bool {
+        // The search only asks from vertices it has reached along free
+        // segments (or the checked start), so `a` is free.
         self.space
-            .is_segment_free(self.positions[a].into(), self.positions[b].into())
+            .is_segment_free_from_free(self.positions[a].into(), self.positions[b].into())
     }
 }
 
 impl VisibilityPlanner {
     fn graph<'s>(space: &'s PlanSpace, start: Vec2, goal: Vec2) -> Graph<'s> {
         let mut positions = vec![[start.x, start.y], [goal.x, goal.y]];
-        let mut corner = vec![None, None];
+        let mut corner = vec![[f64::NAN; 6]; 2];
+        let mut groups = Vec::with_capacity(space.obstacles().len());
         for poly in space.obstacles() {
+            let first = positions.len();
             let v = poly.vertices();
             let n = v.len();
             for i in 0..n {
@@ -79,16 +154,25 @@ impl VisibilityPlanner {
                     continue;
                 };
                 let at = c - out * VERTEX_OFFSET;
-                if space.is_point_free(at) {
+                // A vertex inside another obstacle is harmless (no segment
+                // from it is free), so only the cheap bounds test here.
+                if space.in_bounds(at) {
                     positions.push([at.x, at.y]);
-                    corner.push(Some((p, c, q)));
+                    corner.push([c.x, c.y, p.x - c.x, p.y - c.y, q.x - c.x, q.y - c.y]);
                 }
             }
+            let bb = poly.bounding_box();
+            groups.push(Group {
+                range: (first, positions.len()),
+                center: bb.center(),
+                radius: 0.5 * (bb.width().hypot(bb.height())) + 2.0 * VERTEX_OFFSET,
+            });
         }
         Graph {
             space,
             positions,
             corner,
+            groups,
         }
     }
 }

@@ -314,7 +314,7 @@ fn scene(rects: &[(f64, f64, f64, f64)]) -> PlanSpace {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
     #[test]
     fn every_returned_path_is_collision_free(
         rects in prop::collection::vec((0.5f64..8.5, 0.5f64..8.5, 0.2f64..2.0, 0.2f64..2.0), 1..8),
@@ -325,6 +325,12 @@ proptest! {
         let (a, b) = (v(a.0, a.1), v(b.0, b.1));
         prop_assume!(s.is_point_free(a) && s.is_point_free(b));
         let optimum = planner(PlannerKind::Visibility).plan_in(&s, a, b).ok().map(|p| p.length);
+        let full = build_planner(PlannerKind::Visibility, &[("full_graph".into(), 1.0)]).unwrap();
+        let full = full.plan_in(&s, a, b).ok().map(|p| p.length);
+        match (optimum, full) {
+            (Some(x), Some(y)) => prop_assert!((x - y).abs() < 1e-9, "reduced {} vs full {}", x, y),
+            (x, y) => prop_assert_eq!(x.is_some(), y.is_some()),
+        }
         for kind in PlannerKind::ALL {
             if let Ok(p) = planner(kind).plan_in(&s, a, b) {
                 assert_free(&s, &p.waypoints, kind.name());
@@ -382,4 +388,30 @@ fn every_planner_plans_in_a_scenario_configuration_space() {
         .plan(&cs, v(4.2, 3.0), b)
         .unwrap_err();
     assert!(e.to_string().contains("cabinet+desk"), "{e}");
+}
+
+#[test]
+fn reduced_graph_finds_the_path_bending_round_two_corners_on_one_side() {
+    // Found by the property test: the shortest path bends round the lower
+    // left corners of both boxes, a line in the "opposite" tangent cone.
+    let s = scene(&[
+        (
+            8.434659984444513,
+            3.2346401837626684,
+            0.2,
+            0.6281464845531339,
+        ),
+        (4.368586743957865, 5.851163881846785, 0.2, 0.2),
+    ]);
+    let (a, b) = (
+        v(9.548614661091102, 2.8945195033772477),
+        v(0.1, 8.617896974043381),
+    );
+    let full = build_planner(PlannerKind::Visibility, &[("full_graph".into(), 1.0)]).unwrap();
+    let l_full = full.plan_in(&s, a, b).unwrap().length;
+    let l = planner(PlannerKind::Visibility)
+        .plan_in(&s, a, b)
+        .unwrap()
+        .length;
+    assert!((l - l_full).abs() < 1e-9, "{l} vs {l_full}");
 }
