@@ -29,7 +29,9 @@ use std::time::Duration;
 use fuzzynav_geom::{Pose, Vec2};
 use fuzzynav_hal::{constants, HalError, MotorCommand, PodReading, RobotIo};
 
-use crate::input::{path_inputs, PathInputs, SonarInputs, SonarLayout};
+use crate::input::{
+    path_inputs, EchoHold, PathInputs, SonarInputs, SonarLayout, DEFAULT_ECHO_HOLD_FALL,
+};
 use crate::motor::calc_motor_value;
 use crate::odometry::{Odometry, OdometryConfig};
 use crate::pilot::{Pilot, PilotInputs, PilotOutputs};
@@ -50,6 +52,10 @@ pub struct NavigatorConfig {
     pub cycle: Duration,
     /// Robot geometry for dead reckoning.
     pub odometry: OdometryConfig,
+    /// How fast a held sonar reading falls, counts per cycle (see
+    /// [`EchoHold`]; `f64::INFINITY` feeds the raw readings as the thesis
+    /// did).
+    pub echo_hold_fall: f64,
 }
 
 impl Default for NavigatorConfig {
@@ -61,6 +67,7 @@ impl Default for NavigatorConfig {
             avoid_exit_k: 0.4,
             cycle: Duration::from_secs_f64(constants::CONTROL_PERIOD),
             odometry: OdometryConfig::default(),
+            echo_hold_fall: DEFAULT_ECHO_HOLD_FALL,
         }
     }
 }
@@ -153,6 +160,7 @@ pub struct Navigator {
     command: MotorCommand,
     layout: Option<SonarLayout>,
     readings: Vec<PodReading>,
+    hold: EchoHold,
     cycle: u64,
 }
 
@@ -168,7 +176,10 @@ impl Navigator {
         if path.len() < 2 {
             return Err(NavError::PathTooShort(path.len()));
         }
-        if let Some(i) = path.iter().position(|p| !(p.x.is_finite() && p.y.is_finite())) {
+        if let Some(i) = path
+            .iter()
+            .position(|p| !(p.x.is_finite() && p.y.is_finite()))
+        {
             return Err(NavError::NonFinite(i));
         }
         if !(start.x.is_finite() && start.y.is_finite() && start.theta.is_finite()) {
@@ -185,6 +196,7 @@ impl Navigator {
             command: MotorCommand::STOP,
             layout: None,
             readings: Vec::new(),
+            hold: EchoHold::new(config.echo_hold_fall),
             cycle: 0,
         })
     }
@@ -259,6 +271,7 @@ impl Navigator {
             touching |= slot.tactile;
             infrared |= slot.infrared;
         }
+        self.hold.apply(&mut self.readings);
         let sonar = layout.inputs(&self.readings);
 
         let report = if self.mode == Mode::Arrived {
@@ -290,7 +303,8 @@ impl Navigator {
             let (from, to) = self.segment_ends();
             let path = path_inputs(pose, from, to);
             // 6. Entry into avoidance, with the previous cycle's K.
-            if self.k > self.config.avoid_enter_k && path.a_deg.abs() > self.config.avoid_enter_a_deg
+            if self.k > self.config.avoid_enter_k
+                && path.a_deg.abs() > self.config.avoid_enter_a_deg
             {
                 self.mode = Mode::Avoiding;
             }
@@ -383,4 +397,222 @@ fn projection(p: Vec2, a: Vec2, b: Vec2) -> f64 {
 fn dist_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f64 {
     let t = projection(p, a, b).clamp(0.0, 1.0);
     dist(p, Vec2::new(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fuzzynav_hal::{EncoderCounts, PodMount};
+    use std::f64::consts::FRAC_PI_2;
+
+    /// A scripted robot: an ideal tracked vehicle whose track speed is
+    /// linear in the DAC count (0x20 → 0, 0x55 → 0.28 m/s), with encoders
+    /// that count whole pulses, and sonar readings set by the test.
+    struct FakeRobot {
+        mounts: Vec<PodMount>,
+        pose: Pose,
+        command: MotorCommand,
+        carry: (f64, f64),
+        counts: EncoderCounts,
+        sonar: [u8; 3],
+        time: Duration,
+    }
+
+    impl FakeRobot {
+        fn new(pose: Pose) -> FakeRobot {
+            let m = |direction| PodMount {
+                x: 0.1,
+                y: 0.0,
+                direction,
+                beam_width: 0.5,
+                max_range: 2.0,
+            };
+            FakeRobot {
+                mounts: vec![m(FRAC_PI_2), m(0.0), m(-FRAC_PI_2)],
+                pose,
+                command: MotorCommand::STOP,
+                carry: (0.0, 0.0),
+                counts: EncoderCounts::default(),
+                sonar: [6; 3],
+                time: Duration::ZERO,
+            }
+        }
+
+        fn track_speed(forward: u8, reverse: u8) -> f64 {
+            let net = f64::from(forward) - f64::from(reverse);
+            net / f64::from(constants::DAC_FULL - constants::DAC_STOP) * constants::MAX_SPEED
+        }
+    }
+
+    impl RobotIo for FakeRobot {
+        fn pod_mounts(&self) -> &[PodMount] {
+            &self.mounts
+        }
+        fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
+            Ok(PodReading {
+                sonar: self.sonar[index],
+                ..Default::default()
+            })
+        }
+        fn read_and_clear_encoders(&mut self) -> Result<EncoderCounts, HalError> {
+            Ok(std::mem::take(&mut self.counts))
+        }
+        fn write_motors(&mut self, command: MotorCommand) -> Result<(), HalError> {
+            self.command = command;
+            Ok(())
+        }
+        fn now(&self) -> Duration {
+            self.time
+        }
+        fn wait(&mut self, duration: Duration) -> Result<(), HalError> {
+            let c = self.command;
+            let vl = Self::track_speed(c.left_forward, c.left_reverse);
+            let vr = Self::track_speed(c.right_forward, c.right_reverse);
+            let dt = duration.as_secs_f64();
+            let mut odo = Odometry::new(self.pose, OdometryConfig::default());
+            odo.advance(vl * dt, vr * dt);
+            self.pose = odo.pose();
+            // Whole pulses only; the remainder carries to the next cycle.
+            let per = constants::METRES_PER_PULSE;
+            self.carry.0 += (vl * dt).abs() / per;
+            self.carry.1 += (vr * dt).abs() / per;
+            self.counts.left += self.carry.0.floor() as u32;
+            self.counts.right += self.carry.1.floor() as u32;
+            self.carry.0 = self.carry.0.fract();
+            self.carry.1 = self.carry.1.fract();
+            self.time += duration;
+            Ok(())
+        }
+    }
+
+    fn v(x: f64, y: f64) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    fn drive(nav: &mut Navigator, robot: &mut FakeRobot, max_cycles: usize) -> Vec<CycleReport> {
+        let mut out = Vec::new();
+        for _ in 0..max_cycles {
+            let r = nav.step(robot).unwrap();
+            out.push(r);
+            if r.arrived {
+                break;
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn follows_a_dogleg_and_stops_at_the_goal() {
+        let path = [v(0.0, 0.0), v(2.0, 0.0), v(2.0, 2.0)];
+        let start = Pose::new(0.0, 0.0, 0.0);
+        let mut nav =
+            Navigator::new(Pilot::thesis(), &path, start, NavigatorConfig::default()).unwrap();
+        let mut robot = FakeRobot::new(start);
+        let reports = drive(&mut nav, &mut robot, 400);
+        let last = reports.last().unwrap();
+        assert!(last.arrived, "not arrived after {} cycles", reports.len());
+        assert_eq!(last.motors, MotorCommand::STOP);
+        assert_eq!(nav.mode(), Mode::Arrived);
+        // The segment index only ever moves forward, through both segments.
+        assert!(reports.windows(2).all(|w| w[0].segment <= w[1].segment));
+        assert!(reports.iter().any(|r| r.segment == 1 && !r.arrived));
+        // Arrived within the radius of the goal (by the estimate).
+        let p = nav.pose();
+        assert!((p.x - 2.0).hypot(p.y - 2.0) < 0.2);
+        // Ideal robot, ideal encoders up to whole pulses: the estimate and
+        // the truth agree closely.
+        assert!((robot.pose.x - p.x).hypot(robot.pose.y - p.y) < 0.05);
+        // A further step keeps the robot stopped.
+        let again = nav.step(&mut robot).unwrap();
+        assert!(again.arrived && again.motors == MotorCommand::STOP);
+    }
+
+    #[test]
+    fn avoidance_mode_needs_high_k_and_a_large_angle_and_ends_below_0_4() {
+        let path = [v(0.0, 0.0), v(10.0, 0.0)];
+        // Rotated 60° from the path, obstacle very close ahead.
+        let start = Pose::new(0.0, 0.0, 60f64.to_radians());
+        let mut nav =
+            Navigator::new(Pilot::thesis(), &path, start, NavigatorConfig::default()).unwrap();
+        let mut robot = FakeRobot::new(start);
+        robot.sonar = [6, 255, 6];
+        let first = nav.step(&mut robot).unwrap();
+        // K was 0 before the first cycle, so no avoidance yet.
+        assert_eq!(first.mode, Mode::Tracing);
+        assert!(first.pilot.k > 0.9);
+        let second = nav.step(&mut robot).unwrap();
+        assert_eq!(second.mode, Mode::Avoiding, "A = {}", second.path.a_deg);
+        // Obstacle gone: the held echo fades over about a second, K drops
+        // below 0.4, and the next cycle leaves avoidance.
+        robot.sonar = [6, 6, 6];
+        let mut faded = None;
+        for i in 0..20 {
+            let r = nav.step(&mut robot).unwrap();
+            if r.pilot.k < 0.4 {
+                faded = Some(i);
+                break;
+            }
+            assert_eq!(r.mode, Mode::Avoiding);
+        }
+        let faded = faded.expect("K never fell below 0.4");
+        assert!(faded >= 3, "the echo hold bridged only {faded} cycles");
+        let after = nav.step(&mut robot).unwrap();
+        assert_eq!(after.mode, Mode::Tracing);
+    }
+
+    #[test]
+    fn high_k_with_a_small_angle_stays_in_tracing() {
+        let path = [v(0.0, 0.0), v(10.0, 0.0)];
+        let start = Pose::new(0.0, 0.0, 0.0);
+        let mut nav =
+            Navigator::new(Pilot::thesis(), &path, start, NavigatorConfig::default()).unwrap();
+        let mut robot = FakeRobot::new(start);
+        robot.sonar = [6, 150, 6];
+        let a = nav.step(&mut robot).unwrap();
+        let b = nav.step(&mut robot).unwrap();
+        assert!(a.pilot.k > 0.6 && b.path.a_deg.abs() < 40.0);
+        assert_eq!(b.mode, Mode::Tracing);
+    }
+
+    #[test]
+    fn resumes_from_the_nearest_segment_after_avoidance() {
+        let path = [
+            v(0.0, 0.0),
+            v(1.0, 0.0),
+            v(2.0, 0.0),
+            v(3.0, 0.0),
+            v(4.0, 0.0),
+        ];
+        let nav = Navigator::new(
+            Pilot::thesis(),
+            &path,
+            Pose::new(0.0, 0.0, 0.0),
+            NavigatorConfig::default(),
+        )
+        .unwrap();
+        assert_eq!(nav.nearest_segment(Pose::new(2.6, 0.7, 0.0)), 2);
+        assert_eq!(nav.nearest_segment(Pose::new(-1.0, 0.7, 0.0)), 0);
+    }
+
+    #[test]
+    fn bad_paths_and_robots_are_rejected() {
+        let p = Pilot::thesis;
+        let start = Pose::new(0.0, 0.0, 0.0);
+        let cfg = NavigatorConfig::default();
+        assert_eq!(
+            Navigator::new(p(), &[v(0.0, 0.0)], start, cfg).unwrap_err(),
+            NavError::PathTooShort(1)
+        );
+        assert_eq!(
+            Navigator::new(p(), &[v(0.0, 0.0), v(f64::NAN, 1.0)], start, cfg).unwrap_err(),
+            NavError::NonFinite(1)
+        );
+        let mut nav = Navigator::new(p(), &[v(0.0, 0.0), v(1.0, 0.0)], start, cfg).unwrap();
+        let mut robot = FakeRobot::new(start);
+        robot.mounts.truncate(2);
+        assert!(matches!(
+            nav.step(&mut robot),
+            Err(NavError::SensorLayout(2))
+        ));
+    }
 }

@@ -4,66 +4,7 @@
 //! circles (see `scene`); these functions work on that form, on plain
 //! `f64` pairs, so the hot loops stay free of allocation and dispatch.
 
-use std::ops::{Add, Mul, Neg, Sub};
-
-/// A point or vector in the plane (world frame unless said otherwise).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(crate) struct P {
-    pub x: f64,
-    pub y: f64,
-}
-
-impl P {
-    pub const fn new(x: f64, y: f64) -> P {
-        P { x, y }
-    }
-    pub fn dot(self, o: P) -> f64 {
-        self.x * o.x + self.y * o.y
-    }
-    pub fn cross(self, o: P) -> f64 {
-        self.x * o.y - self.y * o.x
-    }
-    pub fn norm2(self) -> f64 {
-        self.dot(self)
-    }
-    pub fn norm(self) -> f64 {
-        self.norm2().sqrt()
-    }
-    /// Unit vector at angle `a` from +x.
-    pub fn unit(a: f64) -> P {
-        let (s, c) = a.sin_cos();
-        P::new(c, s)
-    }
-    /// Rotate by the angle whose (cos, sin) are given.
-    pub fn rotate(self, c: f64, s: f64) -> P {
-        P::new(c * self.x - s * self.y, s * self.x + c * self.y)
-    }
-}
-
-impl Add for P {
-    type Output = P;
-    fn add(self, o: P) -> P {
-        P::new(self.x + o.x, self.y + o.y)
-    }
-}
-impl Sub for P {
-    type Output = P;
-    fn sub(self, o: P) -> P {
-        P::new(self.x - o.x, self.y - o.y)
-    }
-}
-impl Mul<f64> for P {
-    type Output = P;
-    fn mul(self, k: f64) -> P {
-        P::new(self.x * k, self.y * k)
-    }
-}
-impl Neg for P {
-    type Output = P;
-    fn neg(self) -> P {
-        P::new(-self.x, -self.y)
-    }
-}
+pub(crate) use fuzzynav_geom::Vec2 as P;
 
 /// Axis-aligned box.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -108,6 +49,12 @@ impl Aabb {
             max: self.max + d,
         }
     }
+    pub fn contains(&self, o: &Aabb) -> bool {
+        self.min.x <= o.min.x
+            && self.min.y <= o.min.y
+            && o.max.x <= self.max.x
+            && o.max.y <= self.max.y
+    }
     pub fn overlaps(&self, o: &Aabb) -> bool {
         self.min.x <= o.max.x
             && o.min.x <= self.max.x
@@ -116,11 +63,10 @@ impl Aabb {
     }
 }
 
-/// Distance along the ray `o + t·d` (d unit) to segment `ab`, with the
-/// segment's unit normal facing the ray's origin; `None` if it misses or
-/// the hit is beyond `max`.
+/// Distance along the ray `o + t·d` (d unit) to segment `ab`, if it
+/// meets it within `max`.
 #[inline]
-pub(crate) fn ray_segment(o: P, d: P, max: f64, a: P, b: P) -> Option<(f64, P)> {
+pub(crate) fn ray_segment_t(o: P, d: P, max: f64, a: P, b: P) -> Option<f64> {
     let e = b - a;
     let denom = d.cross(e);
     if denom == 0.0 {
@@ -135,22 +81,35 @@ pub(crate) fn ray_segment(o: P, d: P, max: f64, a: P, b: P) -> Option<(f64, P)> 
     if !(0.0..=1.0).contains(&u) {
         return None;
     }
-    let len = e.norm();
-    let mut n = P::new(-e.y / len, e.x / len);
+    Some(t)
+}
+
+/// Unit normal of segment `ab` facing against direction `d`.
+#[inline]
+pub(crate) fn segment_normal(d: P, a: P, b: P) -> P {
+    let e = b - a;
+    let len = e.length();
+    let n = P::new(-e.y / len, e.x / len);
     if n.dot(d) > 0.0 {
-        n = -n;
+        -n
+    } else {
+        n
     }
-    Some((t, n))
+}
+
+/// [`ray_segment_t`] with the segment's unit normal facing the ray origin.
+#[cfg(test)]
+pub(crate) fn ray_segment(o: P, d: P, max: f64, a: P, b: P) -> Option<(f64, P)> {
+    ray_segment_t(o, d, max, a, b).map(|t| (t, segment_normal(d, a, b)))
 }
 
 /// Distance along the ray `o + t·d` (d unit) to the circle (c, r) from
-/// outside, with the outward normal at the hit; `None` if it misses, the
-/// origin is inside, or the hit is beyond `max`.
+/// outside, if within `max`; `None` if it misses or the origin is inside.
 #[inline]
-pub(crate) fn ray_circle(o: P, d: P, max: f64, c: P, r: f64) -> Option<(f64, P)> {
+pub(crate) fn ray_circle_t(o: P, d: P, max: f64, c: P, r: f64) -> Option<f64> {
     let oc = o - c;
     let b = oc.dot(d);
-    let cc = oc.norm2() - r * r;
+    let cc = oc.length_squared() - r * r;
     if cc < 0.0 || b > 0.0 {
         return None; // inside, or moving away
     }
@@ -162,17 +121,20 @@ pub(crate) fn ray_circle(o: P, d: P, max: f64, c: P, r: f64) -> Option<(f64, P)>
     if t > max {
         return None;
     }
-    let t = t.max(0.0);
-    let hit = o + d * t;
-    let n = (hit - c) * (1.0 / r);
-    Some((t, n))
+    Some(t.max(0.0))
+}
+
+/// [`ray_circle_t`] with the outward normal at the hit.
+#[cfg(test)]
+pub(crate) fn ray_circle(o: P, d: P, max: f64, c: P, r: f64) -> Option<(f64, P)> {
+    ray_circle_t(o, d, max, c, r).map(|t| (t, (o + d * t - c) * (1.0 / r)))
 }
 
 /// Closest point to `p` on segment `ab`.
 #[inline]
 pub(crate) fn closest_on_segment(p: P, a: P, b: P) -> P {
     let e = b - a;
-    let l2 = e.norm2();
+    let l2 = e.length_squared();
     if l2 == 0.0 {
         return a;
     }
@@ -183,7 +145,7 @@ pub(crate) fn closest_on_segment(p: P, a: P, b: P) -> P {
 /// Squared distance from `p` to segment `ab`.
 #[inline]
 pub(crate) fn point_segment_dist2(p: P, a: P, b: P) -> f64 {
-    (p - closest_on_segment(p, a, b)).norm2()
+    (p - closest_on_segment(p, a, b)).length_squared()
 }
 
 /// Do the closed segments `ab` and `cd` intersect?
