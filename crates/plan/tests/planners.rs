@@ -415,3 +415,21 @@ fn reduced_graph_finds_the_path_bending_round_two_corners_on_one_side() {
         .length;
     assert!((l - l_full).abs() < 1e-9, "{l} vs {l_full}");
 }
+
+#[test]
+fn warren_fails_in_a_maze_with_a_named_error_thesis_fig_8() {
+    use fuzzynav_plan::bridge::space_from_obstacles;
+    use fuzzynav_plan::scenes::{arena, generate, SceneKind};
+    let scene = generate(SceneKind::Maze, 2, 0);
+    let (cs, _) = space_from_obstacles(&scene.obstacles, arena(&scene), 0.2, 0.1).unwrap();
+    let t0 = std::time::Instant::now();
+    let e = WarrenPlanner::default()
+        .plan(&cs, scene.start, scene.goal)
+        .unwrap_err();
+    assert!(matches!(e, PlanError::Warren(_)), "{e}");
+    assert!(t0.elapsed().as_secs() < 10, "bounded, not a hang");
+    let p = planner(PlannerKind::Visibility)
+        .plan(&cs, scene.start, scene.goal)
+        .unwrap();
+    assert!(p.length > scene.start.distance(scene.goal));
+}
