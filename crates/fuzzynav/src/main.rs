@@ -8,6 +8,8 @@ mod figure;
 #[allow(dead_code)] // until `fuzzy plot` lands
 mod fuzzy_plot;
 mod gui;
+mod mission;
+mod run_figure;
 
 use clap::{Parser, Subcommand};
 

@@ -1,10 +1,95 @@
-//! `fuzzynav run` (being built: see its issue).
+//! `fuzzynav run`: plan on the known map, drive the simulated robot to the
+//! goal, and write the figure, the trajectory and the summary.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+
+use crate::mission::{self, Mission, MissionOptions};
 
 /// Arguments of this subcommand.
 #[derive(clap::Args)]
-pub struct RunArgs {}
+pub struct RunArgs {
+    /// Scenario file (TOML). Without one, the built-in thesis fig. 24
+    /// scenario runs (an unmapped box on the planned path).
+    pub scenario: Option<PathBuf>,
+    /// Folder for the figure, trajectory and summary.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Folder with tracing.fcl, avoidance.fcl and weight.fcl to use instead
+    /// of the built-in thesis controllers.
+    #[arg(long, value_name = "DIR")]
+    pub controller: Option<PathBuf>,
+    /// Print only the one-line result (no progress bar, no table).
+    #[arg(long)]
+    pub quiet: bool,
+    /// Replay the random scene `fuzzynav campaign` generated from this seed.
+    #[arg(long, value_name = "S", conflicts_with = "scenario")]
+    pub campaign_seed: Option<u64>,
+    /// Simulator seed (default: the scenario's own).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Give up after this many simulated seconds (default: from the path
+    /// length, at least 120 s).
+    #[arg(long, value_name = "SECONDS")]
+    pub max_time: Option<f64>,
+}
 
 /// Run the subcommand.
-pub fn run(_args: RunArgs) -> anyhow::Result<()> {
-    anyhow::bail!("`run` is not built yet")
+pub fn run(args: RunArgs) -> anyhow::Result<()> {
+    let (scenario, name) = mission::load_scenario(args.scenario.as_deref(), args.campaign_seed)?;
+    let pilot = mission::load_pilot(args.controller.as_deref())?;
+    let options = MissionOptions {
+        seed: args.seed,
+        max_time_s: args.max_time,
+        ..MissionOptions::default()
+    };
+    // Everything that can be wrong with the input fails here, before any
+    // file is written.
+    let mut mission = Mission::new(&scenario, &name, pilot, options)?;
+
+    let bar = progress_bar(args.quiet, mission.path_length());
+    while !mission.finished() {
+        mission.step()?;
+        if let Some(bar) = &bar {
+            bar.set_position((mission.progress_m() * 100.0) as u64);
+        }
+    }
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+
+    let summary = mission.summary();
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create the output folder {}", args.out.display()))?;
+    let written = mission.write_outputs(&args.out)?;
+
+    if args.quiet {
+        println!("{}: {}", summary.scenario, summary.outcome.describe());
+    } else {
+        print!("{}", mission::format_summary(&summary));
+        for p in &written {
+            println!("  wrote {}", p.display());
+        }
+    }
+    if summary.reached {
+        Ok(())
+    } else {
+        anyhow::bail!(
+            "the robot did not reach the goal: {}",
+            summary.outcome.describe()
+        )
+    }
+}
+
+fn progress_bar(quiet: bool, path_length_m: f64) -> Option<indicatif::ProgressBar> {
+    if quiet {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new((path_length_m * 100.0).max(1.0) as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} driving {bar:30} {msg} {elapsed}")
+            .expect("valid template"),
+    );
+    Some(bar)
 }
