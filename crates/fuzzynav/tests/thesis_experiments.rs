@@ -1,0 +1,297 @@
+//! The thesis's experiments (ch. 5 §5, figs. 23–32), run end to end through
+//! `fuzzynav run`: plan on the known map, drive the simulated Tag robot, and
+//! check what the thesis reports.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use fuzzynav_geom::{Segment, Vec2};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+struct Run {
+    summary: serde_json::Value,
+    rows: Vec<std::collections::HashMap<String, f64>>,
+    modes: Vec<String>,
+    path: Vec<Vec2>,
+}
+
+fn run(scenario: &Path, tag: &str) -> Run {
+    let out = std::env::temp_dir().join(format!("fuzzynav-thesis-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let status = Command::new(env!("CARGO_BIN_EXE_fuzzynav"))
+        .arg("run")
+        .arg(scenario)
+        .arg("--out")
+        .arg(&out)
+        .arg("--quiet")
+        .output()
+        .expect("fuzzynav runs");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(
+        status.status.success(),
+        "{tag}: {}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let (mut rows, mut modes) = (Vec::new(), Vec::new());
+    for line in lines {
+        let mut row = std::collections::HashMap::new();
+        for (k, v) in header.iter().zip(line.split(',')) {
+            if *k == "mode" {
+                modes.push(v.to_string());
+            } else {
+                row.insert(k.to_string(), v.parse::<f64>().unwrap());
+            }
+        }
+        rows.push(row);
+    }
+    let path = summary["path"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| Vec2::new(p[0].as_f64().unwrap(), p[1].as_f64().unwrap()))
+        .collect();
+    std::fs::remove_dir_all(&out).ok();
+    Run {
+        summary,
+        rows,
+        modes,
+        path,
+    }
+}
+
+/// Arc length along `path` of the path point nearest to `p`.
+fn arc(path: &[Vec2], p: Vec2) -> f64 {
+    let (mut best, mut s0, mut at) = (f64::INFINITY, 0.0, 0.0);
+    for w in path.windows(2) {
+        let seg = Segment::new(w[0], w[1]);
+        let t = seg.closest_parameter(p);
+        let d = seg.at(t).distance(p);
+        if d < best {
+            best = d;
+            at = s0 + t * seg.length();
+        }
+        s0 += seg.length();
+    }
+    at
+}
+
+fn reached(r: &Run, tag: &str) {
+    let s = &r.summary;
+    assert_eq!(s["reached"], true, "{tag}: {}", s["outcome"]);
+    assert_eq!(s["collisions"], 0, "{tag}");
+    let goal_error = s["goal_error_m"].as_f64().unwrap();
+    assert!(goal_error <= 0.2, "{tag}: {goal_error} m from the goal");
+}
+
+fn scenario(name: &str) -> PathBuf {
+    root().join("scenarios").join(format!("{name}.toml"))
+}
+
+#[test]
+fn every_thesis_scenario_reaches_its_goal_without_collision() {
+    for name in [
+        "fig23_room",
+        "fig24_unmapped_box",
+        "fig25_two_unmapped",
+        "fig26_unmapped_box_room",
+        "fig27_unmapped_cylinder",
+        "fig28_room",
+        "fig29_room",
+        "fig30_room",
+        "fig31_start_145",
+        "fig32_room_start_over_90",
+    ] {
+        let r = run(&scenario(name), name);
+        reached(&r, name);
+    }
+}
+
+/// Thesis: "the robot slows down slightly when going around an unexpected
+/// obstacle", and once past it "the robot converged on the path once
+/// again". Checked: mean V while passing below mean V on the approach, and
+/// 1.5 m beyond the obstacle the robot is within 5 cm of the path (by its
+/// own estimate, which is what the thesis's figures plot; the true
+/// position within 10 cm, odometry drift included).
+#[test]
+fn slows_down_round_unmapped_obstacles_and_is_back_on_the_path_within_1_5_m() {
+    for name in [
+        "fig24_unmapped_box",
+        "fig25_two_unmapped",
+        "fig26_unmapped_box_room",
+        "fig27_unmapped_cylinder",
+    ] {
+        let sc = fuzzynav_world::Scenario::load(scenario(name)).unwrap();
+        let r = run(&scenario(name), name);
+        reached(&r, name);
+        let length = r.summary["path_length_m"].as_f64().unwrap();
+        let along: Vec<f64> = r
+            .rows
+            .iter()
+            .map(|row| arc(&r.path, Vec2::new(row["true_x_m"], row["true_y_m"])))
+            .collect();
+        let obstacles: Vec<f64> = sc
+            .unmapped
+            .iter()
+            .map(|o| arc(&r.path, o.shape.centroid()))
+            .collect();
+        for (i, o) in sc.unmapped.iter().enumerate() {
+            let s_obs = obstacles[i];
+            let next = obstacles
+                .iter()
+                .copied()
+                .filter(|&s| s > s_obs)
+                .fold(length, f64::min);
+            let mean_v = |lo: f64, hi: f64| {
+                let v: Vec<f64> = r
+                    .rows
+                    .iter()
+                    .zip(&along)
+                    .filter(|(_, &s)| s > lo && s < hi)
+                    .map(|(row, _)| row["v"])
+                    .collect();
+                assert!(!v.is_empty(), "{name}: no cycles between {lo} and {hi} m");
+                v.iter().sum::<f64>() / v.len() as f64
+            };
+            let approach = mean_v(s_obs - 3.0, s_obs - 1.5);
+            let passing = mean_v(s_obs - 1.0, s_obs + 0.5);
+            assert!(
+                passing < 0.8 * approach,
+                "{name}/{}: V {passing:.1} while passing, {approach:.1} on the approach",
+                o.id
+            );
+            let back = s_obs + 0.35 + 1.5;
+            let upto = if next < length {
+                next - 1.5
+            } else {
+                length - 0.3
+            };
+            let mut checked = 0;
+            for ((row, &s), mode) in r.rows.iter().zip(&along).zip(&r.modes) {
+                if s > back && s < upto && mode != "arrived" {
+                    checked += 1;
+                    assert!(
+                        row["est_deviation_m"] < 0.05 && row["deviation_m"] < 0.10,
+                        "{name}/{}: {:.3} m (estimate) / {:.3} m (true) off the path {:.2} m past the obstacle",
+                        o.id,
+                        row["est_deviation_m"],
+                        row["deviation_m"],
+                        s - s_obs
+                    );
+                }
+            }
+            assert!(
+                checked > 3,
+                "{name}/{}: too few cycles past the obstacle",
+                o.id
+            );
+        }
+    }
+}
+
+/// Thesis: from 145° (fig. 31) "initially there are much greater
+/// deviations around the path before the robot converges".
+#[test]
+fn from_a_start_rotated_145_degrees_the_robot_converges() {
+    let r = run(&scenario("fig31_start_145"), "fig31");
+    reached(&r, "fig31");
+    let early = r.rows[..25]
+        .iter()
+        .map(|row| row["deviation_m"])
+        .fold(0.0, f64::max);
+    assert!(early > 0.1, "no initial excursion from 145°: {early}");
+    // After the first 2.5 m along the path the robot stays within 5 cm.
+    let length = r.summary["path_length_m"].as_f64().unwrap();
+    for (row, mode) in r.rows.iter().zip(&r.modes) {
+        let s = arc(&r.path, Vec2::new(row["true_x_m"], row["true_y_m"]));
+        if s > 2.5 && s < length - 0.3 && mode != "arrived" {
+            assert!(
+                row["est_deviation_m"] < 0.05,
+                "{} m off at {s:.2} m",
+                row["est_deviation_m"]
+            );
+        }
+    }
+}
+
+/// Thesis: "where the initial orientation of the path from the robot is
+/// less than about ninety degrees the controller converges on the path
+/// very quickly with little or no deviation from the path."
+#[test]
+fn from_starts_under_90_degrees_the_robot_converges_with_little_deviation() {
+    for angle in [0, 30, 60, 85] {
+        // Robot heading 0 (as in the thesis); the path leaves at `angle`.
+        let a = f64::from(angle).to_radians();
+        let (sx, sy) = (1.0, 1.0);
+        let (gx, gy) = (sx + 7.0 * a.cos(), sy + 7.0 * a.sin());
+        let text = format!(
+            "name = \"start_{angle}\"\nseed = {angle}\ngoal = [{gx:.3}, {gy:.3}]\n\
+             [arena]\nwidth = 10.0\nheight = 10.0\n\
+             [robot]\nstart = {{ x = {sx}, y = {sy}, heading = 0 }}\n"
+        );
+        let file = std::env::temp_dir().join(format!(
+            "fuzzynav-start-{angle}-{}.toml",
+            std::process::id()
+        ));
+        std::fs::write(&file, text).unwrap();
+        let r = run(&file, &format!("start{angle}"));
+        std::fs::remove_file(&file).ok();
+        reached(&r, &format!("start {angle}°"));
+        let max = r.summary["max_deviation_m"].as_f64().unwrap();
+        assert!(max < 0.15, "start {angle}°: deviated {max:.3} m");
+        // Converged within the first 1.5 m of path.
+        for row in &r.rows {
+            let s = arc(&r.path, Vec2::new(row["true_x_m"], row["true_y_m"]));
+            if s > 1.5 && s < 6.5 {
+                assert!(
+                    row["est_deviation_m"] < 0.05,
+                    "start {angle}°: {} m at {s:.2} m",
+                    row["est_deviation_m"]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_input_stops_before_anything_is_written() {
+    let out = std::env::temp_dir().join(format!("fuzzynav-bad-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    // Controllers that do not load.
+    let o = Command::new(env!("CARGO_BIN_EXE_fuzzynav"))
+        .args(["run", "--controller"])
+        .arg(std::env::temp_dir())
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("tracing.fcl"));
+    assert!(!out.exists());
+    // No path: the goal walled off by a known obstacle across the room.
+    let file = std::env::temp_dir().join(format!("fuzzynav-nopath-{}.toml", std::process::id()));
+    std::fs::write(
+        &file,
+        "goal = [7.0, 2.0]\n[arena]\nwidth = 8.0\nheight = 4.0\n[robot]\nstart = { x = 1.0, y = 2.0, heading = 0 }\n\
+         [planner]\nname = \"visibility\"\n[[known]]\nid = \"wall\"\nrectangle = { center = [4.0, 2.0], size = [0.4, 4.0] }\n",
+    )
+    .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_fuzzynav"))
+        .arg("run")
+        .arg(&file)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    std::fs::remove_file(&file).ok();
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("no path"), "{err}");
+    assert!(!out.exists());
+}
