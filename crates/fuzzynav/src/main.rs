@@ -39,6 +39,8 @@ enum Command {
     Run(cmd::run::RunArgs),
     /// Many random scenes, run in parallel, with statistics.
     Campaign(cmd::campaign::CampaignArgs),
+    /// Run the thesis experiments (figs. 23–32) and write their figures.
+    Figures(cmd::figures::FiguresArgs),
     /// The robot side: a daemon that takes paths over the link.
     Robot(cmd::robot::RobotArgs),
     /// The PC side: plan, download to a robot, track it.
@@ -57,6 +59,7 @@ fn main() {
         Command::Bench(c) => cmd::bench::run(c),
         Command::Run(a) => cmd::run::run(a),
         Command::Campaign(a) => cmd::campaign::run(a),
+        Command::Figures(a) => cmd::figures::run(a),
         Command::Robot(a) => cmd::robot::run(a),
         Command::Pc(a) => cmd::pc::run(a),
         Command::Gui(a) => cmd::gui::run(a),

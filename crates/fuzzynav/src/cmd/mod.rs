@@ -2,6 +2,7 @@
 
 pub mod bench;
 pub mod campaign;
+pub mod figures;
 pub mod fuzzy;
 pub mod gui;
 pub mod pc;
