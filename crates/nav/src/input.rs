@@ -157,10 +157,11 @@ impl SonarLayout {
     pub fn inputs(&self, readings: &[PodReading]) -> SonarInputs {
         let (mut df, mut dl, mut dr) = (0u8, 0u8, 0u8);
         for (side, r) in self.sides.iter().zip(readings) {
+            let near = fused_reading(r);
             match side {
-                Side::Front => df = df.max(r.sonar),
-                Side::Left => dl = dl.max(r.sonar),
-                Side::Right => dr = dr.max(r.sonar),
+                Side::Front => df = df.max(near),
+                Side::Left => dl = dl.max(near),
+                Side::Right => dr = dr.max(near),
                 Side::Rear => {}
             }
         }
@@ -220,6 +221,48 @@ mod tests {
     }
 
     #[test]
+    fn infrared_contact_reads_as_saturated_sonar() {
+        let quiet = PodReading {
+            sonar: 6,
+            infrared: true,
+            tactile: false,
+        };
+        assert_eq!(fused_reading(&quiet), 255);
+        assert_eq!(
+            fused_reading(&PodReading {
+                infrared: false,
+                ..quiet
+            }),
+            6
+        );
+    }
+
+    #[test]
+    fn echo_hold_bridges_a_lost_echo_and_takes_a_nearer_one_at_once() {
+        let r = |s| PodReading {
+            sonar: s,
+            ..Default::default()
+        };
+        let mut hold = EchoHold::new(25.0);
+        let mut read = [r(255)];
+        hold.apply(&mut read);
+        assert_eq!(read[0].sonar, 255);
+        let mut read = [r(6)];
+        hold.apply(&mut read);
+        assert_eq!(read[0].sonar, 230);
+        let mut read = [r(250)];
+        hold.apply(&mut read);
+        assert_eq!(read[0].sonar, 250);
+        // Off: raw readings pass through.
+        let mut raw = EchoHold::new(f64::INFINITY);
+        let mut read = [r(255)];
+        raw.apply(&mut read);
+        let mut read = [r(6)];
+        raw.apply(&mut read);
+        assert_eq!(read[0].sonar, 6);
+    }
+
+    #[test]
     fn tag_pods_map_to_df_dl_dr_and_df2_is_the_front_reading() {
         let mount = |dir: f64| PodMount {
             x: 0.1,
@@ -244,6 +287,21 @@ mod tests {
                 df2: 200.0
             }
         );
+    }
+}
+
+/// A pod's reading for the pilot: the sonar's, or 255 ("within 0.62 m")
+/// when the pod's infrared detector sees something.
+///
+/// The thesis's pilot uses the sonars only; its conclusions recommend
+/// fusing sonar with infrared. The infrared detector has a short range
+/// (about 0.35 m) but no specular blind spot: a box turned 45° to the beam
+/// can return no sonar echo at all, while the infrared still sees it.
+pub fn fused_reading(r: &PodReading) -> u8 {
+    if r.infrared {
+        u8::MAX
+    } else {
+        r.sonar
     }
 }
 
