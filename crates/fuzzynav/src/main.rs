@@ -9,6 +9,8 @@ mod fuzzy_plot;
 mod gui;
 mod plan_figure;
 mod scene_figure;
+mod mission;
+mod run_figure;
 
 use clap::{Parser, Subcommand};
 
@@ -38,6 +40,8 @@ enum Command {
     Run(cmd::run::RunArgs),
     /// Many random scenes, run in parallel, with statistics.
     Campaign(cmd::campaign::CampaignArgs),
+    /// Run the thesis experiments (figs. 23–32) and write their figures.
+    Figures(cmd::figures::FiguresArgs),
     /// The robot side: a daemon that takes paths over the link.
     Robot(cmd::robot::RobotArgs),
     /// The PC side: plan, download to a robot, track it.
@@ -56,6 +60,7 @@ fn main() {
         Command::Bench(c) => cmd::bench::run(c),
         Command::Run(a) => cmd::run::run(a),
         Command::Campaign(a) => cmd::campaign::run(a),
+        Command::Figures(a) => cmd::figures::run(a),
         Command::Robot(a) => cmd::robot::run(a),
         Command::Pc(a) => cmd::pc::run(a),
         Command::Gui(a) => cmd::gui::run(a),
