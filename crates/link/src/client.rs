@@ -250,8 +250,9 @@ impl<T: Transport> Client<T> {
         let payload = match (msg, self.cfg.version) {
             (Message::RequestSensors, Version::V2) => 32,
             (Message::RequestSensors, Version::V1) => 13,
-            (_, Version::V2) => 1 + crate::message::MAX_REASON / 4,
-            (_, Version::V1) => 0,
+            // An ACKNOWLGE; a (rare) longer refusal arriving after the
+            // timeout is answered again from the robot's cache.
+            (_, _) => 0,
         };
         let overhead = match self.cfg.version {
             Version::V1 => v1::OVERHEAD,

@@ -22,6 +22,8 @@ pub enum BenchCommand {
     /// map's blocked cells) on a `.tsv` of reference lengths (tolerance 1e-4)
     /// or on a `.scen` (cell centres; checked against the octile bound).
     Anyangle(AnyAngleArgs),
+    /// Link throughput, protocols v1 and v2, over the simulated 1200 bit/s radio.
+    Link(super::bench_link::LinkArgs),
 }
 
 /// Arguments of `bench grid`.
@@ -53,6 +55,7 @@ pub fn run(command: BenchCommand) -> anyhow::Result<()> {
     match command {
         BenchCommand::Grid(a) => run_grid(a),
         BenchCommand::Anyangle(a) => run_anyangle(a),
+        BenchCommand::Link(a) => super::bench_link::run_link(a),
     }
 }
 
