@@ -45,9 +45,16 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             .await
             .with_context(|| format!("cannot listen on {}", args.bind))?;
         let addr = listener.local_addr()?;
+        // 0.0.0.0 / [::] are not addresses a browser can open: show this
+        // machine's loopback name, and say that any of its addresses works.
+        let shown = if addr.ip().is_unspecified() {
+            SocketAddr::new(std::net::Ipv4Addr::LOCALHOST.into(), addr.port())
+        } else {
+            addr
+        };
         let url = match &access.token {
-            Some(t) => format!("http://{addr}/?token={t}"),
-            None => format!("http://{addr}/"),
+            Some(t) => format!("http://{shown}/?token={t}"),
+            None => format!("http://{shown}/"),
         };
         if !access.loopback {
             eprintln!(
@@ -57,6 +64,13 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
         }
         println!("fuzzynav gui: scenario \"{}\"", scene.name);
         println!("fuzzynav gui: open {url}");
+        if addr.ip().is_unspecified() {
+            println!(
+                "fuzzynav gui: (listening on every interface: from another machine use this \
+                 machine's address instead of {})",
+                shown.ip()
+            );
+        }
         std::io::stdout().flush().ok();
         let hub = Hub::new(Arc::new(engine), scene);
         let app = App {
