@@ -443,6 +443,14 @@
     else if (ev.key === "m") toggleSelected();
     else if (ev.key === "+" || ev.key === "=") zoomAt(1.25, map.clientWidth / 2, map.clientHeight / 2);
     else if (ev.key === "-") zoomAt(0.8, map.clientWidth / 2, map.clientHeight / 2);
+    else if (ev.key.startsWith("Arrow")) {
+      // Arrow keys pan by a tenth of the view.
+      const dx = { ArrowLeft: -1, ArrowRight: 1 }[ev.key] || 0, dy = { ArrowDown: -1, ArrowUp: 1 }[ev.key] || 0;
+      view.ox += (dx * map.clientWidth) / 10 / view.scale;
+      view.oy += (dy * map.clientHeight) / 10 / view.scale;
+      ev.preventDefault();
+      redraw();
+    }
     else if (keys[ev.key] && !ev.ctrlKey && !ev.metaKey) setTool(keys[ev.key]);
   });
   $("zoom-in").addEventListener("click", () => zoomAt(1.25, map.clientWidth / 2, map.clientHeight / 2));
