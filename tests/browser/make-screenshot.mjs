@@ -15,7 +15,7 @@ try {
   await page.getByTestId("speed").selectOption("100");
   await page.getByTestId("run").click();
   await page.waitForFunction(
-    () => /^(arrived|failed|timeout|stopped)$/.test(document.getElementById("run-outcome").textContent)
+    () => /^(reached|collided|stuck|timeout|stopped|failed)$/.test(document.getElementById("run-outcome").textContent)
       || !document.getElementById("error").hidden,
     null,
     { timeout: 120000 },

@@ -7,7 +7,9 @@ mod cmd;
 mod figure;
 mod fuzzy_plot;
 mod gui;
+mod mission;
 mod plan_figure;
+mod run_figure;
 
 use clap::{Parser, Subcommand};
 
