@@ -1,6 +1,7 @@
-// Makes docs/gui.png: the default scenario planned and run in the GUI.
-// Not a test; run by hand after `cargo build -p fuzzynav`:
-//   node tests/browser/make-screenshot.mjs [scenario.toml]
+// Makes a screenshot for the docs: a scenario (default: the GUI's default)
+// planned and run in the GUI. Not a test; run by hand after
+// `cargo build -p fuzzynav`:
+//   node tests/browser/make-screenshot.mjs [scenario.toml] [out.png]
 import { join } from "node:path";
 import { launch, root, startServer } from "./harness.mjs";
 
@@ -21,7 +22,7 @@ try {
     { timeout: 120000 },
   );
   await page.waitForTimeout(300);
-  const out = join(root, "docs/gui.png");
+  const out = process.argv[3] || join(root, "docs/gui.png");
   await page.screenshot({ path: out });
   console.log(`wrote ${out}: ${await page.getByTestId("run-outcome").textContent()}`);
 } finally {
