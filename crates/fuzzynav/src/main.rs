@@ -7,10 +7,10 @@ mod cmd;
 mod figure;
 mod fuzzy_plot;
 mod gui;
-mod plan_figure;
-mod scene_figure;
 mod mission;
+mod plan_figure;
 mod run_figure;
+mod scene_figure;
 
 use clap::{Parser, Subcommand};
 

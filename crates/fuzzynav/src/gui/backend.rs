@@ -61,7 +61,7 @@ pub trait Backend: Send + Sync {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::gui::protocol::{Arena, Obstacle, PoseMsg, ShapeMsg, SonarMsg};
+    use crate::gui::protocol::{Arena, Obstacle, PoseMsg, ShapeMsg};
 
     /// A small scene for tests.
     pub fn scene() -> Scene {
@@ -131,7 +131,7 @@ pub(crate) mod tests {
         }
         fn step(&mut self) -> Step {
             if self.left == 0 {
-                return Step::Done(self.summary("arrived"));
+                return Step::Done(self.summary("reached"));
             }
             self.left -= 1;
             self.n += 1;
@@ -144,11 +144,9 @@ pub(crate) mod tests {
                     theta: 0.0,
                 },
                 true_pose: None,
-                sonar: vec![SonarMsg {
-                    reading: 6,
-                    infrared: false,
-                    tactile: false,
-                }],
+                sonar: vec![6],
+                infrared: false,
+                touching: false,
                 k: 0.0,
                 s: 0.0,
                 v: 20.0,

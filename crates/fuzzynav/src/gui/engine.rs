@@ -1,66 +1,46 @@
-//! The real [`Backend`]: scenario files through `fuzzynav-world`, planning
-//! through `fuzzynav-plan` on the configuration space, runs through
-//! [`SimDrive`] (the navigator and pilot driving the simulator).
+//! The real [`Backend`]: scenario files through `fuzzynav-world`; planning
+//! and runs through the binary's `Mission` (configuration space, planner,
+//! simulator, navigator and pilot), so the GUI plans and drives exactly as
+//! `fuzzynav run` does.
 
 use super::backend::{Backend, Drive};
-use super::drive::SimDrive;
+use super::drive::MissionDrive;
 use super::protocol::{PlanMsg, Scene, ServerMsg};
 use super::scene::{scene_of, to_scenario};
+use crate::mission::{plan_path, plan_space};
 use anyhow::Context;
-use fuzzynav_plan::cspace::ConfigSpace;
-use fuzzynav_plan::planner::{planner_from_settings, PlannerKind as Kind};
-use fuzzynav_plan::Path as PlannedPath;
+use fuzzynav_geom::Vec2;
+use fuzzynav_plan::PlanSpace;
 use fuzzynav_world::{PlannerKind, Scenario};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::Instant;
 
-/// A scenario's configuration space and the path planned in it.
-pub struct Planned {
-    /// Grown, merged known obstacles.
-    pub cspace: ConfigSpace,
-    /// The path.
-    pub path: PlannedPath,
-    /// Planning time, milliseconds (configuration space included).
-    pub millis: f64,
-}
-
-/// Build the configuration space of `s` and plan from its start to its goal
-/// with the planner and settings it names (as `fuzzynav plan` does).
-pub fn plan_scenario(s: &Scenario) -> Result<Planned, String> {
-    let t0 = Instant::now();
-    let cspace = ConfigSpace::from_scenario(s).map_err(|e| e.to_string())?;
-    let kind: Kind = s.planner.name.name().parse().map_err(|e| format!("{e}"))?;
-    let planner =
-        planner_from_settings(kind, &s.planner, s.seed, true).map_err(|e| e.to_string())?;
-    let path = planner
-        .plan(&cspace, s.start().position(), s.goal())
-        .map_err(|e| e.to_string())?;
-    Ok(Planned {
-        cspace,
-        path,
-        millis: t0.elapsed().as_secs_f64() * 1e3,
-    })
-}
-
-/// What the page shows of a plan.
-pub fn plan_msg(s: &Scenario, planned: &Planned) -> PlanMsg {
+/// What the page shows of a plan: the path and the configuration space it
+/// was planned in (grown, merged obstacles; the free region).
+pub fn plan_msg(s: &Scenario, space: &PlanSpace, path: &[Vec2], millis: f64) -> PlanMsg {
+    let b = space.bounds();
     PlanMsg {
         planner: s.planner.name.name().to_owned(),
-        points: planned.path.waypoints.iter().map(|p| [p.x, p.y]).collect(),
-        length: planned.path.length,
-        grown: planned
-            .cspace
+        points: path.iter().map(|p| [p.x, p.y]).collect(),
+        length: path.windows(2).map(|w| w[0].distance(w[1])).sum(),
+        grown: space
             .obstacles()
             .iter()
-            .map(|g| g.polygon.vertices().iter().map(|v| [v.x, v.y]).collect())
+            .map(|g| g.vertices().iter().map(|v| [v.x, v.y]).collect())
             .collect(),
-        free_bounds: {
-            let b = planned.cspace.free_bounds();
-            [[b.min.x, b.min.y], [b.max.x, b.max.y]]
-        },
-        millis: planned.millis,
+        free_bounds: [[b.min.x, b.min.y], [b.max.x, b.max.y]],
+        millis,
     }
+}
+
+/// Plan as a run does ([`crate::mission::plan_space`] and
+/// [`crate::mission::plan_path`]: start, way-points, goal).
+pub fn plan_scenario(s: &Scenario) -> Result<PlanMsg, String> {
+    let t0 = Instant::now();
+    let space = plan_space(s).map_err(|e| format!("{e:#}"))?;
+    let (_, path) = plan_path(s, &space).map_err(|e| format!("{e:#}"))?;
+    Ok(plan_msg(s, &space, &path, t0.elapsed().as_secs_f64() * 1e3))
 }
 
 /// Where the pilot's rule bases are: `./controllers/`, else the source
@@ -171,18 +151,19 @@ impl Backend for Engine {
             .collect()
     }
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String> {
-        let s = self.scenario(scene)?;
-        Ok(plan_msg(&s, &plan_scenario(&s)?))
+        plan_scenario(&self.scenario(scene)?)
     }
     fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
         let s = self.scenario(scene)?;
-        let planned = plan_scenario(&s)?;
         let dir = self
             .controllers
             .as_deref()
             .ok_or("no controllers/ folder with the pilot's rule bases was found")?;
-        let drive = SimDrive::new(&s, &planned.path.waypoints, dir)?;
-        Ok((plan_msg(&s, &planned), Box::new(drive)))
+        let t0 = Instant::now();
+        let drive = MissionDrive::new(&s, dir)?;
+        let m = drive.mission();
+        let plan = plan_msg(&s, m.space(), m.path(), t0.elapsed().as_secs_f64() * 1e3);
+        Ok((plan, Box::new(drive)))
     }
     fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String> {
         let scenario = Scenario::from_toml_str(text, name).map_err(|e| e.to_string())?;
