@@ -342,6 +342,49 @@ impl Grid {
         }
     }
 
+    /// The obstacle edge nearest `p` among those no farther than `limit`
+    /// (obstacle index, distance, nearest point), searching rings of cells
+    /// outwards from `p`'s cell. Only edges inside the indexed rectangle
+    /// are seen, so callers bound `limit` by the distance to its edge.
+    pub(super) fn nearest_edge(&self, p: Vec2, limit: f64) -> Option<(usize, f64, Vec2)> {
+        let (cx, cy) = self.cell_of(p);
+        let mut best: Option<(usize, f64, Vec2)> = None;
+        let mut best_d = limit;
+        let max_ring = self.nx.max(self.ny);
+        for r in 0..=max_ring {
+            // Cells of ring r are at least (r - 1) cells away from p.
+            if r >= 1 && (r - 1) as f64 * self.cell > best_d {
+                break;
+            }
+            let (x0, x1) = (cx as isize - r as isize, cx as isize + r as isize);
+            let (y0, y1) = (cy as isize - r as isize, cy as isize + r as isize);
+            for y in y0..=y1 {
+                if y < 0 || y >= self.ny as isize {
+                    continue;
+                }
+                let on_edge_row = y == y0 || y == y1;
+                let mut x = x0;
+                while x <= x1 {
+                    if x >= 0 && x < self.nx as isize {
+                        let c = y as usize * self.nx + x as usize;
+                        for e in self.cell_edges(c) {
+                            let seg = Segment::new(e.a, e.b);
+                            let q = seg.closest_point(p);
+                            let d = q.distance(p);
+                            if d < best_d || (best.is_none() && d <= best_d) {
+                                best_d = d;
+                                best = Some((e.obstacle as usize, d, q));
+                            }
+                        }
+                    }
+                    // Inner rows: only the two end cells belong to the ring.
+                    x = if on_edge_row || x == x1 { x + 1 } else { x1 };
+                }
+            }
+        }
+        best
+    }
+
     /// Obstacles the segment touches or enters (boundary contact included).
     pub(super) fn segment_touches(
         &self,

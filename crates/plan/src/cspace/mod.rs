@@ -418,6 +418,21 @@ impl ConfigSpace {
                 point: if signed > 0.0 { point } else { p },
             });
         }
+        if let Some(b) = best.filter(|b| b.distance > 0.0) {
+            // Walled arena, p free of the walls: the nearest obstacle, if
+            // nearer than the wall, has an edge inside the arena — use the
+            // index. Inside an obstacle, fall through to the scan below.
+            if !self.grid.inside_any(p, &self.obstacles) {
+                return Some(match self.grid.nearest_edge(p, b.distance) {
+                    Some((k, distance, point)) if distance < b.distance => Nearest {
+                        what: Nearby::Obstacle(k),
+                        distance,
+                        point,
+                    },
+                    _ => b,
+                });
+            }
+        }
         for (k, o) in self.obstacles.iter().enumerate() {
             let bb = o.polygon.bounding_box();
             if best.is_some_and(|b| bb.distance_to_point(p) > b.distance) {

@@ -233,3 +233,31 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+
+    /// The indexed nearest-obstacle search agrees with a scan of every
+    /// outline.
+    #[test]
+    fn nearest_obstacle_agrees_with_a_scan(known in scene(), pts in prop::collection::vec((0.0..10.0f64, 0.0..10.0f64), 50)) {
+        let cs = ConfigSpace::new(&known, &arena(10.0, 10.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
+        for (x, y) in pts {
+            let p = Vec2::new(x, y);
+            let Some(n) = cs.nearest_obstacle(p) else { continue };
+            let f = cs.free_bounds();
+            let wall = if f.contains(p) {
+                (p.x - f.min.x).min(f.max.x - p.x).min(p.y - f.min.y).min(f.max.y - p.y)
+            } else {
+                0.0
+            };
+            let scan = cs
+                .obstacles()
+                .iter()
+                .map(|o| if o.polygon.locate(p) == PointLocation::Inside { 0.0 } else { o.polygon.distance_to_boundary(p) })
+                .fold(wall, f64::min);
+            prop_assert!((n.distance - scan).abs() < 1e-9, "{:?}: {} vs {}", p, n.distance, scan);
+            prop_assert!((n.point.distance(p) - n.distance).abs() < 1e-9 || n.distance == 0.0);
+        }
+    }
+}
