@@ -68,10 +68,12 @@
 #![deny(missing_docs)]
 
 pub mod input;
+pub mod local_map;
 pub mod motor;
 pub mod navigator;
 pub mod odometry;
 pub mod pilot;
+pub mod replan;
 
 pub use navigator::{CycleReport, Mode, NavError, Navigator, NavigatorConfig};
 pub use pilot::{Pilot, PilotError, PilotInputs, PilotOutputs};

@@ -1,0 +1,506 @@
+//! Re-planning when the way is blocked (beyond the thesis, ch. 6): a
+//! blockage monitor, a re-planner over the known map plus the sonar
+//! [`LocalMap`], and [`ReplanningNavigator`], the [`Navigator`] with both
+//! wired in.
+//!
+//! The thesis's pilot treats an unmapped obstacle locally: avoidance takes
+//! over, goes round, and tracing brings the robot back to the path. When
+//! the obstacle closes a corridor there is no "round": the pilot stalls,
+//! oscillates or scrapes along it. The thesis's conclusion is that the
+//! planner must then run again with the obstacle on its map. Here:
+//!
+//! 1. [`BlockageMonitor`] says *blocked* when the estimated pose has made no
+//!    progress along the path for a while (this also catches oscillation,
+//!    which goes nowhere), or when the pilot has been avoiding for too long.
+//! 2. [`Replanner`] builds a [`ConfigSpace`] from the known obstacles plus
+//!    the local map's occupied cells (as extra known obstacles, grown and
+//!    merged like the rest) and plans from the estimate to the goal with the
+//!    scenario's planner. If the robot stands inside the grown obstacles
+//!    (it stalled close to the blockage), the new path first goes back along
+//!    the robot's own trail to the nearest free point: the robot turns back.
+//! 3. [`ReplanningNavigator`] hands the new path to a fresh [`Navigator`]
+//!    that starts from the current estimate.
+
+use std::time::Duration;
+
+use fuzzynav_geom::{Shape, Vec2};
+use fuzzynav_hal::{EncoderCounts, HalError, MotorCommand, PodMount, PodReading, RobotIo};
+use fuzzynav_plan::cspace::{CSpaceError, CSpaceSettings, ConfigSpace};
+use fuzzynav_plan::{PlanError, Planner};
+use fuzzynav_world::{Arena, Obstacle};
+use thiserror::Error;
+
+use crate::local_map::LocalMap;
+use crate::navigator::{CycleReport, Mode, NavError, Navigator, NavigatorConfig};
+
+/// When the monitor calls the robot blocked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MonitorConfig {
+    /// No progress along the path for this long, seconds → blocked.
+    pub no_progress_s: f64,
+    /// Progress smaller than this, metres, does not count.
+    pub min_progress_m: f64,
+    /// Avoiding without a break for this long, seconds → blocked.
+    pub avoiding_s: f64,
+}
+
+impl Default for MonitorConfig {
+    fn default() -> Self {
+        MonitorConfig {
+            no_progress_s: 12.0,
+            min_progress_m: 0.15,
+            avoiding_s: 30.0,
+        }
+    }
+}
+
+/// Why the monitor called the robot blocked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Blockage {
+    /// No progress along the path for `for_s` seconds.
+    NoProgress {
+        /// Seconds since the last progress.
+        for_s: f64,
+    },
+    /// The pilot has been avoiding for `for_s` seconds.
+    AvoidingTooLong {
+        /// Seconds in avoidance.
+        for_s: f64,
+    },
+}
+
+impl std::fmt::Display for Blockage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Blockage::NoProgress { for_s } => write!(f, "no progress for {for_s:.1} s"),
+            Blockage::AvoidingTooLong { for_s } => write!(f, "avoiding for {for_s:.1} s"),
+        }
+    }
+}
+
+/// Watches progress along the path and the pilot's mode.
+#[derive(Debug, Clone)]
+pub struct BlockageMonitor {
+    config: MonitorConfig,
+    best: f64,
+    best_t: f64,
+    avoid_since: Option<f64>,
+}
+
+impl BlockageMonitor {
+    /// A monitor starting at time `t` with no progress yet.
+    pub fn new(config: MonitorConfig, t: f64) -> BlockageMonitor {
+        BlockageMonitor {
+            config,
+            best: f64::NEG_INFINITY,
+            best_t: t,
+            avoid_since: None,
+        }
+    }
+
+    /// Forget the history (a new path starts at time `t`).
+    pub fn reset(&mut self, t: f64) {
+        *self = BlockageMonitor::new(self.config, t);
+    }
+
+    /// One cycle: at time `t` the robot is `progress_m` along its path and
+    /// the pilot is avoiding or not. Returns the blockage, if any.
+    pub fn observe(&mut self, t: f64, progress_m: f64, avoiding: bool) -> Option<Blockage> {
+        if self.best == f64::NEG_INFINITY || progress_m > self.best + self.config.min_progress_m {
+            self.best = progress_m;
+            self.best_t = t;
+        }
+        self.avoid_since = if avoiding {
+            Some(self.avoid_since.unwrap_or(t))
+        } else {
+            None
+        };
+        let stalled = t - self.best_t;
+        if stalled >= self.config.no_progress_s {
+            return Some(Blockage::NoProgress { for_s: stalled });
+        }
+        match self.avoid_since {
+            Some(s) if t - s >= self.config.avoiding_s => {
+                Some(Blockage::AvoidingTooLong { for_s: t - s })
+            }
+            _ => None,
+        }
+    }
+}
+
+/// Arc length along `path` of the point of `path` nearest to `p`.
+pub fn progress_along(path: &[Vec2], p: Vec2) -> f64 {
+    let mut best = (f64::INFINITY, 0.0);
+    let mut s0 = 0.0;
+    for w in path.windows(2) {
+        let d = w[1] - w[0];
+        let len = d.length();
+        let u = if len > 0.0 {
+            ((p - w[0]).dot(d) / (len * len)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let dist = (w[0] + d * u).distance(p);
+        if dist < best.0 {
+            best = (dist, s0 + u * len);
+        }
+        s0 += len;
+    }
+    best.1
+}
+
+/// Why re-planning failed (the robot keeps its old path).
+#[derive(Debug, Error)]
+pub enum ReplanError {
+    /// The configuration space with the local map could not be built.
+    #[error("cannot build the configuration space with the local map: {0}")]
+    CSpace(#[from] CSpaceError),
+    /// The robot is inside the grown obstacles and its trail has no free point.
+    #[error("the robot is inside the grown obstacles and no point of its trail is free")]
+    NoFreeStart,
+    /// The planner found no path on the updated map.
+    #[error("no path on the updated map: {0}")]
+    Plan(#[from] PlanError),
+    /// The new path could not start a navigator.
+    #[error(transparent)]
+    Nav(#[from] NavError),
+}
+
+/// Plans again on the known map plus what the sonars found.
+pub struct Replanner {
+    known: Vec<Obstacle>,
+    arena: Arena,
+    settings: CSpaceSettings,
+    planner: Box<dyn Planner>,
+    goal: Vec2,
+}
+
+impl std::fmt::Debug for Replanner {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Replanner")
+            .field("known", &self.known.len())
+            .field("planner", &self.planner.name())
+            .field("goal", &self.goal)
+            .finish()
+    }
+}
+
+impl Replanner {
+    /// A re-planner to `goal` over `known` in `arena`, growing obstacles by
+    /// `settings`, searching with `planner`.
+    pub fn new(
+        known: Vec<Obstacle>,
+        arena: Arena,
+        settings: CSpaceSettings,
+        planner: Box<dyn Planner>,
+        goal: Vec2,
+    ) -> Replanner {
+        Replanner {
+            known,
+            arena,
+            settings,
+            planner,
+            goal,
+        }
+    }
+
+    /// The configuration space of the known map plus the local map's
+    /// occupied cells (ids `local-0`, `local-1`, …).
+    pub fn cspace(&self, map: &LocalMap) -> Result<ConfigSpace, CSpaceError> {
+        let mut obstacles = self.known.clone();
+        obstacles.extend(
+            map.occupied_rects()
+                .into_iter()
+                .enumerate()
+                .map(|(i, r)| Obstacle {
+                    id: format!("local-{i}"),
+                    shape: Shape::Rect(r),
+                }),
+        );
+        ConfigSpace::new(&obstacles, &self.arena, &self.settings)
+    }
+
+    /// A new path from `from` to the goal avoiding the local map's
+    /// obstacles. `trail` is where the robot has been, oldest first: when
+    /// `from` is not free the path first goes back along it.
+    pub fn replan(
+        &self,
+        map: &LocalMap,
+        from: Vec2,
+        trail: &[Vec2],
+    ) -> Result<Vec<Vec2>, ReplanError> {
+        let cs = self.cspace(map)?;
+        let mut path = vec![from];
+        let start = if cs.is_point_free(from) {
+            from
+        } else {
+            let back = trail
+                .iter()
+                .rev()
+                .copied()
+                .find(|&p| cs.is_point_free(p))
+                .ok_or(ReplanError::NoFreeStart)?;
+            path.push(back);
+            back
+        };
+        let leg = self.planner.plan(&cs, start, self.goal)?;
+        path.extend(leg.waypoints.into_iter().skip(1));
+        path.dedup();
+        Ok(path)
+    }
+}
+
+/// One re-planning, for telemetry and figures.
+#[derive(Debug, Clone)]
+pub struct ReplanEvent {
+    /// When, seconds since the start.
+    pub time_s: f64,
+    /// Why.
+    pub blockage: Blockage,
+    /// The new path, or why there is none.
+    pub result: Result<Vec<Vec2>, String>,
+}
+
+/// A [`RobotIo`] that passes everything through and keeps the last reading
+/// of each pod, so the local map sees exactly what the pilot saw.
+struct Recorder<'a> {
+    inner: &'a mut dyn RobotIo,
+    readings: &'a mut Vec<PodReading>,
+}
+
+impl RobotIo for Recorder<'_> {
+    fn pod_mounts(&self) -> &[PodMount] {
+        self.inner.pod_mounts()
+    }
+    fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
+        let r = self.inner.read_pod(index)?;
+        if self.readings.len() <= index {
+            self.readings.resize(index + 1, PodReading::default());
+        }
+        self.readings[index] = r;
+        Ok(r)
+    }
+    fn read_and_clear_encoders(&mut self) -> Result<EncoderCounts, HalError> {
+        self.inner.read_and_clear_encoders()
+    }
+    fn write_motors(&mut self, command: MotorCommand) -> Result<(), HalError> {
+        self.inner.write_motors(command)
+    }
+    fn now(&self) -> Duration {
+        self.inner.now()
+    }
+    fn wait(&mut self, duration: Duration) -> Result<(), HalError> {
+        self.inner.wait(duration)
+    }
+}
+
+/// The navigator with a local map and re-planning: a drop-in for
+/// [`Navigator::step`].
+#[derive(Debug)]
+pub struct ReplanningNavigator {
+    navigator: Navigator,
+    config: NavigatorConfig,
+    map: LocalMap,
+    monitor: BlockageMonitor,
+    replanner: Replanner,
+    readings: Vec<PodReading>,
+    trail: Vec<Vec2>,
+    events: Vec<ReplanEvent>,
+    max_replans: usize,
+}
+
+impl ReplanningNavigator {
+    /// Wrap `navigator` (built with `config`); re-plan at most
+    /// `max_replans` times.
+    pub fn new(
+        navigator: Navigator,
+        config: NavigatorConfig,
+        map: LocalMap,
+        monitor: MonitorConfig,
+        replanner: Replanner,
+        max_replans: usize,
+    ) -> ReplanningNavigator {
+        let start = navigator.pose().position();
+        ReplanningNavigator {
+            navigator,
+            config,
+            map,
+            monitor: BlockageMonitor::new(monitor, 0.0),
+            replanner,
+            readings: Vec::new(),
+            trail: vec![start],
+            events: Vec::new(),
+            max_replans,
+        }
+    }
+
+    /// The navigator driving the robot now (its path is the latest plan).
+    pub fn navigator(&self) -> &Navigator {
+        &self.navigator
+    }
+
+    /// The local map.
+    pub fn map(&self) -> &LocalMap {
+        &self.map
+    }
+
+    /// Every re-planning so far.
+    pub fn events(&self) -> &[ReplanEvent] {
+        &self.events
+    }
+
+    /// One control cycle: the navigator's, then the map update and, when
+    /// the monitor says blocked, a re-plan.
+    pub fn step(&mut self, io: &mut dyn RobotIo) -> Result<CycleReport, NavError> {
+        self.readings.clear();
+        let report = {
+            let mut rec = Recorder {
+                inner: io,
+                readings: &mut self.readings,
+            };
+            self.navigator.step(&mut rec)?
+        };
+        self.map
+            .update(report.pose, io.pod_mounts(), &self.readings);
+        let here = report.pose.position();
+        if self.trail.last().is_none_or(|p| p.distance(here) > 0.1) {
+            self.trail.push(here);
+        }
+        if report.arrived {
+            return Ok(report);
+        }
+        let t = io.now().as_secs_f64();
+        let progress = progress_along(self.navigator.path(), here);
+        let avoiding = report.mode == Mode::Avoiding;
+        let Some(blockage) = self.monitor.observe(t, progress, avoiding) else {
+            return Ok(report);
+        };
+        self.monitor.reset(t);
+        if self.events.len() >= self.max_replans {
+            return Ok(report);
+        }
+        let result = self
+            .replanner
+            .replan(&self.map, here, &self.trail)
+            .and_then(|path| {
+                let nav = Navigator::new(
+                    self.navigator.pilot().clone(),
+                    &path,
+                    report.pose,
+                    self.config,
+                )?;
+                Ok((nav, path))
+            });
+        let result = match result {
+            Ok((nav, path)) => {
+                self.navigator = nav;
+                Ok(path)
+            }
+            Err(e) => Err(e.to_string()),
+        };
+        self.events.push(ReplanEvent {
+            time_s: t,
+            blockage,
+            result,
+        });
+        Ok(report)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn monitor() -> BlockageMonitor {
+        BlockageMonitor::new(MonitorConfig::default(), 0.0)
+    }
+
+    #[test]
+    fn steady_progress_is_never_blocked() {
+        let mut m = monitor();
+        for i in 0..600 {
+            let t = 0.2 * f64::from(i);
+            assert_eq!(m.observe(t, 0.1 * t, false), None, "t = {t}");
+        }
+    }
+
+    #[test]
+    fn standing_still_is_blocked_after_the_limit() {
+        let mut m = monitor();
+        let mut first = None;
+        for i in 0..100 {
+            let t = 0.2 * f64::from(i);
+            let p = if t < 5.0 { 0.1 * t } else { 0.5 };
+            if let Some(b) = m.observe(t, p, false) {
+                first.get_or_insert((t, b));
+            }
+        }
+        let (t, b) = first.expect("blocked");
+        assert!((t - 17.0).abs() < 0.3, "{t}");
+        assert!(matches!(b, Blockage::NoProgress { .. }));
+    }
+
+    #[test]
+    fn oscillating_in_place_is_blocked() {
+        let mut m = monitor();
+        let mut blocked = false;
+        for i in 0..100 {
+            let t = 0.2 * f64::from(i);
+            let p = 2.0 + 0.1 * (t * 3.0).sin();
+            blocked |= m.observe(t, p, i % 2 == 0).is_some();
+        }
+        assert!(blocked);
+    }
+
+    #[test]
+    fn long_avoidance_is_blocked_even_while_progressing() {
+        let mut m = BlockageMonitor::new(
+            MonitorConfig {
+                avoiding_s: 10.0,
+                ..MonitorConfig::default()
+            },
+            0.0,
+        );
+        let hits: Vec<f64> = (0..100)
+            .map(|i| 0.2 * f64::from(i))
+            .filter_map(|t| m.observe(t, 0.2 * t, t >= 2.0).map(|_| t))
+            .collect();
+        assert!((hits[0] - 12.0).abs() < 0.3, "{hits:?}");
+        assert!(matches!(
+            m.observe(20.0, 4.0, true),
+            Some(Blockage::AvoidingTooLong { .. })
+        ));
+    }
+
+    #[test]
+    fn a_break_in_avoidance_restarts_its_clock_and_reset_forgets() {
+        let mut m = monitor();
+        for i in 0..100 {
+            let t = 0.2 * f64::from(i);
+            // Avoiding for 10 s out of every 12 s, progressing all along.
+            let avoiding = (t % 12.0) < 10.0;
+            assert_eq!(m.observe(t, 0.3 * t, avoiding), None);
+        }
+        let mut m = monitor();
+        for i in 0..50 {
+            m.observe(0.2 * f64::from(i), 1.0, false);
+        }
+        m.reset(10.0);
+        // The clock restarts at the first observation after the reset.
+        assert_eq!(m.observe(15.0, 1.0, false), None);
+        assert_eq!(m.observe(26.5, 1.0, false), None);
+        assert!(m.observe(27.5, 1.0, false).is_some());
+    }
+
+    #[test]
+    fn progress_is_the_arc_length_of_the_nearest_point() {
+        let path = [
+            Vec2::new(0.0, 0.0),
+            Vec2::new(2.0, 0.0),
+            Vec2::new(2.0, 3.0),
+        ];
+        assert!((progress_along(&path, Vec2::new(1.0, 0.3)) - 1.0).abs() < 1e-12);
+        assert!((progress_along(&path, Vec2::new(2.4, 1.0)) - 3.0).abs() < 1e-12);
+        assert!((progress_along(&path, Vec2::new(-1.0, 0.0))).abs() < 1e-12);
+    }
+}
