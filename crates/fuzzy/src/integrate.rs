@@ -670,42 +670,51 @@ fn sweep(
         lines.clear();
         lines.push((0.0, 0.0));
         for a in act {
-            lines.push(line_at(&terms[a.term as usize], a, m));
-        }
-        // Upper envelope of lines on [x0, x1] by slope sweep.
-        let at = |l: (f64, f64), x: f64| l.0 * x + l.1;
-        let mut cur = 0;
-        for (j, &l) in lines.iter().enumerate() {
-            let (vj, vc) = (at(l, x0), at(lines[cur], x0));
-            if vj > vc || (vj == vc && l.0 > lines[cur].0) {
-                cur = j;
+            let t = &terms[a.term as usize];
+            let (pts, left, right) = t.pl.as_ref().expect("piecewise linear");
+            // Outside a zero-footed term's support its line is the zero line.
+            if *left == 0.0 && *right == 0.0 && (m < pts[0].0 || m > pts[pts.len() - 1].0) {
+                continue;
             }
+            lines.push(line_at(t, a, m));
         }
+        // Upper envelope of lines on [x0, x1] by slope sweep. The line on
+        // top is chosen a hair (δ) right of the current point, so lines that
+        // meet there (e.g. a term rising from the zero line) are ordered by
+        // what follows, not by rounding noise at the meeting point.
+        let at = |l: (f64, f64), x: f64| l.0 * x + l.1;
+        let delta = 1e-10 * (x1 - x0);
+        let pick = |x: f64| {
+            let probe = x + delta;
+            let mut best = 0;
+            for (j, &l) in lines.iter().enumerate() {
+                let (vj, vb) = (at(l, probe), at(lines[best], probe));
+                if vj > vb || (vj == vb && l.0 > lines[best].0) {
+                    best = j;
+                }
+            }
+            best
+        };
+        let mut cur = pick(x0);
         let mut x = x0;
         loop {
             let c = lines[cur];
-            let mut next: Option<(f64, usize)> = None;
-            for (j, &l) in lines.iter().enumerate() {
+            let mut next: Option<f64> = None;
+            for &l in lines.iter() {
                 if l.0 > c.0 {
                     let xc = (c.1 - l.1) / (l.0 - c.0);
-                    if xc > x && xc < x1 {
-                        let better = match next {
-                            None => true,
-                            Some((bx, bj)) => xc < bx || (xc == bx && l.0 > lines[bj].0),
-                        };
-                        if better {
-                            next = Some((xc, j));
-                        }
+                    if xc > x + delta && xc < x1 - delta && next.is_none_or(|b| xc < b) {
+                        next = Some(xc);
                     }
                 }
             }
             match next {
-                Some((xc, j)) => {
+                Some(xc) => {
                     if !piece(x, xc, at(c, x), at(c, xc)) {
                         return;
                     }
                     x = xc;
-                    cur = j;
+                    cur = pick(xc);
                 }
                 None => {
                     if !piece(x, x1, at(c, x), at(c, x1)) {

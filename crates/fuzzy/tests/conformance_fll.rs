@@ -125,3 +125,63 @@ fn fll_round_trip_gives_identical_outputs() {
         }
     }
 }
+
+/// Exact integration agrees with very fine fuzzylite-style sampling on
+/// every conformance engine whose outputs are piecewise linear.
+#[test]
+fn exact_integration_matches_fine_sampling_on_real_engines() {
+    use fuzzynav_fuzzy::{Defuzzifier, Resolution};
+    let mut compared = 0;
+    for (fll_path, fld_path) in engines() {
+        let engine = fll::read_file(&fll_path).unwrap();
+        let integral: Vec<usize> = (0..engine.outputs().len())
+            .filter(|&i| {
+                engine.outputs()[i]
+                    .defuzzifier
+                    .is_some_and(|d| d.resolution().is_some())
+            })
+            .collect();
+        if integral.is_empty()
+            || !integral.iter().all(|&i| {
+                engine.outputs()[i]
+                    .terms
+                    .iter()
+                    .all(|t| t.term.is_piecewise_linear())
+            })
+        {
+            continue;
+        }
+        let with = |r: Resolution| {
+            let mut e = engine.clone();
+            for &i in &integral {
+                let d = e.outputs()[i].defuzzifier.unwrap();
+                e.outputs_mut()[i].defuzzifier = Defuzzifier::integral(d.kind(), r);
+            }
+            e
+        };
+        let (mut exact, mut fine) = (with(Resolution::Exact), with(Resolution::Samples(20_000)));
+        let data = fld::read_file(&fld_path).unwrap();
+        let n_in = engine.inputs().len();
+        let mut a = vec![0.0; engine.outputs().len()];
+        let mut b = a.clone();
+        for row in data.rows.iter().step_by(9) {
+            exact.evaluate(&row[..n_in], &mut a).unwrap();
+            fine.evaluate(&row[..n_in], &mut b).unwrap();
+            for &i in &integral {
+                let o = &engine.outputs()[i];
+                let tol = 1e-3 * (o.maximum - o.minimum);
+                assert!(
+                    (a[i] - b[i]).abs() <= tol || (a[i].is_nan() && b[i].is_nan()),
+                    "{}: output {} at {:?}: exact {} vs sampled {}",
+                    fll_path.display(),
+                    o.name,
+                    &row[..n_in],
+                    a[i],
+                    b[i]
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 500, "compared {compared}");
+}
