@@ -309,14 +309,16 @@ fn defuzzifier(v: &str) -> Result<Option<Defuzzifier>, String> {
     if parts.len() > 2 {
         return Err(format!("expected `{name} [setting]`, found `{v}`"));
     }
-    if let Some(d) = Defuzzifier::weighted(kind, WeightedKind::Automatic) {
+    if matches!(
+        kind,
+        DefuzzifierKind::WeightedAverage | DefuzzifierKind::WeightedSum
+    ) {
         let w = match parts.get(1) {
             None => WeightedKind::Automatic,
             Some(s) => WeightedKind::from_name(s).ok_or_else(|| {
                 format!("expected Automatic, TakagiSugeno or Tsukamoto, found `{s}`")
             })?,
         };
-        let _ = d;
         return Ok(Defuzzifier::weighted(kind, w));
     }
     let res = match parts.get(1) {

@@ -69,7 +69,7 @@ struct CConc {
     h1: u32,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Copy)]
 struct CBlock {
     enabled: bool,
     conj: TNorm,
@@ -638,7 +638,7 @@ impl Program {
     }
 
     fn activate_block(&mut self, bi: usize) {
-        let b = self.blocks[bi].clone_small();
+        let b = self.blocks[bi];
         let (conj, disj, imp) = (b.conj, b.disj, b.imp);
         match b.activation {
             Activation::General => {
@@ -784,20 +784,6 @@ impl Program {
         }
         o.value = result;
         self.env[n_in + oi] = result;
-    }
-}
-
-impl CBlock {
-    fn clone_small(&self) -> CBlock {
-        CBlock {
-            enabled: self.enabled,
-            conj: self.conj,
-            disj: self.disj,
-            imp: self.imp,
-            activation: self.activation,
-            r0: self.r0,
-            r1: self.r1,
-        }
     }
 }
 
