@@ -4,7 +4,7 @@
 //! reproduces fuzzylite 6.0 bit for bit (midpoint rule,
 //! `xᵢ = min + (i + ½)(max − min)/N`); [`Resolution::Exact`] integrates the
 //! clipped or scaled piecewise-linear pieces analytically — no sampling error
-//! at all — and falls back to fine adaptive quadrature only for curved shapes.
+//! at all — and falls back to adaptive quadrature for curved shapes.
 
 use crate::registry::DefuzzifierKind;
 
@@ -14,8 +14,11 @@ pub const DEFAULT_RESOLUTION: u32 = 100;
 /// How an integral defuzzifier integrates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Resolution {
-    /// Analytic integration of piecewise-linear sets (exact); curved sets are
-    /// integrated by adaptive Gauss–Kronrod-style quadrature to ~1e-12.
+    /// Analytic integration of piecewise-linear sets (exact up to rounding)
+    /// with `Minimum`/`AlgebraicProduct` implication and `Maximum`
+    /// aggregation (any aggregation for centre of sums). Other sets fall back
+    /// to adaptive Simpson quadrature (about 1e-10 × range): accurate but
+    /// slow (hundreds of µs), so prefer `Samples` for curved output terms.
     Exact,
     /// Midpoint rule with this many samples over the output range (fuzzylite).
     Samples(u32),
