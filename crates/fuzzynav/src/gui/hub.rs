@@ -239,7 +239,7 @@ pub(crate) mod tests {
         };
         assert_eq!(count(&mut a), 20);
         assert_eq!(count(&mut b), 20);
-        assert_eq!(hub.last_summary().unwrap().outcome, "arrived");
+        assert_eq!(hub.last_summary().unwrap().outcome, "reached");
         // A page joining afterwards sees the whole trail.
         let ServerMsg::Snapshot { run, plan, .. } = hub.snapshot() else {
             panic!()

@@ -334,7 +334,7 @@ mod tests {
             telemetry += (ty == "telemetry") as usize;
             types.push(ty.clone());
             if ty == "run_finished" {
-                assert_eq!(v["summary"]["outcome"], "arrived");
+                assert_eq!(v["summary"]["outcome"], "reached");
                 break;
             }
         }
