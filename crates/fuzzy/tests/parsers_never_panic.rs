@@ -3,7 +3,8 @@
 //! a reader accepts must also evaluate and be written without panicking.
 //!
 //! Cases per property: 256, or `FUZZYNAV_FUZZ_CASES` (for long runs; see
-//! docs/benchmarks/fuzzy-io.md).
+//! docs/benchmarks/fuzzy-io.md). `FUZZYNAV_FUZZ_SLOW=1` prints any case
+//! that takes over 0.2 s (inputs that are valid but costly to evaluate).
 
 use fuzzynav_fuzzy::{load_str, save_str, Engine, Format};
 use proptest::prelude::*;
@@ -209,9 +210,13 @@ proptest! {
             text = apply(&text, e);
         }
         // Its own format first (the interesting case), then the others.
+        let started = std::time::Instant::now();
         if let Ok(engine) = load_str(&text, *format) {
             exercise(engine);
         }
         read_all(&text);
+        if std::env::var_os("FUZZYNAV_FUZZ_SLOW").is_some() && started.elapsed().as_secs_f64() > 0.2 {
+            eprintln!("slow case ({:.2} s, {format}): {edits:?}", started.elapsed().as_secs_f64());
+        }
     }
 }
