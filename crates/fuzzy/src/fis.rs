@@ -188,12 +188,14 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
                         Resolution::Exact
                     } else {
                         match kv.value.trim().parse::<u32>() {
-                            Ok(n) if n >= 1 => Resolution::Samples(n),
+                            Ok(n) if (1..=crate::syntax::MAX_RESOLUTION).contains(&n) => {
+                                Resolution::Samples(n)
+                            }
                             _ => {
                                 return Err(FormatError::syntax(
                                     kv.value_pos,
                                     quote(&kv.value),
-                                    "a number of samples (1 or more) or `exact`",
+                                    "a number of samples from 1 to 10000000, or `exact`",
                                 ))
                             }
                         }

@@ -3,6 +3,11 @@
 
 use std::fmt;
 
+/// The largest sampling resolution the FCL and FIS readers accept: more
+/// would make one evaluation take seconds (a file from elsewhere should not
+/// be able to stall a controller); exact integration needs no samples.
+pub const MAX_RESOLUTION: u32 = 10_000_000;
+
 /// A position in a text file: 1-based line and column (columns count
 /// characters, not bytes).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Default)]

@@ -632,10 +632,13 @@ fn defuzzifier(
         None => Resolution::Exact,
         Some((0.0, _)) => Resolution::Exact,
         Some((r, pos)) => {
-            if !(r >= 1.0 && r <= f64::from(u32::MAX) && r.fract() == 0.0) {
+            if !(r >= 1.0 && r <= f64::from(crate::syntax::MAX_RESOLUTION) && r.fract() == 0.0) {
                 return Err(FormatError::invalid(
                     pos,
-                    format!("resolution {r} must be a whole number of samples (or EXACT)"),
+                    format!(
+                        "resolution {r} must be a whole number of samples from 1 to {} (or EXACT)",
+                        crate::syntax::MAX_RESOLUTION
+                    ),
                 ));
             }
             Resolution::Samples(r as u32)
