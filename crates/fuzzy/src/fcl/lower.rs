@@ -328,7 +328,7 @@ fn lower_terms(
 }
 
 /// The range jFuzzyLogic would compute from a variable's terms.
-fn inferred_range(
+pub(crate) fn inferred_range(
     terms: &[NamedTerm],
     variable: &str,
     pos: Pos,

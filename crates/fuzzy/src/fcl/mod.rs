@@ -55,7 +55,7 @@
 
 mod ast;
 mod lexer;
-mod lower;
+pub(crate) mod lower;
 mod parser;
 mod terms;
 pub(crate) mod writer;

@@ -39,10 +39,27 @@ pub fn write_with(engine: &Engine, dialect: Dialect) -> Result<String, WriteErro
     check_name(engine.name(), "engine", true)?;
     let _ = writeln!(out, "FUNCTION_BLOCK {}\n", engine.name());
 
+    // jFuzzyLogic computes an input's range from its terms and reads a
+    // RANGE only after the declaration: write it there, and only if needed.
+    let input_range = |v: &crate::variable::InputVariable| -> Option<String> {
+        let inferred = super::lower::inferred_range(&v.terms, &v.name, Default::default()).ok();
+        let range = format!("RANGE := ({} .. {});", number(v.minimum), number(v.maximum));
+        match (jfl, inferred) {
+            (true, Some(r)) if r == (v.minimum, v.maximum) => None,
+            _ => Some(range),
+        }
+    };
     out.push_str("VAR_INPUT\n");
     for v in engine.inputs() {
         check_name(&v.name, "input variable", false)?;
-        let _ = writeln!(out, "  {}: REAL;", v.name);
+        match input_range(v) {
+            Some(range) if jfl => {
+                let _ = writeln!(out, "  {}: REAL; {range}", v.name);
+            }
+            _ => {
+                let _ = writeln!(out, "  {}: REAL;", v.name);
+            }
+        }
     }
     out.push_str("END_VAR\n\nVAR_OUTPUT\n");
     for v in engine.outputs() {
@@ -53,12 +70,14 @@ pub fn write_with(engine: &Engine, dialect: Dialect) -> Result<String, WriteErro
 
     for v in engine.inputs() {
         let _ = writeln!(out, "FUZZIFY {}", v.name);
-        let _ = writeln!(
-            out,
-            "  RANGE := ({} .. {});",
-            number(v.minimum),
-            number(v.maximum)
-        );
+        if !jfl {
+            let _ = writeln!(
+                out,
+                "  RANGE := ({} .. {});",
+                number(v.minimum),
+                number(v.maximum)
+            );
+        }
         if !v.enabled {
             out.push_str("  ENABLED : FALSE;\n");
         }
