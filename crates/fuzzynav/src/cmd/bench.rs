@@ -32,6 +32,8 @@ pub enum BenchCommand {
     /// corridors, mazes, spirals): success rate, length relative to the
     /// visibility optimum, planning-time percentiles.
     Planners(PlannersArgs),
+    /// Link throughput, protocols v1 and v2, over the simulated 1200 bit/s radio.
+    Link(super::bench_link::LinkArgs),
 }
 
 /// Arguments of `bench grid`.
@@ -64,6 +66,7 @@ pub fn run(command: BenchCommand) -> anyhow::Result<()> {
         BenchCommand::Grid(a) => run_grid(a),
         BenchCommand::Anyangle(a) => run_anyangle(a),
         BenchCommand::Planners(a) => run_planners(a),
+        BenchCommand::Link(a) => super::bench_link::run_link(a),
     }
 }
 

@@ -40,8 +40,9 @@ pub trait Backend: Send + Sync {
     fn controllers(&self) -> Vec<String>;
     /// Plan a path on the scene's mapped obstacles.
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String>;
-    /// Plan and set up a robot to drive the path.
-    fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String>;
+    /// Plan and set up a robot to drive the path; returns the path it
+    /// will drive.
+    fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String>;
     /// Read scenario TOML into a scene (it becomes the base for the parts
     /// of a scenario the page does not edit).
     fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String>;
@@ -49,13 +50,18 @@ pub trait Backend: Send + Sync {
     fn export_toml(&self, scene: &Scene) -> Result<String, String>;
     /// Membership functions and control surfaces of one controller
     /// (a [`ServerMsg::Fuzzy`]).
-    fn fuzzy(&self, controller: &str, resolution: usize) -> Result<ServerMsg, String>;
+    fn fuzzy(
+        &self,
+        controller: &str,
+        resolution: usize,
+        axes: Option<[usize; 2]>,
+    ) -> Result<ServerMsg, String>;
 }
 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::gui::protocol::{Arena, Obstacle, PoseMsg, ShapeMsg, SonarMsg};
+    use crate::gui::protocol::{Arena, Obstacle, PoseMsg, ShapeMsg};
 
     /// A small scene for tests.
     pub fn scene() -> Scene {
@@ -125,7 +131,7 @@ pub(crate) mod tests {
         }
         fn step(&mut self) -> Step {
             if self.left == 0 {
-                return Step::Done(self.summary("arrived"));
+                return Step::Done(self.summary("reached"));
             }
             self.left -= 1;
             self.n += 1;
@@ -138,11 +144,9 @@ pub(crate) mod tests {
                     theta: 0.0,
                 },
                 true_pose: None,
-                sonar: vec![SonarMsg {
-                    reading: 6,
-                    infrared: false,
-                    tactile: false,
-                }],
+                sonar: vec![6],
+                infrared: false,
+                touching: false,
                 k: 0.0,
                 s: 0.0,
                 v: 20.0,
@@ -183,12 +187,15 @@ pub(crate) mod tests {
                 millis: 0.0,
             })
         }
-        fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String> {
-            self.plan(scene)?;
-            Ok(Box::new(FakeDrive {
-                left: self.cycles,
-                n: 0,
-            }))
+        fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
+            let plan = self.plan(scene)?;
+            Ok((
+                plan,
+                Box::new(FakeDrive {
+                    left: self.cycles,
+                    n: 0,
+                }),
+            ))
         }
         fn import_toml(&self, _name: &str, text: &str) -> Result<Scene, String> {
             if text.contains("bad") {
@@ -200,7 +207,12 @@ pub(crate) mod tests {
         fn export_toml(&self, scene: &Scene) -> Result<String, String> {
             Ok(format!("name = {:?}\n", scene.name))
         }
-        fn fuzzy(&self, controller: &str, _resolution: usize) -> Result<ServerMsg, String> {
+        fn fuzzy(
+            &self,
+            controller: &str,
+            _resolution: usize,
+            _axes: Option<[usize; 2]>,
+        ) -> Result<ServerMsg, String> {
             Err(format!("no controller {controller}"))
         }
     }

@@ -1,64 +1,73 @@
-//! The real [`Backend`]: scenario files through `fuzzynav-world`, planning
-//! through `fuzzynav-plan`, runs through the binary's `Mission`.
+//! The real [`Backend`]: scenario files through `fuzzynav-world`; planning
+//! and runs through the binary's `Mission` (configuration space, planner,
+//! simulator, navigator and pilot), so the GUI plans and drives exactly as
+//! `fuzzynav run` does.
 
 use super::backend::{Backend, Drive};
+use super::drive::MissionDrive;
 use super::protocol::{PlanMsg, Scene, ServerMsg};
 use super::scene::{scene_of, to_scenario};
+use crate::mission::{plan_path, plan_space};
 use anyhow::Context;
-use fuzzynav_plan::cspace::ConfigSpace;
-use fuzzynav_plan::planner::{planner_from_settings, PlannerKind as Kind};
-use fuzzynav_plan::Path as PlannedPath;
+use fuzzynav_geom::Vec2;
+use fuzzynav_plan::PlanSpace;
 use fuzzynav_world::{PlannerKind, Scenario};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::Instant;
 
-/// A scenario's configuration space and the path planned in it.
-pub struct Planned {
-    /// Grown, merged known obstacles.
-    pub cspace: ConfigSpace,
-    /// The path.
-    pub path: PlannedPath,
-    /// Planning time, milliseconds (configuration space included).
-    pub millis: f64,
-}
-
-/// Build the configuration space of `s` and plan from its start to its goal
-/// with the planner and settings it names (as `fuzzynav plan` does).
-pub fn plan_scenario(s: &Scenario) -> Result<Planned, String> {
-    let t0 = Instant::now();
-    let cspace = ConfigSpace::from_scenario(s).map_err(|e| e.to_string())?;
-    let kind: Kind = s.planner.name.name().parse().map_err(|e| format!("{e}"))?;
-    let planner =
-        planner_from_settings(kind, &s.planner, s.seed, true).map_err(|e| e.to_string())?;
-    let path = planner
-        .plan(&cspace, s.start().position(), s.goal())
-        .map_err(|e| e.to_string())?;
-    Ok(Planned {
-        cspace,
-        path,
-        millis: t0.elapsed().as_secs_f64() * 1e3,
-    })
-}
-
-/// What the page shows of a plan.
-pub fn plan_msg(s: &Scenario, planned: &Planned) -> PlanMsg {
+/// What the page shows of a plan: the path and the configuration space it
+/// was planned in (grown, merged obstacles; the free region).
+pub fn plan_msg(s: &Scenario, space: &PlanSpace, path: &[Vec2], millis: f64) -> PlanMsg {
+    let b = space.bounds();
     PlanMsg {
         planner: s.planner.name.name().to_owned(),
-        points: planned.path.waypoints.iter().map(|p| [p.x, p.y]).collect(),
-        length: planned.path.length,
-        grown: planned
-            .cspace
+        points: path.iter().map(|p| [p.x, p.y]).collect(),
+        length: path.windows(2).map(|w| w[0].distance(w[1])).sum(),
+        grown: space
             .obstacles()
             .iter()
-            .map(|g| g.polygon.vertices().iter().map(|v| [v.x, v.y]).collect())
+            .map(|g| g.vertices().iter().map(|v| [v.x, v.y]).collect())
             .collect(),
-        free_bounds: {
-            let b = planned.cspace.free_bounds();
-            [[b.min.x, b.min.y], [b.max.x, b.max.y]]
-        },
-        millis: planned.millis,
+        free_bounds: [[b.min.x, b.min.y], [b.max.x, b.max.y]],
+        millis,
     }
+}
+
+/// Plan as a run does ([`crate::mission::plan_space`] and
+/// [`crate::mission::plan_path`]: start, way-points, goal).
+pub fn plan_scenario(s: &Scenario) -> Result<PlanMsg, String> {
+    let t0 = Instant::now();
+    let space = plan_space(s).map_err(|e| format!("{e:#}"))?;
+    let (_, path) = plan_path(s, &space).map_err(|e| format!("{e:#}"))?;
+    Ok(plan_msg(s, &space, &path, t0.elapsed().as_secs_f64() * 1e3))
+}
+
+/// Where the pilot's rule bases are: `./controllers/`, else the source
+/// tree's.
+pub fn controllers_dir() -> Option<PathBuf> {
+    let source_tree = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../controllers");
+    [PathBuf::from("controllers"), source_tree]
+        .into_iter()
+        .find(|p| p.is_dir())
+}
+
+/// Fuzzy engine files in `dir` (`.fcl`, `.fis`, `.fll`), by file stem.
+fn controller_files(dir: Option<&Path>) -> Vec<(String, PathBuf)> {
+    let Some(entries) = dir.and_then(|d| std::fs::read_dir(d).ok()) else {
+        return Vec::new();
+    };
+    let mut out: Vec<(String, PathBuf)> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| ["fcl", "fis", "fll"].contains(&e))
+        })
+        .filter_map(|p| Some((p.file_stem()?.to_str()?.to_owned(), p.clone())))
+        .collect();
+    out.sort();
+    out
 }
 
 /// Scenarios tried, in order, when none is given.
@@ -85,6 +94,7 @@ struct Base {
 /// The backend of `fuzzynav gui`.
 pub struct Engine {
     base: Mutex<Base>,
+    controllers: Option<PathBuf>,
 }
 
 impl Engine {
@@ -104,6 +114,7 @@ impl Engine {
         Ok((
             Engine {
                 base: Mutex::new(Base { text }),
+                controllers: controllers_dir(),
             },
             scene_of(&scenario),
         ))
@@ -123,8 +134,6 @@ impl Engine {
     }
 }
 
-const NOT_YET: &str = "not available in this build yet";
-
 impl Backend for Engine {
     fn robot_name(&self) -> String {
         "simulator".into()
@@ -136,15 +145,25 @@ impl Backend for Engine {
             .collect()
     }
     fn controllers(&self) -> Vec<String> {
-        vec![]
+        controller_files(self.controllers.as_deref())
+            .into_iter()
+            .map(|(name, _)| name)
+            .collect()
     }
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String> {
-        let s = self.scenario(scene)?;
-        Ok(plan_msg(&s, &plan_scenario(&s)?))
+        plan_scenario(&self.scenario(scene)?)
     }
-    fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String> {
-        self.scenario(scene)?;
-        Err(format!("running is {NOT_YET}"))
+    fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
+        let s = self.scenario(scene)?;
+        let dir = self
+            .controllers
+            .as_deref()
+            .ok_or("no controllers/ folder with the pilot's rule bases was found")?;
+        let t0 = Instant::now();
+        let drive = MissionDrive::new(&s, dir)?;
+        let m = drive.mission();
+        let plan = plan_msg(&s, m.space(), m.path(), t0.elapsed().as_secs_f64() * 1e3);
+        Ok((plan, Box::new(drive)))
     }
     fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String> {
         let scenario = Scenario::from_toml_str(text, name).map_err(|e| e.to_string())?;
@@ -155,8 +174,21 @@ impl Backend for Engine {
         // Validated before it is offered for saving.
         to_scenario(&self.base_text(), scene).map(|(_, text)| text)
     }
-    fn fuzzy(&self, _controller: &str, _resolution: usize) -> Result<ServerMsg, String> {
-        Err(format!("the fuzzy viewer is {NOT_YET}"))
+    fn fuzzy(
+        &self,
+        controller: &str,
+        resolution: usize,
+        axes: Option<[usize; 2]>,
+    ) -> Result<ServerMsg, String> {
+        // Only files listed in the controllers folder, by name: a page
+        // cannot make the server read any other path.
+        let files = controller_files(self.controllers.as_deref());
+        let (_, path) = files
+            .iter()
+            .find(|(name, _)| name == controller)
+            .ok_or_else(|| format!("no controller named `{controller}`"))?;
+        let mut engine = fuzzynav_fuzzy::load_file(path).map_err(|e| e.to_string())?;
+        super::fuzzyview::view(controller, &mut engine, resolution, axes)
     }
 }
 
@@ -231,6 +263,23 @@ mod tests {
         assert!(err.contains("no path"), "{err}");
         scene.planner = "nonsense".into();
         assert!(engine.plan(&scene).is_err());
+    }
+
+    #[test]
+    fn the_pilot_viewer_reads_the_three_rule_bases() {
+        let (engine, _) = Engine::open(None).unwrap();
+        let names = engine.controllers();
+        for name in ["avoidance", "tracing", "weight"] {
+            assert!(names.contains(&name.to_string()), "{names:?}");
+            let ServerMsg::Fuzzy {
+                inputs, surfaces, ..
+            } = engine.fuzzy(name, 9, None).unwrap()
+            else {
+                panic!()
+            };
+            assert!(!inputs.is_empty() && !surfaces.is_empty(), "{name}");
+        }
+        assert!(engine.fuzzy("../Cargo", 9, None).is_err());
     }
 
     #[test]
