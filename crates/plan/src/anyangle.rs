@@ -13,6 +13,7 @@
 
 use crate::budget::{Budget, BudgetExceeded};
 use crate::grid::OccupancyGrid;
+use crate::grid_search::GridSearch;
 use crate::visgraph::{shortest_path, VisibilityGraph};
 
 /// The any-angle map: a grid and its convex corners.
@@ -20,7 +21,17 @@ pub struct AnyAngleMap<'g> {
     grid: &'g OccupancyGrid,
     corners: Vec<(i64, i64)>,
     masks: Vec<u8>,
+    /// Corners are stored block by block; per block its index range (into
+    /// the query's vertex list, i.e. offset by 2) and its square.
+    blocks: Vec<((usize, usize), [f64; 4])>,
+    search: GridSearch<'g>,
 }
+
+/// A convex corner while sorting: block, position, quadrant mask.
+type Found = ((i64, i64), (i64, i64), u8);
+
+/// Side of the square blocks corners are grouped in, cells.
+const BLOCK: i64 = 16;
 
 /// An any-angle path, in grid units.
 #[derive(Clone, Debug, PartialEq)]
@@ -43,8 +54,8 @@ const QUADS: [(i64, i64, i64, i64); 4] = [
 impl<'g> AnyAngleMap<'g> {
     /// Find the convex corners of `grid`'s blocked region.
     pub fn new(grid: &'g OccupancyGrid) -> Self {
-        let mut corners = Vec::new();
-        let mut masks = Vec::new();
+        // (block row and column, corner in half-cell units, quadrant mask)
+        let mut found: Vec<Found> = Vec::new();
         for y in 0..=grid.height() as i64 {
             for x in 0..=grid.width() as i64 {
                 let mut mask = 0u8;
@@ -55,15 +66,70 @@ impl<'g> AnyAngleMap<'g> {
                 }
                 // One blocked cell, or two diagonal ones (0b0101, 0b1010).
                 if mask.count_ones() == 1 || mask == 0b0101 || mask == 0b1010 {
-                    corners.push((2 * x, 2 * y));
-                    masks.push(mask);
+                    found.push(((y / BLOCK, x / BLOCK), (2 * x, 2 * y), mask));
                 }
             }
         }
+        found.sort_by_key(|f| f.0);
+        let mut blocks = Vec::new();
+        let mut i = 0;
+        while i < found.len() {
+            let key = found[i].0;
+            let j = i + found[i..].iter().take_while(|f| f.0 == key).count();
+            let (by, bx) = key;
+            let r = [
+                (bx * BLOCK) as f64,
+                (by * BLOCK) as f64,
+                ((bx + 1) * BLOCK) as f64,
+                ((by + 1) * BLOCK) as f64,
+            ];
+            blocks.push(((i + 2, j + 2), r));
+            i = j;
+        }
         AnyAngleMap {
             grid,
-            corners,
-            masks,
+            corners: found.iter().map(|f| f.1).collect(),
+            masks: found.iter().map(|f| f.2).collect(),
+            blocks,
+            search: GridSearch::new(grid),
+        }
+    }
+
+    /// The length of a valid (8-connected, cell-centre) path between the
+    /// two points, or infinity: an upper bound that prunes the search.
+    fn upper_bound(&mut self, start: (i64, i64), goal: (i64, i64)) -> f64 {
+        let cell_near = |grid: &OccupancyGrid, p: (i64, i64)| -> Option<((u32, u32), f64)> {
+            let xs: Vec<i64> = if p.0 % 2 == 0 {
+                vec![p.0 / 2 - 1, p.0 / 2]
+            } else {
+                vec![p.0 / 2]
+            };
+            let ys: Vec<i64> = if p.1 % 2 == 0 {
+                vec![p.1 / 2 - 1, p.1 / 2]
+            } else {
+                vec![p.1 / 2]
+            };
+            for &y in &ys {
+                for &x in &xs {
+                    if !grid.is_blocked(x, y) {
+                        let d = (((2 * x + 1 - p.0) as f64).powi(2)
+                            + ((2 * y + 1 - p.1) as f64).powi(2))
+                        .sqrt()
+                            / 2.0;
+                        return Some(((x as u32, y as u32), d));
+                    }
+                }
+            }
+            None
+        };
+        let (Some((cs, ds)), Some((cg, dg))) =
+            (cell_near(self.grid, start), cell_near(self.grid, goal))
+        else {
+            return f64::INFINITY;
+        };
+        match self.search.astar(cs, cg) {
+            Some(p) => ds + p.length + dg,
+            None => f64::INFINITY,
         }
     }
 
@@ -75,7 +141,7 @@ impl<'g> AnyAngleMap<'g> {
     /// Shortest any-angle path between two points in half-cell units;
     /// `Ok(None)` when none exists (proved by exhausting the graph).
     pub fn shortest(
-        &self,
+        &mut self,
         start: (i64, i64),
         goal: (i64, i64),
         budget: &Budget,
@@ -88,15 +154,18 @@ impl<'g> AnyAngleMap<'g> {
             .iter()
             .map(|&(x, y)| [x as f64 / 2.0, y as f64 / 2.0])
             .collect();
+        let upper = self.upper_bound(start, goal);
         let mut graph = Query {
             map: self,
             half,
             positions,
         };
         Ok(
-            shortest_path(&mut graph, 0, 1, true, budget)?.map(|(idx, length)| AnyAnglePath {
-                points: idx.iter().map(|&i| graph.positions[i]).collect(),
-                length,
+            shortest_path(&mut graph, 0, 1, true, upper, budget)?.map(|(idx, length)| {
+                AnyAnglePath {
+                    points: idx.iter().map(|&i| graph.positions[i]).collect(),
+                    length,
+                }
             }),
         )
     }
@@ -133,6 +202,21 @@ impl VisibilityGraph for Query<'_, '_> {
     fn visible(&mut self, a: usize, b: usize) -> bool {
         self.map.grid.segment_clear_half(self.half[a], self.half[b])
     }
+
+    fn candidates(&self, u: usize, _reduced: bool, reach: f64, out: &mut Vec<(usize, usize)>) {
+        out.push((0, 2));
+        let (p, g) = (self.positions[u], self.positions[1]);
+        let d = |q: [f64; 2], r: &[f64; 4]| {
+            let dx = (r[0] - q[0]).max(q[0] - r[2]).max(0.0);
+            let dy = (r[1] - q[1]).max(q[1] - r[3]).max(0.0);
+            (dx * dx + dy * dy).sqrt()
+        };
+        for (range, r) in &self.map.blocks {
+            if d(p, r) + d(g, r) <= reach {
+                out.push(*range);
+            }
+        }
+    }
 }
 
 #[cfg(test)]
@@ -153,7 +237,7 @@ mod tests {
     #[test]
     fn bends_round_a_block_corner() {
         let g = map(&["....", ".@@.", "...."]);
-        let m = AnyAngleMap::new(&g);
+        let mut m = AnyAngleMap::new(&g);
         let b = Budget::unlimited();
         // (0,2) → (4,1): the straight line crosses the block [1,3]×[1,2];
         // over the top via (1,1) or along its lower edge to (3,2): 3 + √2.
@@ -164,12 +248,12 @@ mod tests {
     #[test]
     fn slips_through_a_diagonal_pinch_and_proves_no_path() {
         let g = map(&["@.", ".@"]);
-        let m = AnyAngleMap::new(&g);
+        let mut m = AnyAngleMap::new(&g);
         let b = Budget::unlimited();
         let p = m.shortest((0, 4), (4, 0), &b).unwrap().unwrap();
         assert!((p.length - 8f64.sqrt()).abs() < 1e-12);
         let walled = map(&[".@.", ".@.", ".@."]);
-        let m = AnyAngleMap::new(&walled);
+        let mut m = AnyAngleMap::new(&walled);
         assert!(m.shortest((0, 0), (6, 6), &b).unwrap().is_none());
     }
 }

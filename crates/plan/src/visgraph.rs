@@ -30,8 +30,9 @@ pub trait VisibilityGraph {
     fn visible(&mut self, a: usize, b: usize) -> bool;
     /// Index ranges of the vertices worth offering as successors of `u`
     /// (a superset of those passing [`VisibilityGraph::tangent_at`]`(u, ·)`
-    /// when `reduced`); by default all of them.
-    fn candidates(&self, _u: usize, _reduced: bool, out: &mut Vec<(usize, usize)>) {
+    /// when `reduced`, and of those `v` with `|uv| + |v goal| < reach`);
+    /// by default all of them.
+    fn candidates(&self, _u: usize, _reduced: bool, _reach: f64, out: &mut Vec<(usize, usize)>) {
         out.push((0, self.positions().len()));
     }
 }
@@ -60,14 +61,17 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// Shortest path from vertex `start` to vertex `goal`; `Ok(None)` means the
 /// whole reachable graph was searched and the goal is not in it.
-/// `reduced` applies the tangent filter.
+/// `reduced` applies the tangent filter; `upper_bound` is the length of
+/// some known path (or infinity) and prunes everything longer.
 pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     graph: &mut G,
     start: usize,
     goal: usize,
     reduced: bool,
+    upper_bound: f64,
     budget: &Budget,
 ) -> Result<Option<VisPath>, BudgetExceeded> {
+    let slack = 1e-9 * (1.0 + upper_bound.abs());
     let n = graph.positions().len();
     let pos = graph.positions().to_vec();
     let mut g = vec![f64::INFINITY; n];
@@ -102,7 +106,12 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
         budget.check(iterations)?;
         let pu = pos[u];
         ranges.clear();
-        graph.candidates(u, reduced, &mut ranges);
+        graph.candidates(
+            u,
+            reduced,
+            g[goal].min(upper_bound + slack) - gu,
+            &mut ranges,
+        );
         for v in ranges.iter().flat_map(|&(a, b)| a..b) {
             if closed[v] {
                 continue;
@@ -114,7 +123,7 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
             let step = dist(pu, pos[v]);
             let gv = gu + step;
             // Bound: no better than what v has, or than the goal already has.
-            if gv >= g[v] || gv + h(v) >= g[goal] {
+            if gv >= g[v] || gv + h(v) >= g[goal] || gv + h(v) > upper_bound + slack {
                 continue;
             }
             if reduced && !graph.tangent_at(v, u) {

@@ -94,7 +94,7 @@ impl VisibilityGraph for Graph<'_> {
         a * b >= -1e-12 * scale2
     }
 
-    fn candidates(&self, u: usize, reduced: bool, out: &mut Vec<(usize, usize)>) {
+    fn candidates(&self, u: usize, reduced: bool, _reach: f64, out: &mut Vec<(usize, usize)>) {
         let [vx, vy, e1x, e1y, e2x, e2y] = self.corner[u];
         out.push((0, 2));
         if !reduced || vx.is_nan() {
@@ -195,7 +195,7 @@ impl Planner for VisibilityPlanner {
     ) -> Result<Vec<Vec2>, PlanError> {
         let mut g = Self::graph(space, start, goal);
         let n = g.positions.len();
-        match shortest_path(&mut g, 0, 1, !self.full_graph, budget) {
+        match shortest_path(&mut g, 0, 1, !self.full_graph, f64::INFINITY, budget) {
             Ok(Some((idx, _))) => Ok(idx.iter().map(|&i| Vec2::from(g.positions[i])).collect()),
             Ok(None) => Err(PlanError::NoPath {
                 planner: self.name(),

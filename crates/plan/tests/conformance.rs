@@ -66,7 +66,7 @@ fn visibility_radius_zero_reproduces_the_any_angle_lengths() {
     let tsv = dir.join("anyangle/arena_euclid_vs_octile.tsv");
     let text = std::fs::read_to_string(&tsv).unwrap();
     let grid = load_map(&dir.join("movingai/arena.map")).unwrap();
-    let map = AnyAngleMap::new(&grid);
+    let mut map = AnyAngleMap::new(&grid);
     let mut checked = 0;
     for (no, line) in text
         .lines()

@@ -185,7 +185,7 @@ fn run_anyangle(a: AnyAngleArgs) -> anyhow::Result<()> {
         }
         _ => bail!("{name}: problems must be a .tsv (any-angle references) or a .scen file"),
     };
-    let map = AnyAngleMap::new(&grid);
+    let mut map = AnyAngleMap::new(&grid);
     let budget = Budget::unlimited();
     let mut times = Vec::with_capacity(problems.len());
     let mut mismatches = Vec::new();
@@ -399,7 +399,15 @@ fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
     let mut rng = ChaCha8Rng::seed_from_u64(a.seed);
     let mut trials = Vec::with_capacity(a.n);
     let mut skipped = 0usize;
+    let progress = indicatif::ProgressBar::new(a.n as u64);
+    progress.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} scenes, {elapsed} elapsed, ~{eta} left",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
     for i in 0..a.n {
+        progress.inc(1);
         let kind = SceneKind::ALL[i % SceneKind::ALL.len()];
         let count = rng.gen_range(1..=100);
         let scene = scenes::generate(kind, count, rng.gen());
@@ -438,6 +446,7 @@ fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
             results,
         });
     }
+    progress.finish_and_clear();
     let mut per_planner = Vec::new();
     for (pi, &pk) in PlannerKind::ALL.iter().enumerate() {
         let solvable: Vec<&Trial> = trials.iter().filter(|t| t.solvable).collect();
