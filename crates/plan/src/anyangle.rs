@@ -8,6 +8,10 @@
 //! the visibility graph's vertices; the search is [`crate::visgraph`]'s lazy
 //! A* with the tangent filter, and every segment test is exact integer
 //! arithmetic, so lengths agree with the reference to rounding.
+//! To scale to large maps the search is pruned by an upper bound — the
+//! length of the 8-connected grid A* path through cell centres, itself a
+//! valid any-angle path — and corners are grouped in 16 × 16-cell blocks so
+//! whole blocks outside the bounding ellipse are skipped.
 //! Points are given in half-cell units (corners even, cell centres odd) so a
 //! Moving AI problem's cell centres and the benchmark's corners both fit.
 
