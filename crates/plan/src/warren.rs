@@ -149,6 +149,7 @@ impl Planner for WarrenPlanner {
         // (obstacle, previous midpoint, chain) while forcing round one obstacle.
         let mut forcing: Option<(usize, Vec2, u32)> = None;
         let mut chain_goals: Vec<Vec2> = Vec::new();
+        let mut arrivals: Vec<(Vec2, Vec<Vec2>)> = Vec::new();
         let mut goals = 0usize;
         let mut iterations = 0usize;
         let tol = self.epsilon * 0.05;
@@ -162,16 +163,6 @@ impl Planner for WarrenPlanner {
                 })?;
             let Some(block) = space.first_blocking(cur, target.at) else {
                 // Visible: the goal becomes the new start.
-                let obstacle = forcing.map(|f| f.0);
-                if let Some(o) = obstacle {
-                    if path.iter().any(|p| p.distance(target.at) < tol) {
-                        return Err(WarrenFailure::Cycle {
-                            obstacle: space.label(o).to_string(),
-                            at: target.at,
-                        }
-                        .into());
-                    }
-                }
                 path.push(target.at);
                 cur = target.at;
                 stack.pop();
@@ -181,6 +172,27 @@ impl Planner for WarrenPlanner {
                 {
                     stack.pop();
                 }
+                // The method is deterministic in (position, goal stack): if
+                // that state recurs, it will go round for ever. (Merely
+                // passing an earlier point again, as in the path reversal
+                // of fig. 11, is not a cycle.)
+                let state: Vec<Vec2> = stack.iter().map(|g| g.at).collect();
+                let same = |(p, st): &(Vec2, Vec<Vec2>)| {
+                    p.distance(cur) < tol
+                        && st.len() == state.len()
+                        && st.iter().zip(&state).all(|(a, b)| a.distance(*b) < tol)
+                };
+                if arrivals.iter().any(same) {
+                    let o = forcing.map_or(String::from("the obstacles"), |f| {
+                        space.label(f.0).to_string()
+                    });
+                    return Err(WarrenFailure::Cycle {
+                        obstacle: o,
+                        at: cur,
+                    }
+                    .into());
+                }
+                arrivals.push((cur, state));
                 forcing = None;
                 chain_goals.clear();
                 continue;
