@@ -43,9 +43,9 @@ pub enum WarrenFailure {
         /// Whether the obstacle's centroid lies outside the obstacle.
         centroid_outside: bool,
     },
-    /// The path came back to a point it had already reached: the method is
-    /// cycling (a maze or spiral, thesis fig. 8).
-    #[error("the path returns to ({:.3}, {:.3}) while going round {obstacle}: the method cycles (maze or spiral, thesis fig. 8)", .at.x, .at.y)]
+    /// The path came back to a point it had already reached with the same
+    /// goals pending: the method is cycling (a maze or spiral, thesis fig. 8).
+    #[error("the path returns to ({:.3}, {:.3}) with the same goals pending, going round {obstacle}: the method cycles (maze or spiral, thesis fig. 8)", .at.x, .at.y)]
     Cycle {
         /// The obstacle being rounded.
         obstacle: String,
