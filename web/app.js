@@ -443,6 +443,14 @@
     else if (ev.key === "m") toggleSelected();
     else if (ev.key === "+" || ev.key === "=") zoomAt(1.25, map.clientWidth / 2, map.clientHeight / 2);
     else if (ev.key === "-") zoomAt(0.8, map.clientWidth / 2, map.clientHeight / 2);
+    else if (ev.key.startsWith("Arrow")) {
+      // Arrow keys pan by a tenth of the view.
+      const dx = { ArrowLeft: -1, ArrowRight: 1 }[ev.key] || 0, dy = { ArrowDown: -1, ArrowUp: 1 }[ev.key] || 0;
+      view.ox += (dx * map.clientWidth) / 10 / view.scale;
+      view.oy += (dy * map.clientHeight) / 10 / view.scale;
+      ev.preventDefault();
+      redraw();
+    }
     else if (keys[ev.key] && !ev.ctrlKey && !ev.metaKey) setTool(keys[ev.key]);
   });
   $("zoom-in").addEventListener("click", () => zoomAt(1.25, map.clientWidth / 2, map.clientHeight / 2));
@@ -462,7 +470,7 @@
     const rows = state.run.frames.map((f) => [
       f.cycle, f.t, f.pose.x, f.pose.y, f.pose.theta,
       f.true_pose ? f.true_pose.x : "", f.true_pose ? f.true_pose.y : "", f.true_pose ? f.true_pose.theta : "",
-      f.k, f.s, f.v, f.a, f.d, f.mode, f.segment, f.collisions, ...f.sonar.map((r) => r.reading),
+      f.k, f.s, f.v, f.a, f.d, f.mode, f.segment, f.collisions, ...f.sonar,
     ].join(","));
     download(`${(state.scene && state.scene.name || "run").replace(/[^A-Za-z0-9_-]/g, "_")}-telemetry.csv`, [head, ...rows].join("\n") + "\n", "text/csv");
   });
@@ -679,26 +687,26 @@
     // Sonar cones: from each pod, shaded by the raw reading (255 = near).
     r.pods.forEach((pod, i) => {
       const rd = f.sonar[i];
-      if (!rd) return;
+      if (rd === undefined) return;
       const c = Math.cos(pose.theta), sn = Math.sin(pose.theta);
       const px = pose.x + pod.x * c - pod.y * sn, py = pose.y + pod.x * sn + pod.y * c;
       const dir = pose.theta + pod.direction;
-      const range = sonarRange(rd.reading, pod.max_range);
+      const range = sonarRange(rd, pod.max_range);
       const [ox, oy] = toScreen([px, py]);
       const a0 = -(dir + pod.beam_width / 2), a1 = -(dir - pod.beam_width / 2);
-      const near = rd.reading / 255;
+      const near = rd / 255;
       ctx.fillStyle = `rgba(${Math.round(60 + 180 * near)}, ${Math.round(130 - 80 * near)}, 200, ${0.10 + 0.25 * near})`;
       ctx.beginPath(); ctx.moveTo(ox, oy); ctx.arc(ox, oy, range * view.scale, a0, a1); ctx.closePath(); ctx.fill();
       ctx.strokeStyle = "rgba(60, 80, 120, 0.35)"; ctx.lineWidth = 1; ctx.stroke();
       const [tx, ty] = toScreen([px + Math.cos(dir) * (range + 0.12), py + Math.sin(dir) * (range + 0.12)]);
       ctx.font = "11px system-ui, sans-serif"; ctx.fillStyle = "#334155";
-      ctx.fillText(String(rd.reading), tx - 8, ty + 4);
+      ctx.fillText(String(rd), tx - 8, ty + 4);
     });
     // The robot body.
     const [bx, by] = toScreen([pose.x, pose.y]);
     ctx.save(); ctx.translate(bx, by); ctx.rotate(-pose.theta);
     const L = 0.30 * view.scale, Wd = (r.track_width || 0.205) * view.scale;
-    ctx.fillStyle = f.collisions ? "rgba(198, 40, 40, 0.85)" : "rgba(22, 163, 74, 0.85)";
+    ctx.fillStyle = f.collisions ? "rgba(198, 40, 40, 0.85)" : f.touching ? "rgba(217, 130, 43, 0.9)" : "rgba(22, 163, 74, 0.85)";
     ctx.strokeStyle = "#0f2e1a"; ctx.lineWidth = 1.5;
     ctx.fillRect(-L / 2, -Wd / 2, L, Wd); ctx.strokeRect(-L / 2, -Wd / 2, L, Wd);
     ctx.beginPath(); ctx.moveTo(0, 0); ctx.lineTo(L / 2 + 6, 0); ctx.stroke();

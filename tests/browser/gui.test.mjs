@@ -62,11 +62,11 @@ test("draw an unmapped box on the path, plan, run: the robot reaches the goal wi
 
     await page.getByTestId("speed").selectOption("100");
     await page.getByTestId("run").click();
-    await settled(page, "run-outcome", /^(arrived|failed|timeout|stopped)$/, 90000);
+    await settled(page, "run-outcome", /^(reached|collided|stuck|timeout|stopped|failed)$/, 90000);
     const outcome = await page.getByTestId("run-outcome").textContent();
     const collisions = await page.getByTestId("run-collisions").textContent();
     await page.screenshot({ path: join(artifacts, "run-unmapped-box.png") });
-    assert.equal(outcome, "arrived", await page.getByTestId("run-detail").textContent());
+    assert.equal(outcome, "reached", await page.getByTestId("run-detail").textContent());
     assert.equal(collisions, "0");
     // The pilot had to avoid the box: it was seen in avoidance mode.
     const avoided = await page.evaluate(() => window.fuzzynav.modes().includes("avoiding"));
@@ -108,8 +108,8 @@ test("two tabs on one server see the same robot", { timeout: 60000 }, async () =
     await a.page.getByTestId("speed").selectOption("100");
     await a.page.getByTestId("run").click();
     for (const { page } of [a, b]) {
-      await settled(page, "run-outcome", /^(arrived|failed|timeout|stopped)$/, 30000);
-      assert.equal(await page.getByTestId("run-outcome").textContent(), "arrived");
+      await settled(page, "run-outcome", /^(reached|collided|stuck|timeout|stopped|failed)$/, 30000);
+      assert.equal(await page.getByTestId("run-outcome").textContent(), "reached");
     }
     // b got a's scene and path, and the same trail.
     const sb = await b.page.evaluate(() => window.fuzzynav.scene());
@@ -119,7 +119,7 @@ test("two tabs on one server see the same robot", { timeout: 60000 }, async () =
     assert.ok(fa > 50 && fa === fb, `frames ${fa} vs ${fb}`);
     // A third tab opened afterwards draws the whole finished run.
     const c = await openPage(server);
-    await settled(c.page, "run-outcome", /^arrived$/);
+    await settled(c.page, "run-outcome", /^reached$/);
     assert.equal(await c.page.evaluate(() => window.fuzzynav.frames()), fa);
     assert.deepEqual([...a.problems, ...b.problems, ...c.problems], []);
   } finally {

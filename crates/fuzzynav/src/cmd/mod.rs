@@ -1,7 +1,9 @@
 //! One module per subcommand (or group of subcommands).
 
 pub mod bench;
+pub mod bench_link;
 pub mod campaign;
+pub mod figures;
 pub mod fuzzy;
 pub mod gui;
 pub mod pc;
