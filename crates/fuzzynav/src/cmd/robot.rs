@@ -1,10 +1,477 @@
-//! `fuzzynav robot` (being built: see its issue).
+//! `fuzzynav robot`: the robot side of the link, as the thesis's robot
+//! `main()`: listen for packets (`get_pkt`), and once a path and a map have
+//! arrived run the navigator and the fuzzy pilot (`run_controller`), one
+//! control cycle every 200 ms, answering sensor requests and obeying stop.
+//!
+//! The robot is the simulated Tag robot in the world of `--scenario` (its
+//! unmapped obstacles included: the robot meets them with its sonars). Its
+//! clock runs in real time, or `--speed` times faster.
+//!
+//! Security: the daemon listens on the loopback interface unless
+//! `--allow-remote` is given; every request is checked before it is acted
+//! on (a path must lie in the arena and start where the robot stands, a map
+//! must lie in the arena), and a refused request never moves the robot.
+
+use super::pc::support as mission;
+use super::pc::{endpoint, from_wire, Endpoint};
+use anyhow::{bail, Context};
+use fuzzynav_geom::{Pose, Vec2};
+use fuzzynav_hal::{EncoderCounts, HalError, MotorCommand, PodMount, PodReading, RobotIo};
+use fuzzynav_link::transport::{SerialTransport, TcpTransport};
+use fuzzynav_link::{
+    MapObject, Message, Mode, Pod, Refusal, RefusalCode, Sensors, Server, Telemetry, Transport,
+    Version, WirePoint,
+};
+use fuzzynav_nav::input::Side;
+use fuzzynav_nav::{CycleReport, Navigator, NavigatorConfig};
+use fuzzynav_sim::Simulator;
+use fuzzynav_world::Scenario;
+use std::io::Write;
+use std::net::{IpAddr, TcpListener};
+use std::path::PathBuf;
+use std::time::Duration;
 
 /// Arguments of this subcommand.
 #[derive(clap::Args)]
-pub struct RobotArgs {}
+pub struct RobotArgs {
+    /// Address to listen on, `tcp://HOST:PORT` (default
+    /// tcp://127.0.0.1:7010; port 0 picks a free port, printed at start).
+    #[arg(long, value_name = "tcp://HOST:PORT", conflicts_with = "serial")]
+    pub listen: Option<String>,
+    /// Serial port of the robot's radio modem instead of TCP.
+    #[arg(long, value_name = "PATH")]
+    pub serial: Option<String>,
+    /// Serial line rate, bit/s (the thesis's radio: 1200).
+    #[arg(long, default_value_t = 1200)]
+    pub baud: u32,
+    /// Accept connections on an address other than loopback.
+    #[arg(long)]
+    pub allow_remote: bool,
+    /// The world the simulated robot lives in (default: the built-in
+    /// scenario of `fuzzynav run`).
+    #[arg(long, value_name = "FILE")]
+    pub scenario: Option<PathBuf>,
+    /// Run the robot's clock this many times faster than real time.
+    #[arg(long, default_value_t = 1.0)]
+    pub speed: f64,
+    /// Protocol version: v2 (default) or the thesis's v1.
+    #[arg(long, default_value = "v2")]
+    pub protocol: Version,
+    /// Folder with tracing.fcl, avoidance.fcl and weight.fcl instead of the
+    /// built-in thesis controllers.
+    #[arg(long, value_name = "DIR")]
+    pub controller: Option<PathBuf>,
+    /// Simulator seed (default: the scenario's own).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Exit when the first PC disconnects (TCP) or, on a serial port, once
+    /// a mission has ended and the line has been quiet for 5 s.
+    #[arg(long)]
+    pub once: bool,
+}
+
+/// How far the first path point may be from where the robot stands, m.
+const START_TOLERANCE: f64 = 0.3;
+/// How far outside the arena a map point may lie (rounding, walls), m.
+const ARENA_TOLERANCE: f64 = 0.2;
+
+/// A [`RobotIo`] pass-through that remembers the last reading of each pod,
+/// so telemetry reports exactly what the pilot saw.
+struct Recording<'a> {
+    inner: &'a mut Simulator,
+    last: &'a mut Vec<PodReading>,
+}
+
+impl RobotIo for Recording<'_> {
+    fn pod_mounts(&self) -> &[PodMount] {
+        self.inner.pod_mounts()
+    }
+    fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
+        let r = self.inner.read_pod(index)?;
+        if self.last.len() <= index {
+            self.last.resize(index + 1, PodReading::default());
+        }
+        self.last[index] = r;
+        Ok(r)
+    }
+    fn read_and_clear_encoders(&mut self) -> Result<EncoderCounts, HalError> {
+        self.inner.read_and_clear_encoders()
+    }
+    fn write_motors(&mut self, command: MotorCommand) -> Result<(), HalError> {
+        self.inner.write_motors(command)
+    }
+    fn now(&self) -> Duration {
+        self.inner.now()
+    }
+    fn wait(&mut self, duration: Duration) -> Result<(), HalError> {
+        self.inner.wait(duration)
+    }
+}
+
+/// The robot: simulated hardware, and the navigator once it has a job.
+pub(crate) struct Robot {
+    scenario: Scenario,
+    controller: Option<PathBuf>,
+    sim: Simulator,
+    pending_path: Option<Vec<Vec2>>,
+    map: Option<Vec<MapObject>>,
+    nav: Option<Navigator>,
+    mode: Mode,
+    pose: Pose,
+    last: Option<CycleReport>,
+    pods: Vec<PodReading>,
+    cycles: u32,
+    log: bool,
+}
+
+impl Robot {
+    pub(crate) fn new(
+        scenario: Scenario,
+        controller: Option<PathBuf>,
+        seed: Option<u64>,
+        log: bool,
+    ) -> anyhow::Result<Robot> {
+        // Fail at start, not at the first path, on bad controllers.
+        mission::load_pilot(controller.as_deref())?;
+        let sim = Simulator::new(&scenario, seed.unwrap_or(scenario.seed))
+            .map_err(|e| anyhow::anyhow!("cannot simulate the robot: {e}"))?;
+        let pose = scenario.start();
+        Ok(Robot {
+            scenario,
+            controller,
+            sim,
+            pending_path: None,
+            map: None,
+            nav: None,
+            mode: Mode::Idle,
+            pose,
+            last: None,
+            pods: Vec::new(),
+            cycles: 0,
+            log,
+        })
+    }
+
+    fn say(&self, what: std::fmt::Arguments<'_>) {
+        if self.log {
+            eprintln!("[robot {:8.1} s] {what}", self.sim.time());
+        }
+    }
+
+    fn driving(&self) -> bool {
+        self.nav.is_some()
+    }
+
+    /// The link's request handler: one call per distinct, well-formed request.
+    pub(crate) fn handle(&mut self, msg: Message) -> Message {
+        match msg {
+            Message::DownloadPath(points) => match self.check_path(&points) {
+                Ok(path) => {
+                    self.say(format_args!("path received: {} way-points", path.len()));
+                    self.pending_path = Some(path);
+                    self.maybe_start()
+                }
+                Err(r) => {
+                    self.say(format_args!("path refused: {}", r.reason));
+                    Message::Refused(r)
+                }
+            },
+            Message::DownloadMap(objects) => match self.check_map(&objects) {
+                Ok(()) => {
+                    self.say(format_args!("map received: {} objects", objects.len()));
+                    self.map = Some(objects);
+                    self.maybe_start()
+                }
+                Err(r) => {
+                    self.say(format_args!("map refused: {}", r.reason));
+                    Message::Refused(r)
+                }
+            },
+            Message::DownloadMotors(m) if m.is_stop() => {
+                self.halt(Mode::Stopped);
+                self.say(format_args!("stopped by the PC"));
+                Message::Ack
+            }
+            Message::DownloadMotors(_) => Message::Refused(Refusal::new(
+                RefusalCode::NotNow,
+                "only the stop command (all channels 0) is accepted",
+            )),
+            Message::RequestSensors => Message::Telemetry(self.telemetry()),
+            // Replies never reach a robot's handler; answer sanely anyway.
+            _ => Message::SendAgain,
+        }
+    }
+
+    fn check_path(&self, points: &[WirePoint]) -> Result<Vec<Vec2>, Refusal> {
+        let refuse = |why: String| Refusal::new(RefusalCode::InvalidPath, why);
+        if self.driving() {
+            return Err(Refusal::new(
+                RefusalCode::NotNow,
+                "the robot is driving; stop it before sending a new path",
+            ));
+        }
+        let path: Vec<Vec2> = points.iter().map(|p| from_wire(*p)).collect();
+        if let Some((i, p)) = path
+            .iter()
+            .enumerate()
+            .find(|(_, p)| !self.scenario.arena.contains(**p))
+        {
+            return Err(refuse(format!(
+                "way-point {i} ({:.1}, {:.1}) is outside the {} × {} m arena",
+                p.x, p.y, self.scenario.arena.width, self.scenario.arena.height
+            )));
+        }
+        let here = self.pose.position();
+        let d = path[0].distance(here);
+        if d > START_TOLERANCE {
+            return Err(refuse(format!(
+                "the path starts at ({:.1}, {:.1}), {d:.2} m from the robot at ({:.2}, {:.2})",
+                path[0].x, path[0].y, here.x, here.y
+            )));
+        }
+        Ok(path)
+    }
+
+    fn check_map(&self, objects: &[MapObject]) -> Result<(), Refusal> {
+        let a = &self.scenario.arena;
+        for (i, o) in objects.iter().enumerate() {
+            for p in &o.points {
+                let v = from_wire(*p);
+                let t = ARENA_TOLERANCE;
+                if v.x < -t || v.y < -t || v.x > a.width + t || v.y > a.height + t {
+                    return Err(Refusal::new(
+                        RefusalCode::InvalidMap,
+                        format!(
+                            "object {i} has a point ({:.1}, {:.1}) outside the arena",
+                            v.x, v.y
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Start driving once both a new path and a map are there (the thesis
+    /// PC sends the path, then the map).
+    fn maybe_start(&mut self) -> Message {
+        if self.map.is_none() || self.pending_path.is_none() {
+            return Message::Ack;
+        }
+        let Some(path) = self.pending_path.take() else {
+            return Message::Ack;
+        };
+        let pilot = match mission::load_pilot(self.controller.as_deref()) {
+            Ok(p) => p,
+            Err(e) => return Message::Refused(Refusal::new(RefusalCode::NotNow, format!("{e:#}"))),
+        };
+        match Navigator::new(pilot, &path, self.pose, NavigatorConfig::default()) {
+            Ok(nav) => {
+                self.nav = Some(nav);
+                self.mode = Mode::Tracing;
+                self.cycles = 0;
+                self.say(format_args!("driving"));
+                Message::Ack
+            }
+            Err(e) => Message::Refused(Refusal::new(RefusalCode::InvalidPath, e.to_string())),
+        }
+    }
+
+    fn halt(&mut self, mode: Mode) {
+        let _ = self.sim.write_motors(MotorCommand::default());
+        let was_driving = self.nav.take().is_some();
+        // A stop after arrival leaves the robot "arrived".
+        if was_driving || mode != Mode::Stopped || self.mode != Mode::Arrived {
+            self.mode = mode;
+        }
+    }
+
+    /// One 200 ms control cycle of the robot's clock (nothing when idle).
+    pub(crate) fn step(&mut self) -> anyhow::Result<()> {
+        // The simulated world's clock runs only while the robot drives, so
+        // a mission over the link meets the moving obstacles where `fuzzynav
+        // run` would, however long the PC took to connect.
+        let Some(nav) = self.nav.as_mut() else {
+            return Ok(());
+        };
+        let mut io = Recording {
+            inner: &mut self.sim,
+            last: &mut self.pods,
+        };
+        match nav.step(&mut io) {
+            Ok(report) => {
+                self.pose = report.pose;
+                self.cycles = self.cycles.wrapping_add(1);
+                self.mode = match report.mode {
+                    fuzzynav_nav::Mode::Tracing => Mode::Tracing,
+                    fuzzynav_nav::Mode::Avoiding => Mode::Avoiding,
+                    fuzzynav_nav::Mode::Arrived => Mode::Arrived,
+                };
+                self.last = Some(report);
+                if report.mode == fuzzynav_nav::Mode::Arrived {
+                    let p = report.pose;
+                    self.halt(Mode::Arrived);
+                    self.say(format_args!("arrived at ({:.2}, {:.2})", p.x, p.y));
+                }
+            }
+            Err(e) => {
+                self.say(format_args!("navigator failed: {e}"));
+                self.halt(Mode::Failed);
+            }
+        }
+        Ok(())
+    }
+
+    fn sensors(&self) -> Sensors {
+        let mut s = [Pod::default(); 3];
+        for (i, r) in self.pods.iter().enumerate() {
+            let Some(m) = self.sim.pod_mounts().get(i) else {
+                continue;
+            };
+            let k = match Side::of(m.direction) {
+                Side::Left => 0,
+                Side::Front => 1,
+                Side::Right => 2,
+                Side::Rear => continue, // the thesis reply has no rear pod
+            };
+            s[k].ultra = s[k].ultra.max(r.sonar);
+            s[k].infra |= u8::from(r.infrared);
+            s[k].touch |= u8::from(r.tactile);
+        }
+        Sensors {
+            left: s[0],
+            front: s[1],
+            right: s[2],
+        }
+    }
+
+    /// The v2 telemetry of the last cycle (wire units).
+    pub(crate) fn telemetry(&self) -> Telemetry {
+        let p = self.pose;
+        let clamp = |v: f64, lo: f64, hi: f64| v.round().clamp(lo, hi);
+        let (k, s, v, seg) = match &self.last {
+            Some(r) => (r.pilot.k, r.pilot.s, r.pilot.v, r.segment),
+            None => (0.0, 0.0, 0.0, 0),
+        };
+        let heading = fuzzynav_nav::odometry::wrap_angle(p.theta);
+        Telemetry {
+            cycle: self.cycles,
+            x_mm: clamp(p.x * 1000.0, f64::from(i32::MIN), f64::from(i32::MAX)) as i32,
+            y_mm: clamp(p.y * 1000.0, f64::from(i32::MIN), f64::from(i32::MAX)) as i32,
+            heading_mrad: clamp(heading * 1000.0, -3142.0, 3142.0) as i16,
+            k_milli: clamp(k * 1000.0, 0.0, 1000.0) as u16,
+            s_centi: clamp(s * 100.0, f64::from(i16::MIN), f64::from(i16::MAX)) as i16,
+            v_centi: clamp(v * 100.0, f64::from(i16::MIN), f64::from(i16::MAX)) as i16,
+            mode: self.mode,
+            segment: seg.min(usize::from(u16::MAX)) as u16,
+            sensors: self.sensors(),
+        }
+    }
+
+    fn mission_over(&self) -> bool {
+        matches!(self.mode, Mode::Arrived | Mode::Stopped | Mode::Failed)
+    }
+}
 
 /// Run the subcommand.
-pub fn run(_args: RobotArgs) -> anyhow::Result<()> {
-    anyhow::bail!("`robot` is not built yet")
+pub fn run(args: RobotArgs) -> anyhow::Result<()> {
+    if !(args.speed.is_finite() && args.speed > 0.0 && args.speed <= 1000.0) {
+        bail!("--speed must be in (0, 1000], got {}", args.speed);
+    }
+    let listen = match (&args.listen, &args.serial) {
+        (None, None) => Some("tcp://127.0.0.1:7010".to_string()),
+        (l, _) => l.clone(),
+    };
+    let ep = endpoint(listen.as_deref(), args.serial.as_deref(), "--listen")?;
+    let (scenario, name) = mission::load_scenario(args.scenario.as_deref(), None)?;
+    let mut robot = Robot::new(scenario, args.controller.clone(), args.seed, true)?;
+    let cycle = Duration::from_secs_f64(fuzzynav_hal::constants::CONTROL_PERIOD / args.speed);
+    let max_message = 8192;
+    match ep {
+        Endpoint::Tcp(addr) => {
+            let listener = TcpListener::bind(&addr)
+                .with_context(|| format!("cannot listen on tcp://{addr}"))?;
+            let local = listener.local_addr()?;
+            if !local.ip().is_loopback() && !args.allow_remote {
+                bail!(
+                    "refusing to listen on {} (not loopback): pass --allow-remote to accept connections from other machines",
+                    local.ip()
+                );
+            }
+            if let IpAddr::V4(ip) = local.ip() {
+                if ip.is_unspecified() && !args.allow_remote {
+                    bail!("refusing to listen on all interfaces without --allow-remote");
+                }
+            }
+            listener.set_nonblocking(true)?;
+            println!(
+                "robot `{name}` listening on tcp://{local} ({:?}, speed ×{})",
+                args.protocol, args.speed
+            );
+            std::io::stdout().flush()?;
+            let mut server: Option<Server<TcpTransport>> = None;
+            loop {
+                match server.as_mut() {
+                    None => match listener.accept() {
+                        Ok((stream, peer)) => {
+                            stream.set_nonblocking(false)?;
+                            robot.say(format_args!("PC connected from {peer}"));
+                            server = Some(Server::new(
+                                TcpTransport::new(stream)?,
+                                args.protocol,
+                                max_message,
+                            ));
+                        }
+                        Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
+                            std::thread::sleep(cycle)
+                        }
+                        Err(e) => return Err(e).context("accepting a connection"),
+                    },
+                    Some(s) => {
+                        if let Err(e) = s.serve_for(cycle, &mut |m| robot.handle(m)) {
+                            let st = s.responder().stats();
+                            let dec = s.responder().decoder_stats();
+                            robot.say(format_args!(
+                                "PC disconnected ({e}); executed {}, duplicates {}, damaged {}, oversized {}",
+                                st.executed, st.duplicates, dec.corrupt, dec.oversized
+                            ));
+                            server = None;
+                            if args.once {
+                                return Ok(());
+                            }
+                        }
+                    }
+                }
+                robot.step()?;
+            }
+        }
+        Endpoint::Serial(path) => {
+            let port = SerialTransport::open(&path, args.baud)
+                .with_context(|| format!("cannot open the serial port {path}"))?;
+            println!(
+                "robot `{name}` on serial port {path} at {} bit/s ({:?})",
+                args.baud, args.protocol
+            );
+            std::io::stdout().flush()?;
+            let mut server = Server::new(port, args.protocol, max_message);
+            let mut quiet_since: Option<Duration> = None;
+            loop {
+                let before = server.responder().stats();
+                server
+                    .serve_for(cycle, &mut |m| robot.handle(m))
+                    .context("serial port")?;
+                robot.step()?;
+                if args.once && robot.mission_over() {
+                    let now = server.transport().now();
+                    if server.responder().stats() != before {
+                        quiet_since = Some(now);
+                    }
+                    let since = *quiet_since.get_or_insert(now);
+                    if now - since > Duration::from_secs(5) {
+                        return Ok(());
+                    }
+                }
+            }
+        }
+    }
 }
