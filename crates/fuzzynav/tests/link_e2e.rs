@@ -168,3 +168,47 @@ fn the_daemon_will_not_listen_beyond_loopback_unless_told() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--allow-remote"));
 }
+
+#[test]
+fn ctrl_c_on_the_pc_stops_the_robot() {
+    let mut child = Command::new(BIN)
+        .args(["robot", "--listen", "tcp://127.0.0.1:0", "--speed", "1"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut banner = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut banner)
+        .unwrap();
+    let robot_err = child.stderr.take().unwrap();
+    let robot = Proc(child);
+    let url = port_of(&banner);
+    let dir = temp_dir("ctrlc");
+    let pc = Command::new(BIN)
+        .args([
+            "pc",
+            "--connect",
+            &url,
+            "--quiet",
+            "--out",
+            dir.to_str().unwrap(),
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let pid = pc.id().to_string();
+    std::thread::sleep(Duration::from_millis(1500));
+    let killed = Command::new("kill").args(["-INT", &pid]).status().unwrap();
+    assert!(killed.success());
+    let out = pc.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(stderr.contains("stopped by Ctrl-C"), "{stderr}");
+    drop(robot); // kill the daemon, then read what it said
+    let mut said = String::new();
+    std::io::Read::read_to_string(&mut BufReader::new(robot_err), &mut said).unwrap();
+    assert!(said.contains("stopped by the PC"), "{said}");
+    assert!(!said.contains("arrived"), "{said}");
+}
