@@ -3,6 +3,7 @@
 pub mod bench;
 pub mod bench_link;
 pub mod campaign;
+pub mod figures;
 pub mod fuzzy;
 pub mod gui;
 pub mod pc;

@@ -278,17 +278,6 @@ impl Scene {
     }
 }
 
-/// A sonar reading in a telemetry frame.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct SonarMsg {
-    /// Raw 8-bit reading (255 = very close).
-    pub reading: u8,
-    /// Infrared detector sees something.
-    pub infrared: bool,
-    /// Tactile switch pressed.
-    pub tactile: bool,
-}
-
 /// One sensor pod's mounting, sent once per run so the page can draw cones.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PodMsg {
@@ -315,8 +304,13 @@ pub struct Frame {
     pub pose: PoseMsg,
     /// Ground-truth pose (simulator only).
     pub true_pose: Option<PoseMsg>,
-    /// One reading per pod, in pod order.
-    pub sonar: Vec<SonarMsg>,
+    /// One 8-bit sonar reading per pod, in pod order (255 = very close):
+    /// the pilot's input for the pod's side.
+    pub sonar: Vec<u8>,
+    /// Some infrared detector sees something.
+    pub infrared: bool,
+    /// Some tactile switch is pressed.
+    pub touching: bool,
     /// Weight K (0 = tracing, 1 = avoiding).
     pub k: f64,
     /// Steering S (thesis units, about ±85).
@@ -341,7 +335,8 @@ pub struct Frame {
 /// How a run ended.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RunSummary {
-    /// `arrived`, `stopped`, `failed` or `timeout`.
+    /// `reached`, `collided`, `stuck`, `timeout` (the mission's verdicts),
+    /// `stopped` or `failed`.
     pub outcome: String,
     /// Human-readable detail.
     pub detail: String,
