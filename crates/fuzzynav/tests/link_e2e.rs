@@ -1,6 +1,7 @@
 //! End to end over the link: the robot daemon and the PC client as two
 //! processes, on TCP loopback and on a pseudo-terminal pair (socat); the
-//! robot reaches the goal of the built-in example scenario. Plus the
+//! robot reaches the goal of the thesis's fig. 24 scenario (an unmapped box
+//! on the planned path), the one `fuzzynav run` drives by default. Plus the
 //! daemon's refusals: a path that does not start at the robot, a
 //! non-loopback address without --allow-remote.
 
@@ -10,6 +11,10 @@ use std::process::{Child, Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 const BIN: &str = env!("CARGO_BIN_EXE_fuzzynav");
+const SCENARIO: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../scenarios/fig24_unmapped_box.toml"
+);
 
 /// A child process killed when dropped (a failed test leaves nothing behind).
 struct Proc(Child);
@@ -59,13 +64,21 @@ fn assert_arrived(out: &Output, dir: &std::path::Path) {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "pc failed:\n{stdout}\n{stderr}");
     assert!(stdout.contains("arrived"), "{stdout}");
-    assert!(dir.join("pc_example.svg").is_file());
-    assert!(dir.join("pc_example.png").is_file());
+    assert!(dir.join("pc_fig24_unmapped_box.svg").is_file());
+    assert!(dir.join("pc_fig24_unmapped_box.png").is_file());
 }
 
 #[test]
 fn robot_and_pc_over_tcp_loopback() {
-    let (mut robot, banner) = robot(&["--listen", "tcp://127.0.0.1:0", "--speed", "50", "--once"]);
+    let (mut robot, banner) = robot(&[
+        "--listen",
+        "tcp://127.0.0.1:0",
+        "--speed",
+        "50",
+        "--once",
+        "--scenario",
+        SCENARIO,
+    ]);
     let url = port_of(&banner);
     let dir = temp_dir("tcp");
     let out = pc(&[
@@ -76,6 +89,7 @@ fn robot_and_pc_over_tcp_loopback() {
         "--quiet",
         "--out",
         dir.to_str().unwrap(),
+        SCENARIO,
     ]);
     assert_arrived(&out, &dir);
     // --once: the daemon exits cleanly once the PC has gone.
@@ -110,7 +124,14 @@ fn robot_and_pc_over_a_serial_pty_pair() {
         }
     }
     assert_eq!(ptys.len(), 2, "socat did not report two ptys");
-    let (_robot, banner) = robot(&["--serial", &ptys[0], "--speed", "50"]);
+    let (_robot, banner) = robot(&[
+        "--serial",
+        &ptys[0],
+        "--speed",
+        "50",
+        "--scenario",
+        SCENARIO,
+    ]);
     assert!(banner.contains("serial port"), "{banner}");
     let dir = temp_dir("pty");
     let out = pc(&[
@@ -121,6 +142,7 @@ fn robot_and_pc_over_a_serial_pty_pair() {
         "--quiet",
         "--out",
         dir.to_str().unwrap(),
+        SCENARIO,
     ]);
     assert_arrived(&out, &dir);
 }
@@ -129,16 +151,23 @@ fn robot_and_pc_over_a_serial_pty_pair() {
 fn a_path_that_does_not_start_at_the_robot_is_refused() {
     // The PC's scenario puts the robot elsewhere than the daemon's robot
     // stands: the daemon refuses the path, the PC reports it and fails.
-    let (_robot, banner) = robot(&["--listen", "tcp://127.0.0.1:0", "--speed", "50"]);
+    let (_robot, banner) = robot(&[
+        "--listen",
+        "tcp://127.0.0.1:0",
+        "--speed",
+        "50",
+        "--scenario",
+        SCENARIO,
+    ]);
     let url = port_of(&banner);
     let dir = temp_dir("refuse");
-    let example = std::fs::read_to_string(concat!(
+    let original = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../../scenarios/example.toml"
+        "/../../scenarios/fig24_unmapped_box.toml"
     ))
     .unwrap();
-    let moved = example.replace("start = { x = 1.0, y = 1.0", "start = { x = 1.0, y = 4.5");
-    assert_ne!(moved, example, "the example scenario's start line changed");
+    let moved = original.replace("start = { x = 1.0, y = 3.0", "start = { x = 1.0, y = 1.0");
+    assert_ne!(moved, original, "the scenario's start line changed");
     let file = dir.join("moved.toml");
     std::fs::write(&file, moved).unwrap();
     let out = pc(&[
@@ -156,7 +185,7 @@ fn a_path_that_does_not_start_at_the_robot_is_refused() {
         "{stderr}"
     );
     // Nothing was written for a mission that never ran.
-    assert!(!dir.join("pc_example.svg").exists());
+    assert!(!dir.join("pc_fig24_unmapped_box.svg").exists());
 }
 
 #[test]
@@ -172,7 +201,15 @@ fn the_daemon_will_not_listen_beyond_loopback_unless_told() {
 #[test]
 fn ctrl_c_on_the_pc_stops_the_robot() {
     let mut child = Command::new(BIN)
-        .args(["robot", "--listen", "tcp://127.0.0.1:0", "--speed", "1"])
+        .args([
+            "robot",
+            "--listen",
+            "tcp://127.0.0.1:0",
+            "--speed",
+            "1",
+            "--scenario",
+            SCENARIO,
+        ])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -193,6 +230,7 @@ fn ctrl_c_on_the_pc_stops_the_robot() {
             "--quiet",
             "--out",
             dir.to_str().unwrap(),
+            SCENARIO,
         ])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

@@ -11,6 +11,7 @@
 //! units (decimetres, milliradians...), used by `fuzzynav robot` too: one
 //! place for the boundary.
 
+use crate::mission;
 use anyhow::{bail, Context};
 use fuzzynav_geom::{Shape, Vec2};
 use fuzzynav_link::transport::{SerialTransport, TcpTransport};
@@ -23,7 +24,6 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
-use support as mission;
 
 /// Arguments of this subcommand.
 #[derive(clap::Args)]
@@ -476,128 +476,6 @@ fn xml(t: &str) -> String {
     t.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
-}
-
-/// Scenario loading, pilot loading and planning for the two link programs.
-///
-/// The same steps as `fuzzynav run` takes before driving (grow the known
-/// obstacles by robot radius + margin, merge close ones, plan with the
-/// scenario's planner through every way-point), so the PC downloads the
-/// path `run` would drive.
-pub(crate) mod support {
-    use anyhow::{bail, Context};
-    use fuzzynav_geom::{grow, Rect, Vec2};
-    use fuzzynav_nav::Pilot;
-    use fuzzynav_plan::planner::{build_planner, PlannerKind};
-    use fuzzynav_plan::PlanSpace;
-    use fuzzynav_world::Scenario;
-    use std::path::Path;
-
-    /// The scenario used when none is given.
-    const DEFAULT_SCENARIO: &str = include_str!("../../../../scenarios/example.toml");
-
-    /// A scenario file, or the built-in example; with its name.
-    pub(crate) fn load_scenario(
-        file: Option<&Path>,
-        _campaign_seed: Option<u64>,
-    ) -> anyhow::Result<(Scenario, String)> {
-        let s = match file {
-            Some(p) => Scenario::load(p).map_err(|e| anyhow::anyhow!("{e}"))?,
-            None => Scenario::from_toml_str(DEFAULT_SCENARIO, "built-in scenarios/example.toml")
-                .map_err(|e| anyhow::anyhow!("{e}"))?,
-        };
-        let name = s.name.clone();
-        Ok((s, name))
-    }
-
-    /// The thesis pilot, or one from a folder of FCL rule bases.
-    pub(crate) fn load_pilot(dir: Option<&Path>) -> anyhow::Result<Pilot> {
-        match dir {
-            None => Ok(Pilot::thesis()),
-            Some(d) if !d.is_dir() => bail!(
-                "--controller {}: not a folder (it must hold tracing.fcl, avoidance.fcl and weight.fcl)",
-                d.display()
-            ),
-            Some(d) => Pilot::load_dir(d).map_err(|e| anyhow::anyhow!("{e}")),
-        }
-    }
-
-    /// A generous time limit for a path of this length, s.
-    pub(crate) fn default_time_limit(path_length_m: f64) -> f64 {
-        (path_length_m / 0.05).max(120.0)
-    }
-
-    /// The configuration space of the known map.
-    pub(crate) fn plan_space(scenario: &Scenario) -> anyhow::Result<PlanSpace> {
-        let growth = scenario.growth();
-        let chord = scenario.planner.chord_error;
-        let mut grown = Vec::new();
-        for o in &scenario.known {
-            let polygon = o.shape.to_polygon(chord);
-            grown.extend(
-                grow::offset(&polygon, growth, chord)
-                    .with_context(|| format!("cannot grow known obstacle `{}`", o.id))?,
-            );
-        }
-        let merged = if scenario.planner.merge_gap > 0.0 && grown.len() > 1 {
-            grow::closing(&grown, scenario.planner.merge_gap, chord)
-                .context("cannot merge the grown obstacles")?
-        } else {
-            grown
-        };
-        let labels = (0..merged.len())
-            .map(|i| format!("grown obstacle #{i}"))
-            .collect();
-        let b = scenario.arena.bounds();
-        let bounds = Rect::new(
-            Vec2::new(b.min.x + growth, b.min.y + growth),
-            Vec2::new(b.max.x - growth, b.max.y - growth),
-        )
-        .context("the arena is too small for the robot")?;
-        Ok(PlanSpace::new(merged, labels, bounds))
-    }
-
-    /// Plan through every way-point with the scenario's planner.
-    pub(crate) fn plan_path(
-        scenario: &Scenario,
-        space: &PlanSpace,
-    ) -> anyhow::Result<(String, Vec<Vec2>)> {
-        let settings = &scenario.planner;
-        let kind: PlannerKind = settings.name.name().parse().context("unknown planner")?;
-        let mut params: Vec<(String, f64)> = settings
-            .options
-            .iter()
-            .map(|(k, v)| (k.clone(), *v))
-            .collect();
-        let has = |k: &str, p: &Vec<(String, f64)>| p.iter().any(|(n, _)| n == k);
-        match kind {
-            PlannerKind::Warren if !has("epsilon", &params) => {
-                params.push(("epsilon".into(), settings.epsilon));
-            }
-            PlannerKind::Grid | PlannerKind::Theta if !has("resolution", &params) => {
-                params.push(("resolution".into(), settings.resolution));
-            }
-            _ => {}
-        }
-        let planner = build_planner(kind, &params)
-            .with_context(|| format!("cannot build the {} planner", kind.name()))?;
-        let mut points = vec![scenario.start().position()];
-        for (i, &goal) in scenario.waypoints.iter().enumerate() {
-            let from = *points.last().expect("never empty");
-            let leg = planner.plan_in(space, from, goal).with_context(|| {
-                format!("no path to way-point {} of `{}`", i + 1, scenario.name)
-            })?;
-            points.extend(leg.waypoints.into_iter().skip(1));
-        }
-        points.dedup();
-        if points.len() < 2 {
-            bail!(
-                "scenario `{}`: the robot already stands on its goal",
-                scenario.name
-            );
-        }
-        Ok((planner.name().to_string(), points))
-    }
 }
 
 #[cfg(test)]

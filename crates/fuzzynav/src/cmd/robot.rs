@@ -12,8 +12,8 @@
 //! on (a path must lie in the arena and start where the robot stands, a map
 //! must lie in the arena), and a refused request never moves the robot.
 
-use super::pc::support as mission;
 use super::pc::{endpoint, from_wire, Endpoint};
+use crate::mission;
 use anyhow::{bail, Context};
 use fuzzynav_geom::{Pose, Vec2};
 use fuzzynav_hal::{EncoderCounts, HalError, MotorCommand, PodMount, PodReading, RobotIo};
