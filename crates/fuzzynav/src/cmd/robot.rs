@@ -475,3 +475,57 @@ pub fn run(args: RobotArgs) -> anyhow::Result<()> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fuzzynav_link::{MotorValues, ObjectKind};
+
+    fn robot() -> Robot {
+        let (s, _) = mission::load_scenario(None, None).unwrap();
+        Robot::new(s, None, None, false).unwrap()
+    }
+
+    #[test]
+    fn refused_requests_never_start_the_robot() {
+        let mut r = robot();
+        let start = r.scenario.start().position();
+        let here = WirePoint::new((start.x * 10.0) as i16, (start.y * 10.0) as i16);
+        // A map point far outside the arena.
+        let bad_map = Message::DownloadMap(vec![MapObject {
+            kind: ObjectKind::Polygon,
+            points: vec![here, WirePoint::new(5000, 0), WirePoint::new(0, 5000)],
+        }]);
+        assert!(matches!(r.handle(bad_map), Message::Refused(_)));
+        // A path leaving the arena.
+        let bad_path = Message::DownloadPath(vec![here, WirePoint::new(-50, here.y)]);
+        assert!(matches!(r.handle(bad_path), Message::Refused(_)));
+        // Driving the motors directly is not allowed; only stop.
+        let drive = Message::DownloadMotors(MotorValues {
+            right_forward: 0x50,
+            ..MotorValues::STOP
+        });
+        assert!(matches!(r.handle(drive), Message::Refused(_)));
+        assert!(!r.driving());
+        let Message::Telemetry(t) = r.handle(Message::RequestSensors) else {
+            panic!()
+        };
+        assert_eq!(t.mode, Mode::Idle);
+        // A good path and map start it; a stop halts it.
+        let goal = r.scenario.goal();
+        let to = WirePoint::new((goal.x * 10.0) as i16, (goal.y * 10.0) as i16);
+        assert_eq!(
+            r.handle(Message::DownloadPath(vec![here, to])),
+            Message::Ack
+        );
+        assert_eq!(r.handle(Message::DownloadMap(vec![])), Message::Ack);
+        assert!(r.driving());
+        r.step().unwrap();
+        assert_eq!(r.handle(Message::stop()), Message::Ack);
+        assert!(!r.driving());
+        let Message::Telemetry(t) = r.handle(Message::RequestSensors) else {
+            panic!()
+        };
+        assert_eq!((t.mode, t.cycle), (Mode::Stopped, 1));
+    }
+}
