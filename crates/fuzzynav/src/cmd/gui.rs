@@ -24,6 +24,10 @@ pub struct GuiArgs {
     /// Allow a non-loopback --bind; the page then needs an access token.
     #[arg(long)]
     pub allow_remote: bool,
+    /// Folder with tracing.fcl, avoidance.fcl and weight.fcl to use instead
+    /// of the built-in thesis controllers.
+    #[arg(long, value_name = "DIR")]
+    pub controller: Option<PathBuf>,
 }
 
 /// Run the subcommand: check everything, bind, print the URL, serve.
@@ -34,7 +38,7 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             "--robot {robot}: driving a robot daemon over the link is not wired into the GUI yet"
         );
     }
-    let (engine, scene) = Engine::open(args.scenario.clone())?;
+    let (engine, scene) = Engine::open(args.scenario.clone(), args.controller.as_deref())?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()

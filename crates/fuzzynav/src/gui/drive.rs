@@ -19,7 +19,6 @@ use fuzzynav_hal::RobotIo;
 use fuzzynav_nav::input::Side;
 use fuzzynav_nav::Pilot;
 use fuzzynav_world::Scenario;
-use std::path::Path;
 
 fn pose_msg(p: Pose) -> PoseMsg {
     PoseMsg {
@@ -38,10 +37,9 @@ pub struct MissionDrive {
 }
 
 impl MissionDrive {
-    /// Plan and set up the simulated robot (seeded by the scenario) with the
-    /// pilot's rule bases from `controllers`.
-    pub fn new(s: &Scenario, controllers: &Path) -> Result<MissionDrive, String> {
-        let pilot = Pilot::load_dir(controllers).map_err(|e| format!("pilot: {e}"))?;
+    /// Plan and set up the simulated robot (seeded by the scenario) with
+    /// this pilot.
+    pub fn new(s: &Scenario, pilot: Pilot) -> Result<MissionDrive, String> {
         let options = MissionOptions {
             // The page keeps the frames; the mission need not.
             record: false,
@@ -174,7 +172,6 @@ impl Drive for MissionDrive {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gui::engine::controllers_dir;
 
     const ROOM: &str = concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -190,7 +187,7 @@ mod tests {
     #[test]
     fn the_robot_passes_an_unmapped_box_and_arrives() {
         let s = room_with_box();
-        let mut drive = MissionDrive::new(&s, &controllers_dir().unwrap()).unwrap();
+        let mut drive = MissionDrive::new(&s, Pilot::thesis()).unwrap();
         assert_eq!(drive.pods().len(), 3);
         let mut modes = std::collections::BTreeSet::new();
         let mut frames = 0;
@@ -216,7 +213,7 @@ mod tests {
     #[test]
     fn stop_ends_the_run_where_it_is() {
         let s = room_with_box();
-        let mut drive = MissionDrive::new(&s, &controllers_dir().unwrap()).unwrap();
+        let mut drive = MissionDrive::new(&s, Pilot::thesis()).unwrap();
         for _ in 0..10 {
             assert!(matches!(drive.step(), Step::Frame(_)));
         }

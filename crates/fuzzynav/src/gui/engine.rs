@@ -7,9 +7,10 @@ use super::backend::{Backend, Drive};
 use super::drive::MissionDrive;
 use super::protocol::{PlanMsg, Scene, ServerMsg};
 use super::scene::{scene_of, to_scenario};
-use crate::mission::{plan_path, plan_space};
+use crate::mission::{load_pilot, plan_path, plan_space};
 use anyhow::Context;
 use fuzzynav_geom::Vec2;
+use fuzzynav_nav::Pilot;
 use fuzzynav_plan::PlanSpace;
 use fuzzynav_world::{PlannerKind, Scenario};
 use std::path::{Path, PathBuf};
@@ -43,33 +44,6 @@ pub fn plan_scenario(s: &Scenario) -> Result<PlanMsg, String> {
     Ok(plan_msg(s, &space, &path, t0.elapsed().as_secs_f64() * 1e3))
 }
 
-/// Where the pilot's rule bases are: `./controllers/`, else the source
-/// tree's.
-pub fn controllers_dir() -> Option<PathBuf> {
-    let source_tree = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../controllers");
-    [PathBuf::from("controllers"), source_tree]
-        .into_iter()
-        .find(|p| p.is_dir())
-}
-
-/// Fuzzy engine files in `dir` (`.fcl`, `.fis`, `.fll`), by file stem.
-fn controller_files(dir: Option<&Path>) -> Vec<(String, PathBuf)> {
-    let Some(entries) = dir.and_then(|d| std::fs::read_dir(d).ok()) else {
-        return Vec::new();
-    };
-    let mut out: Vec<(String, PathBuf)> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| {
-            p.extension()
-                .and_then(|e| e.to_str())
-                .is_some_and(|e| ["fcl", "fis", "fll"].contains(&e))
-        })
-        .filter_map(|p| Some((p.file_stem()?.to_str()?.to_owned(), p.clone())))
-        .collect();
-    out.sort();
-    out
-}
-
 /// Scenarios tried, in order, when none is given.
 const DEFAULT_SCENARIOS: [&str; 2] = [
     "scenarios/fig24_unmapped_box.toml",
@@ -91,15 +65,25 @@ struct Base {
     text: String,
 }
 
+/// The pilot's three rule bases, as the viewer names them (the order of
+/// `Pilot::engines`).
+const CONTROLLERS: [&str; 3] = ["tracing", "avoidance", "weight"];
+
 /// The backend of `fuzzynav gui`.
 pub struct Engine {
     base: Mutex<Base>,
-    controllers: Option<PathBuf>,
+    pilot: Pilot,
 }
 
 impl Engine {
-    /// Open on a scenario file (or the default scenario).
-    pub fn open(path: Option<PathBuf>) -> anyhow::Result<(Engine, Scene)> {
+    /// Open on a scenario file (or the default scenario), with the pilot's
+    /// rule bases from `controller` (a folder with tracing.fcl,
+    /// avoidance.fcl and weight.fcl) or the built-in thesis ones.
+    pub fn open(
+        path: Option<PathBuf>,
+        controller: Option<&Path>,
+    ) -> anyhow::Result<(Engine, Scene)> {
+        let pilot = load_pilot(controller)?;
         let path = match path {
             Some(p) => p,
             None => default_scenario().context(
@@ -114,7 +98,7 @@ impl Engine {
         Ok((
             Engine {
                 base: Mutex::new(Base { text }),
-                controllers: controllers_dir(),
+                pilot,
             },
             scene_of(&scenario),
         ))
@@ -145,22 +129,15 @@ impl Backend for Engine {
             .collect()
     }
     fn controllers(&self) -> Vec<String> {
-        controller_files(self.controllers.as_deref())
-            .into_iter()
-            .map(|(name, _)| name)
-            .collect()
+        CONTROLLERS.iter().map(|c| c.to_string()).collect()
     }
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String> {
         plan_scenario(&self.scenario(scene)?)
     }
     fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
         let s = self.scenario(scene)?;
-        let dir = self
-            .controllers
-            .as_deref()
-            .ok_or("no controllers/ folder with the pilot's rule bases was found")?;
         let t0 = Instant::now();
-        let drive = MissionDrive::new(&s, dir)?;
+        let drive = MissionDrive::new(&s, self.pilot.clone())?;
         let m = drive.mission();
         let plan = plan_msg(&s, m.space(), m.path(), t0.elapsed().as_secs_f64() * 1e3);
         Ok((plan, Box::new(drive)))
@@ -180,14 +157,12 @@ impl Backend for Engine {
         resolution: usize,
         axes: Option<[usize; 2]>,
     ) -> Result<ServerMsg, String> {
-        // Only files listed in the controllers folder, by name: a page
-        // cannot make the server read any other path.
-        let files = controller_files(self.controllers.as_deref());
-        let (_, path) = files
+        // By name only: a page cannot make the server read any file.
+        let i = CONTROLLERS
             .iter()
-            .find(|(name, _)| name == controller)
+            .position(|c| *c == controller)
             .ok_or_else(|| format!("no controller named `{controller}`"))?;
-        let mut engine = fuzzynav_fuzzy::load_file(path).map_err(|e| e.to_string())?;
+        let mut engine = self.pilot.engines()[i].clone();
         super::fuzzyview::view(controller, &mut engine, resolution, axes)
     }
 }
@@ -199,14 +174,14 @@ mod tests {
 
     #[test]
     fn opens_the_default_scenario() {
-        let (engine, scene) = Engine::open(None).unwrap();
+        let (engine, scene) = Engine::open(None, None).unwrap();
         assert!(!scene.name.is_empty());
         assert!(engine.scenario(&scene).is_ok());
     }
 
     #[test]
     fn plans_around_a_mapped_obstacle_and_not_an_unmapped_one() {
-        let (engine, mut scene) = Engine::open(None).unwrap();
+        let (engine, mut scene) = Engine::open(None, None).unwrap();
         scene.obstacles.clear();
         scene.arena.max = [8.0, 5.0];
         scene.start = PoseMsg {
@@ -241,7 +216,7 @@ mod tests {
 
     #[test]
     fn planner_failures_come_back_as_messages() {
-        let (engine, mut scene) = Engine::open(None).unwrap();
+        let (engine, mut scene) = Engine::open(None, None).unwrap();
         scene.obstacles.clear();
         scene.arena.max = [8.0, 5.0];
         scene.start = PoseMsg {
@@ -267,7 +242,7 @@ mod tests {
 
     #[test]
     fn the_pilot_viewer_reads_the_three_rule_bases() {
-        let (engine, _) = Engine::open(None).unwrap();
+        let (engine, _) = Engine::open(None, None).unwrap();
         let names = engine.controllers();
         for name in ["avoidance", "tracing", "weight"] {
             assert!(names.contains(&name.to_string()), "{names:?}");
@@ -283,8 +258,16 @@ mod tests {
     }
 
     #[test]
+    fn a_missing_controller_folder_is_refused_at_start() {
+        let err = Engine::open(None, Some(Path::new("/nonexistent/controllers")))
+            .err()
+            .unwrap();
+        assert!(err.to_string().contains("--controller"), "{err}");
+    }
+
+    #[test]
     fn a_malformed_import_is_refused_with_its_place_and_keeps_the_base() {
-        let (engine, scene) = Engine::open(None).unwrap();
+        let (engine, scene) = Engine::open(None, None).unwrap();
         let err = engine
             .import_toml("broken.toml", "goal = [1.0, \n[arena]\nwidth = 3")
             .unwrap_err();
