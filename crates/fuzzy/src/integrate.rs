@@ -46,6 +46,8 @@ struct Grid {
     /// Per term: the sample index range outside which its table is 0.
     support: Vec<(usize, usize)>,
     mu: Vec<f64>,
+    /// `mu` is zero outside this range (what the last fill touched).
+    dirty: (usize, usize),
     tmp: Vec<f64>,
     min: f64,
     max: f64,
@@ -74,11 +76,12 @@ impl Scratch {
                 let tables = terms
                     .iter()
                     .map(|t| {
-                        (t.formula.is_none()).then(|| {
-                            xs.iter()
-                                .map(|&x| t.height * t.term.membership(x))
-                                .collect()
-                        })
+                        let tab: Vec<f64> = xs
+                            .iter()
+                            .map(|&x| t.height * t.term.membership(x))
+                            .collect();
+                        // Non-finite values keep the on-the-fly path (NaN semantics).
+                        (t.formula.is_none() && tab.iter().all(|v| v.is_finite())).then_some(tab)
                     })
                     .collect::<Vec<Option<Vec<f64>>>>();
                 let support = tables
@@ -97,6 +100,7 @@ impl Scratch {
                     max,
                     support,
                     tmp: vec![0.0; n],
+                    dirty: (0, 0),
                     mu: vec![0.0; n],
                     xs,
                     tables,
@@ -130,6 +134,7 @@ fn fill_grid(
         support,
         mu,
         tmp,
+        dirty,
         ..
     } = grid;
     let n = xs.len();
@@ -138,7 +143,8 @@ fn fill_grid(
             agg,
             SNorm::Maximum | SNorm::AlgebraicSum | SNorm::EinsteinSum | SNorm::UnboundedSum
         );
-    mu.fill(0.0);
+    // Only what the previous fill touched needs clearing.
+    mu[dirty.0..dirty.1].fill(0.0);
     let (mut lo_all, mut hi_all) = (n, 0);
     for a in act {
         let d = a.degree;
@@ -163,14 +169,19 @@ fn fill_grid(
         hi_all = hi_all.max(hi);
         let (mu, tab) = (&mut mu[lo..hi], &tab[lo..hi]);
         match (sum, agg, imp) {
+            // Tables and degrees are never NaN here, so plain comparisons
+            // (which vectorise to min/max instructions) equal fuzzylite's
+            // NaN-aware Op::min/Op::max.
             (false, SNorm::Maximum, Some(TNorm::Minimum)) => {
                 for (m, &t) in mu.iter_mut().zip(tab) {
-                    *m = m.max(t.min(d));
+                    let v = if t < d { t } else { d };
+                    *m = if v > *m { v } else { *m };
                 }
             }
             (false, SNorm::Maximum, Some(TNorm::AlgebraicProduct)) => {
                 for (m, &t) in mu.iter_mut().zip(tab) {
-                    *m = m.max(t * d);
+                    let v = t * d;
+                    *m = if v > *m { v } else { *m };
                 }
             }
             (true, _, Some(TNorm::Minimum)) => {
@@ -193,6 +204,10 @@ fn fill_grid(
                     Some(TNorm::AlgebraicProduct) => {
                         tmp.iter_mut().zip(tab).for_each(|(v, &t)| *v = t * d)
                     }
+                    Some(TNorm::EinsteinProduct) => tmp
+                        .iter_mut()
+                        .zip(tab)
+                        .for_each(|(v, &t)| *v = (t * d) / (2.0 - (t + d - t * d))),
                     Some(i) => tmp
                         .iter_mut()
                         .zip(tab)
@@ -224,11 +239,13 @@ fn fill_grid(
             }
         }
     }
-    if skip_zeros {
+    let range = if skip_zeros {
         (lo_all.min(hi_all), hi_all)
     } else {
         (0, n)
-    }
+    };
+    *dirty = range;
+    range
 }
 
 /// fuzzylite 6.0's integral defuzzifiers over a tabulated grid.
@@ -241,6 +258,7 @@ fn sampled_grid(
 ) -> f64 {
     let sum = matches!(d, Defuzzifier::CenterOfSums(_));
     let (lo, hi) = fill_grid(grid, terms, act, agg, sum);
+    let finite = act.iter().all(|a| grid.tables[a.term as usize].is_some());
     let (xs, mu) = (&grid.xs, &grid.mu);
     let n = xs.len();
     match d {
@@ -295,16 +313,61 @@ fn sampled_grid(
         Defuzzifier::MeanOfMaximum(_) => {
             let (mut ymax, mut xs_, mut xl) = (-1.0, grid.min, grid.max);
             let mut same = false;
-            for (&x, &y) in xs.iter().zip(mu) {
-                if op::is_gt(y, ymax) {
-                    ymax = y;
-                    xs_ = x;
-                    xl = x;
-                    same = true;
-                } else if same && op::is_eq(y, ymax) {
-                    xl = x;
-                } else if op::is_lt(y, ymax) {
-                    same = false;
+            if finite {
+                // fuzzylite's tolerant comparisons without NaN cases:
+                // is_gt(y, m) ⟺ y − m ≥ ε, is_lt(y, m) ⟺ m − y ≥ ε.
+                // Whole chunks where nothing can change are skipped, which
+                // is exact: off a plateau only y ≥ m + ε matters, on one
+                // only a departure by ε.
+                const EPS: f64 = op::MACHEPS;
+                const W: usize = 8;
+                let n = mu.len();
+                let mut i = 0;
+                while i < n {
+                    while i + W <= n {
+                        let chunk = &mu[i..i + W];
+                        let hi = chunk.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+                        if same {
+                            let lo = chunk.iter().fold(f64::INFINITY, |a, &b| a.min(b));
+                            if hi - ymax < EPS && ymax - lo < EPS {
+                                xl = xs[i + W - 1];
+                                i += W;
+                                continue;
+                            }
+                        } else if hi - ymax < EPS {
+                            i += W;
+                            continue;
+                        }
+                        break;
+                    }
+                    let end = (i + W).min(n);
+                    while i < end {
+                        let (x, y) = (xs[i], mu[i]);
+                        if y - ymax >= EPS {
+                            ymax = y;
+                            xs_ = x;
+                            xl = x;
+                            same = true;
+                        } else if ymax - y >= EPS {
+                            same = false;
+                        } else if same {
+                            xl = x;
+                        }
+                        i += 1;
+                    }
+                }
+            } else {
+                for (&x, &y) in xs.iter().zip(mu) {
+                    if op::is_gt(y, ymax) {
+                        ymax = y;
+                        xs_ = x;
+                        xl = x;
+                        same = true;
+                    } else if same && op::is_eq(y, ymax) {
+                        xl = x;
+                    } else if op::is_lt(y, ymax) {
+                        same = false;
+                    }
                 }
             }
             0.5 * (xs_ + xl)
@@ -531,7 +594,9 @@ fn piece_integrals(xa: f64, xb: f64, ya: f64, yb: f64) -> (f64, f64) {
 #[inline]
 fn line_at(t: &OTerm, a: &Activated, m: f64) -> (f64, f64) {
     let (pts, left, right) = t.pl.as_ref().expect("piecewise linear");
-    let (s, b) = if m < pts[0].0 {
+    let (s, b) = if pts.len() == 1 {
+        (0.0, if m < pts[0].0 { *left } else { *right })
+    } else if m < pts[0].0 {
         (0.0, *left)
     } else if m > pts[pts.len() - 1].0 {
         (0.0, *right)
