@@ -33,12 +33,10 @@ pub struct GuiArgs {
 /// Run the subcommand: check everything, bind, print the URL, serve.
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     let access = Access::for_bind(args.bind, args.allow_remote)?;
+    let (mut engine, scene) = Engine::open(args.scenario.clone(), args.controller.as_deref())?;
     if let Some(robot) = &args.robot {
-        anyhow::bail!(
-            "--robot {robot}: driving a robot daemon over the link is not wired into the GUI yet"
-        );
+        engine = engine.with_robot(robot)?;
     }
-    let (engine, scene) = Engine::open(args.scenario.clone(), args.controller.as_deref())?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()

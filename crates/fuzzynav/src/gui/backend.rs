@@ -28,6 +28,11 @@ pub trait Drive: Send {
     fn step(&mut self) -> Step;
     /// Stop the robot now (motors off) and sum up.
     fn stop(&mut self) -> RunSummary;
+    /// A real robot keeps its own time: runs go at 1× whatever the page
+    /// asks.
+    fn realtime(&self) -> bool {
+        false
+    }
 }
 
 /// Scenario conversion, planning, robots and the fuzzy viewer.

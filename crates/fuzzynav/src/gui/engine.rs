@@ -5,6 +5,7 @@
 
 use super::backend::{Backend, Drive};
 use super::drive::MissionDrive;
+use super::link::LinkDrive;
 use super::protocol::{PlanMsg, Scene, ServerMsg};
 use super::scene::{scene_of, to_scenario};
 use crate::mission::{load_pilot, plan_path, plan_space};
@@ -73,6 +74,7 @@ const CONTROLLERS: [&str; 3] = ["tracing", "avoidance", "weight"];
 pub struct Engine {
     base: Mutex<Base>,
     pilot: Pilot,
+    robot: Option<String>,
 }
 
 impl Engine {
@@ -99,9 +101,23 @@ impl Engine {
             Engine {
                 base: Mutex::new(Base { text }),
                 pilot,
+                robot: None,
             },
             scene_of(&scenario),
         ))
+    }
+
+    /// Drive a robot daemon at `tcp://HOST:PORT` instead of the simulator.
+    pub fn with_robot(mut self, addr: &str) -> anyhow::Result<Engine> {
+        let well_formed = addr.strip_prefix("tcp://").is_some_and(|rest| {
+            rest.rsplit_once(':')
+                .is_some_and(|(host, port)| !host.is_empty() && port.parse::<u16>().is_ok())
+        });
+        if !well_formed {
+            anyhow::bail!("--robot {addr}: expected tcp://HOST:PORT");
+        }
+        self.robot = Some(addr.to_owned());
+        Ok(self)
     }
 
     fn base_text(&self) -> String {
@@ -120,7 +136,7 @@ impl Engine {
 
 impl Backend for Engine {
     fn robot_name(&self) -> String {
-        "simulator".into()
+        self.robot.clone().unwrap_or_else(|| "simulator".into())
     }
     fn planners(&self) -> Vec<String> {
         PlannerKind::ALL
@@ -137,6 +153,14 @@ impl Backend for Engine {
     fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
         let s = self.scenario(scene)?;
         let t0 = Instant::now();
+        if let Some(addr) = &self.robot {
+            // The PC plans; the robot gets the known map and the path.
+            let space = plan_space(&s).map_err(|e| format!("{e:#}"))?;
+            let (_, path) = plan_path(&s, &space).map_err(|e| format!("{e:#}"))?;
+            let plan = plan_msg(&s, &space, &path, t0.elapsed().as_secs_f64() * 1e3);
+            let drive = LinkDrive::connect(addr, &s, &path)?;
+            return Ok((plan, Box::new(drive)));
+        }
         let drive = MissionDrive::new(&s, self.pilot.clone())?;
         let m = drive.mission();
         let plan = plan_msg(&s, m.space(), m.path(), t0.elapsed().as_secs_f64() * 1e3);
@@ -255,6 +279,15 @@ mod tests {
             assert!(!inputs.is_empty() && !surfaces.is_empty(), "{name}");
         }
         assert!(engine.fuzzy("../Cargo", 9, None).is_err());
+    }
+
+    #[test]
+    fn robot_addresses_are_checked_at_start() {
+        let ok = |a: &str| Engine::open(None, None).unwrap().0.with_robot(a).is_ok();
+        assert!(ok("tcp://127.0.0.1:7070") && ok("tcp://robot.local:7070"));
+        assert!(!ok("127.0.0.1:7070") && !ok("tcp://:7070") && !ok("tcp://host:port"));
+        let e = Engine::open(None, None).unwrap().0;
+        assert_eq!(e.with_robot("tcp://r:1").unwrap().robot_name(), "tcp://r:1");
     }
 
     #[test]

@@ -118,6 +118,7 @@ impl Hub {
             return Err("the robot is already running: stop it first".into());
         }
         let (plan, drive) = self.backend.start(&scene)?;
+        let speed = if drive.realtime() { 1.0 } else { speed };
         let stop = Arc::new(AtomicBool::new(false));
         {
             let mut s = self.lock();

@@ -15,6 +15,7 @@
 //! - [`backend`]: what the server needs from the rest of fuzzynav.
 //! - [`engine`]: that, implemented with the world, plan, sim and nav crates.
 //! - [`drive`]: the simulated robot behind "Run".
+//! - [`link`]: a robot daemon over the link (`--robot tcp://HOST:PORT`).
 //! - [`fuzzyview`]: membership functions and control surfaces for the page.
 //! - [`server`]: HTTP routes and the per-page websocket loop.
 
@@ -25,6 +26,7 @@ pub mod drive;
 pub mod engine;
 pub mod fuzzyview;
 pub mod hub;
+pub mod link;
 pub mod protocol;
 pub mod scene;
 pub mod server;
