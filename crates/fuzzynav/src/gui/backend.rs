@@ -98,17 +98,30 @@ pub(crate) mod tests {
     /// A backend whose robot drives straight for a set number of cycles.
     pub struct FakeBackend {
         cycles: u64,
+        cycle_s: f64,
     }
 
     impl FakeBackend {
         pub fn new(cycles: u64) -> FakeBackend {
-            FakeBackend { cycles }
+            FakeBackend {
+                cycles,
+                cycle_s: 0.2,
+            }
+        }
+
+        /// Cycles of 0.2 ms instead of 200 ms, for long runs in tests.
+        pub fn fast(cycles: u64) -> FakeBackend {
+            FakeBackend {
+                cycles,
+                cycle_s: 0.0002,
+            }
         }
     }
 
     struct FakeDrive {
         left: u64,
         n: u64,
+        cycle_s: f64,
     }
 
     impl FakeDrive {
@@ -132,7 +145,7 @@ pub(crate) mod tests {
             0.205
         }
         fn cycle_seconds(&self) -> f64 {
-            0.2
+            self.cycle_s
         }
         fn step(&mut self) -> Step {
             if self.left == 0 {
@@ -199,6 +212,7 @@ pub(crate) mod tests {
                 Box::new(FakeDrive {
                     left: self.cycles,
                     n: 0,
+                    cycle_s: self.cycle_s,
                 }),
             ))
         }

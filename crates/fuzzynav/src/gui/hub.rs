@@ -252,7 +252,7 @@ pub(crate) mod tests {
     #[test]
     fn a_subscriber_that_never_reads_does_not_stall_the_run() {
         let hub = Hub::new(
-            Arc::new(FakeBackend::new(CHANNEL_CAPACITY as u64 * 3)),
+            Arc::new(FakeBackend::fast(CHANNEL_CAPACITY as u64 * 3)),
             scene(),
         );
         let mut idle = hub.subscribe(); // never read until the end
