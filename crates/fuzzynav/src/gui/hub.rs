@@ -118,6 +118,7 @@ impl Hub {
             return Err("the robot is already running: stop it first".into());
         }
         let (plan, drive) = self.backend.start(&scene)?;
+        let speed = if drive.realtime() { 1.0 } else { speed };
         let stop = Arc::new(AtomicBool::new(false));
         {
             let mut s = self.lock();
@@ -251,7 +252,7 @@ pub(crate) mod tests {
     #[test]
     fn a_subscriber_that_never_reads_does_not_stall_the_run() {
         let hub = Hub::new(
-            Arc::new(FakeBackend::new(CHANNEL_CAPACITY as u64 * 3)),
+            Arc::new(FakeBackend::fast(CHANNEL_CAPACITY as u64 * 3)),
             scene(),
         );
         let mut idle = hub.subscribe(); // never read until the end
