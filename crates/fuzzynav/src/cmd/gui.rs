@@ -24,17 +24,19 @@ pub struct GuiArgs {
     /// Allow a non-loopback --bind; the page then needs an access token.
     #[arg(long)]
     pub allow_remote: bool,
+    /// Folder with tracing.fcl, avoidance.fcl and weight.fcl to use instead
+    /// of the built-in thesis controllers.
+    #[arg(long, value_name = "DIR")]
+    pub controller: Option<PathBuf>,
 }
 
 /// Run the subcommand: check everything, bind, print the URL, serve.
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     let access = Access::for_bind(args.bind, args.allow_remote)?;
+    let (mut engine, scene) = Engine::open(args.scenario.clone(), args.controller.as_deref())?;
     if let Some(robot) = &args.robot {
-        anyhow::bail!(
-            "--robot {robot}: driving a robot daemon over the link is not wired into the GUI yet"
-        );
+        engine = engine.with_robot(robot)?;
     }
-    let (engine, scene) = Engine::open(args.scenario.clone())?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()
