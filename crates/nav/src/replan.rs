@@ -32,6 +32,31 @@ use thiserror::Error;
 
 use crate::local_map::LocalMap;
 use crate::navigator::{CycleReport, Mode, NavError, Navigator, NavigatorConfig};
+use crate::odometry::{wrap_angle, Odometry};
+
+/// Turning back in place before a new path that starts behind the robot.
+///
+/// The thesis's pilot drives its tracks forward only, so a robot wedged
+/// against a blockage (every sonar at 255, avoidance asking for V = 0) can
+/// never turn round on its own. After a re-plan whose first leg points
+/// more than [`TURN_UNTIL_RAD`] away from the heading, the re-planning
+/// navigator counter-rotates the tracks (the one manoeuvre the pilot lacks)
+/// until it faces the leg, dead-reckoning as the navigator does, then hands
+/// over to a fresh navigator.
+#[derive(Debug, Clone)]
+struct TurnBack {
+    odometry: Odometry,
+    path: Vec<Vec2>,
+    command: MotorCommand,
+    until_s: f64,
+}
+
+/// Heading error, radians, below which the turn back ends.
+pub const TURN_UNTIL_RAD: f64 = 0.35;
+/// Longest turn back, seconds.
+pub const TURN_MAX_S: f64 = 15.0;
+/// Track DAC counts above stop used for the turn back.
+const TURN_COUNTS: u8 = 20;
 
 /// When the monitor calls the robot blocked.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -208,9 +233,26 @@ impl Replanner {
     /// occupied cells (ids `local-0`, `local-1`, …).
     pub fn cspace(&self, map: &LocalMap) -> Result<ConfigSpace, CSpaceError> {
         let mut obstacles = self.known.clone();
+        // Cells that would swallow the goal once grown are sonar smear (a
+        // goal is free by definition), and cells at walled edges add nothing.
+        let keep_off = self.settings.growth() + map.config().cell;
+        let arena = self.arena.bounds();
+        let inner = fuzzynav_geom::Rect::from_corners(
+            arena.min + Vec2::new(keep_off, keep_off),
+            arena.max - Vec2::new(keep_off, keep_off),
+        );
         obstacles.extend(
             map.occupied_rects()
                 .into_iter()
+                .filter(|r| {
+                    let c = self.goal.max(r.min).min(r.max);
+                    let by_wall = self.arena.walls
+                        && (r.max.x < inner.min.x
+                            || r.min.x > inner.max.x
+                            || r.max.y < inner.min.y
+                            || r.min.y > inner.max.y);
+                    c.distance(self.goal) > keep_off && !by_wall
+                })
                 .enumerate()
                 .map(|(i, r)| Obstacle {
                     id: format!("local-{i}"),
@@ -307,6 +349,8 @@ pub struct ReplanningNavigator {
     trail: Vec<Vec2>,
     events: Vec<ReplanEvent>,
     max_replans: usize,
+    turning: Option<TurnBack>,
+    last: Option<CycleReport>,
 }
 
 impl ReplanningNavigator {
@@ -331,7 +375,79 @@ impl ReplanningNavigator {
             trail: vec![start],
             events: Vec::new(),
             max_replans,
+            turning: None,
+            last: None,
         }
+    }
+
+    /// Whether the robot is turning back in place after a re-plan.
+    pub fn is_turning_back(&self) -> bool {
+        self.turning.is_some()
+    }
+
+    /// One cycle of the turn back; `None` once it is over (the new
+    /// navigator then drives this cycle).
+    fn turn_back_step(&mut self, io: &mut dyn RobotIo) -> Result<Option<CycleReport>, NavError> {
+        let Some(turn) = self.turning.as_mut() else {
+            return Ok(None);
+        };
+        let counts = io.read_and_clear_encoders()?;
+        turn.odometry.update(counts, &turn.command);
+        let pose = turn.odometry.pose();
+        let t = io.now().as_secs_f64();
+        let target = turn.path.get(1).copied().unwrap_or(pose.position());
+        let err = wrap_angle((target - pose.position()).angle() - pose.theta);
+        if err.abs() < TURN_UNTIL_RAD || t >= turn.until_s {
+            let turn = self.turning.take().expect("checked");
+            let mut path = turn.path;
+            path[0] = pose.position();
+            path.dedup();
+            io.write_motors(MotorCommand::STOP)?;
+            if path.len() >= 2 {
+                self.navigator =
+                    Navigator::new(self.navigator.pilot().clone(), &path, pose, self.config)?;
+            }
+            self.monitor.reset(t);
+            return Ok(None);
+        }
+        let on = fuzzynav_hal::constants::DAC_STOP + TURN_COUNTS;
+        let stop = fuzzynav_hal::constants::DAC_STOP;
+        // Counter-rotate: CCW (err > 0) is left back, right forward.
+        turn.command = if err > 0.0 {
+            MotorCommand {
+                left_forward: stop,
+                left_reverse: on,
+                right_forward: on,
+                right_reverse: stop,
+            }
+        } else {
+            MotorCommand {
+                left_forward: on,
+                left_reverse: stop,
+                right_forward: stop,
+                right_reverse: on,
+            }
+        };
+        let command = turn.command;
+        io.write_motors(command)?;
+        self.readings.clear();
+        for i in 0..io.pod_count() {
+            let r = io.read_pod(i)?;
+            self.readings.push(r);
+        }
+        self.map.update(pose, io.pod_mounts(), &self.readings);
+        io.wait(self.config.cycle)?;
+        let mut report = self
+            .last
+            .unwrap_or_else(|| panic!("a turn back follows a cycle"));
+        report.cycle += 1;
+        report.time = io.now();
+        report.pose = pose;
+        report.motors = command;
+        report.mode = Mode::Avoiding;
+        report.arrived = false;
+        self.last = Some(report);
+        Ok(Some(report))
     }
 
     /// The navigator driving the robot now (its path is the latest plan).
@@ -352,6 +468,9 @@ impl ReplanningNavigator {
     /// One control cycle: the navigator's, then the map update and, when
     /// the monitor says blocked, a re-plan.
     pub fn step(&mut self, io: &mut dyn RobotIo) -> Result<CycleReport, NavError> {
+        if let Some(report) = self.turn_back_step(io)? {
+            return Ok(report);
+        }
         self.readings.clear();
         let report = {
             let mut rec = Recorder {
@@ -366,6 +485,7 @@ impl ReplanningNavigator {
         if self.trail.last().is_none_or(|p| p.distance(here) > 0.1) {
             self.trail.push(here);
         }
+        self.last = Some(report);
         if report.arrived {
             return Ok(report);
         }
@@ -393,6 +513,16 @@ impl ReplanningNavigator {
             });
         let result = match result {
             Ok((nav, path)) => {
+                let first = path[1] - path[0];
+                if wrap_angle(first.angle() - report.pose.theta).abs() > std::f64::consts::FRAC_PI_2
+                {
+                    self.turning = Some(TurnBack {
+                        odometry: Odometry::new(report.pose, self.config.odometry),
+                        path: path.clone(),
+                        command: MotorCommand::STOP,
+                        until_s: t + TURN_MAX_S,
+                    });
+                }
                 self.navigator = nav;
                 Ok(path)
             }
