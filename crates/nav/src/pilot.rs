@@ -140,6 +140,7 @@ impl<const I: usize, const O: usize> Block<I, O> {
         }
         let mut engine = engine;
         exact_integration(&mut engine);
+        simple_shapes(&mut engine);
         engine.build().map_err(|e| PilotError::Invalid {
             role,
             message: e.to_string(),
@@ -319,6 +320,59 @@ fn exact_integration(engine: &mut Engine) {
     for output in engine.outputs_mut() {
         if let Some(Defuzzifier::Centroid(r)) = &mut output.defuzzifier {
             *r = Resolution::Exact;
+        }
+    }
+}
+
+/// Replace point-list terms that are triangles or trapezoids by those
+/// shapes (same membership everywhere inside the variable's range): FCL
+/// writes every set as a point list, and the engine evaluates and
+/// integrates its named shapes faster than general point lists.
+fn simple_shapes(engine: &mut Engine) {
+    use fuzzynav_fuzzy::Term;
+    fn convert(term: &Term, lo: f64, hi: f64) -> Option<Term> {
+        let Term::Discrete { points } = term else {
+            return None;
+        };
+        let mu: Vec<f64> = points.iter().map(|p| p.1).collect();
+        let x: Vec<f64> = points.iter().map(|p| p.0).collect();
+        match (mu.as_slice(), x.as_slice()) {
+            ([m0, m1, m2], [a, b, c]) if *m0 == 0.0 && *m1 == 1.0 && *m2 == 0.0 => {
+                Term::triangle(*a, *b, *c).ok()
+            }
+            ([m0, m1, m2, m3], [a, b, c, d])
+                if *m0 == 0.0 && *m1 == 1.0 && *m2 == 1.0 && *m3 == 0.0 =>
+            {
+                Term::trapezoid(*a, *b, *c, *d).ok()
+            }
+            // Left shoulder starting at the range's minimum.
+            ([m0, m1, m2], [a, b, c]) if *m0 == 1.0 && *m1 == 1.0 && *m2 == 0.0 && *a <= lo => {
+                Term::trapezoid(*a, *a, *b, *c).ok()
+            }
+            // Right shoulder (or ramp) ending at the range's maximum.
+            ([m0, m1, m2], [a, b, c]) if *m0 == 0.0 && *m1 == 1.0 && *m2 == 1.0 && *c >= hi => {
+                Term::trapezoid(*a, *b, *c, *c).ok()
+            }
+            ([m0, m1], [a, b]) if *m0 == 0.0 && *m1 == 1.0 && *b >= hi => {
+                Term::trapezoid(*a, *b, *b, *b).ok()
+            }
+            _ => None,
+        }
+    }
+    for v in engine.inputs_mut() {
+        let (lo, hi) = (v.minimum, v.maximum);
+        for t in &mut v.terms {
+            if let Some(new) = convert(&t.term, lo, hi) {
+                t.term = new;
+            }
+        }
+    }
+    for v in engine.outputs_mut() {
+        let (lo, hi) = (v.minimum, v.maximum);
+        for t in &mut v.terms {
+            if let Some(new) = convert(&t.term, lo, hi) {
+                t.term = new;
+            }
         }
     }
 }
