@@ -336,11 +336,11 @@ impl RobotIo for Recorder<'_> {
     }
 }
 
-/// The navigator with a local map and re-planning: a drop-in for
-/// [`Navigator::step`].
+/// The local map, the monitor and the re-planner around someone's
+/// [`Navigator`]: call [`Replanning::step`] instead of [`Navigator::step`];
+/// after a re-plan the navigator is replaced by one on the new path.
 #[derive(Debug)]
-pub struct ReplanningNavigator {
-    navigator: Navigator,
+pub struct Replanning {
     config: NavigatorConfig,
     map: LocalMap,
     monitor: BlockageMonitor,
@@ -353,20 +353,18 @@ pub struct ReplanningNavigator {
     last: Option<CycleReport>,
 }
 
-impl ReplanningNavigator {
-    /// Wrap `navigator` (built with `config`); re-plan at most
-    /// `max_replans` times.
+impl Replanning {
+    /// Re-planning for a robot starting at `start`, whose navigators use
+    /// `config`; re-plan at most `max_replans` times.
     pub fn new(
-        navigator: Navigator,
+        start: Vec2,
         config: NavigatorConfig,
         map: LocalMap,
         monitor: MonitorConfig,
         replanner: Replanner,
         max_replans: usize,
-    ) -> ReplanningNavigator {
-        let start = navigator.pose().position();
-        ReplanningNavigator {
-            navigator,
+    ) -> Replanning {
+        Replanning {
             config,
             map,
             monitor: BlockageMonitor::new(monitor, 0.0),
@@ -387,7 +385,11 @@ impl ReplanningNavigator {
 
     /// One cycle of the turn back; `None` once it is over (the new
     /// navigator then drives this cycle).
-    fn turn_back_step(&mut self, io: &mut dyn RobotIo) -> Result<Option<CycleReport>, NavError> {
+    fn turn_back_step(
+        &mut self,
+        nav: &mut Navigator,
+        io: &mut dyn RobotIo,
+    ) -> Result<Option<CycleReport>, NavError> {
         let Some(turn) = self.turning.as_mut() else {
             return Ok(None);
         };
@@ -404,8 +406,7 @@ impl ReplanningNavigator {
             path.dedup();
             io.write_motors(MotorCommand::STOP)?;
             if path.len() >= 2 {
-                self.navigator =
-                    Navigator::new(self.navigator.pilot().clone(), &path, pose, self.config)?;
+                *nav = Navigator::new(nav.pilot().clone(), &path, pose, self.config)?;
             }
             self.monitor.reset(t);
             return Ok(None);
@@ -450,11 +451,6 @@ impl ReplanningNavigator {
         Ok(Some(report))
     }
 
-    /// The navigator driving the robot now (its path is the latest plan).
-    pub fn navigator(&self) -> &Navigator {
-        &self.navigator
-    }
-
     /// The local map.
     pub fn map(&self) -> &LocalMap {
         &self.map
@@ -466,9 +462,13 @@ impl ReplanningNavigator {
     }
 
     /// One control cycle: the navigator's, then the map update and, when
-    /// the monitor says blocked, a re-plan.
-    pub fn step(&mut self, io: &mut dyn RobotIo) -> Result<CycleReport, NavError> {
-        if let Some(report) = self.turn_back_step(io)? {
+    /// the monitor says blocked, a re-plan (which replaces `nav`).
+    pub fn step(
+        &mut self,
+        nav: &mut Navigator,
+        io: &mut dyn RobotIo,
+    ) -> Result<CycleReport, NavError> {
+        if let Some(report) = self.turn_back_step(nav, io)? {
             return Ok(report);
         }
         self.readings.clear();
@@ -477,7 +477,7 @@ impl ReplanningNavigator {
                 inner: io,
                 readings: &mut self.readings,
             };
-            self.navigator.step(&mut rec)?
+            nav.step(&mut rec)?
         };
         self.map
             .update(report.pose, io.pod_mounts(), &self.readings);
@@ -490,7 +490,7 @@ impl ReplanningNavigator {
             return Ok(report);
         }
         let t = io.now().as_secs_f64();
-        let progress = progress_along(self.navigator.path(), here);
+        let progress = progress_along(nav.path(), here);
         let avoiding = report.mode == Mode::Avoiding;
         let Some(blockage) = self.monitor.observe(t, progress, avoiding) else {
             return Ok(report);
@@ -503,16 +503,11 @@ impl ReplanningNavigator {
             .replanner
             .replan(&self.map, here, &self.trail)
             .and_then(|path| {
-                let nav = Navigator::new(
-                    self.navigator.pilot().clone(),
-                    &path,
-                    report.pose,
-                    self.config,
-                )?;
-                Ok((nav, path))
+                let fresh = Navigator::new(nav.pilot().clone(), &path, report.pose, self.config)?;
+                Ok((fresh, path))
             });
         let result = match result {
-            Ok((nav, path)) => {
+            Ok((fresh, path)) => {
                 let first = path[1] - path[0];
                 if wrap_angle(first.angle() - report.pose.theta).abs() > std::f64::consts::FRAC_PI_2
                 {
@@ -523,7 +518,7 @@ impl ReplanningNavigator {
                         until_s: t + TURN_MAX_S,
                     });
                 }
-                self.navigator = nav;
+                *nav = fresh;
                 Ok(path)
             }
             Err(e) => Err(e.to_string()),
@@ -534,6 +529,52 @@ impl ReplanningNavigator {
             result,
         });
         Ok(report)
+    }
+}
+
+/// A [`Navigator`] with [`Replanning`] built in: a drop-in for
+/// [`Navigator::step`] for code that owns no navigator of its own.
+#[derive(Debug)]
+pub struct ReplanningNavigator {
+    navigator: Navigator,
+    replanning: Replanning,
+}
+
+impl ReplanningNavigator {
+    /// Wrap `navigator`, built with `config`.
+    pub fn new(
+        navigator: Navigator,
+        config: NavigatorConfig,
+        map: LocalMap,
+        monitor: MonitorConfig,
+        replanner: Replanner,
+        max_replans: usize,
+    ) -> ReplanningNavigator {
+        let start = navigator.pose().position();
+        ReplanningNavigator {
+            navigator,
+            replanning: Replanning::new(start, config, map, monitor, replanner, max_replans),
+        }
+    }
+
+    /// The navigator driving the robot now (its path is the latest plan).
+    pub fn navigator(&self) -> &Navigator {
+        &self.navigator
+    }
+
+    /// The re-planning state (local map, events).
+    pub fn replanning(&self) -> &Replanning {
+        &self.replanning
+    }
+
+    /// Every re-planning so far.
+    pub fn events(&self) -> &[ReplanEvent] {
+        self.replanning.events()
+    }
+
+    /// One control cycle (see [`Replanning::step`]).
+    pub fn step(&mut self, io: &mut dyn RobotIo) -> Result<CycleReport, NavError> {
+        self.replanning.step(&mut self.navigator, io)
     }
 }
 
