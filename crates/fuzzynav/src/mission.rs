@@ -217,6 +217,8 @@ pub struct Mission {
     last_truth: Pose,
     best_progress: f64,
     last_progress_time: f64,
+    /// Beyond the thesis: local map and re-planning (`run --replan`).
+    replanning: Option<fuzzynav_nav::replan::Replanning>,
 }
 
 impl Mission {
@@ -281,6 +283,7 @@ impl Mission {
             last_truth: truth,
             best_progress: 0.0,
             last_progress_time: 0.0,
+            replanning: None,
         })
     }
 
@@ -291,11 +294,18 @@ impl Mission {
         }
         let truth = self.sim.true_pose();
         let collisions_before = self.sim.collisions().len();
-        let report = self
-            .navigator
-            .step(&mut self.sim)
-            .context("the robot's hardware failed")?;
+        let report = match &mut self.replanning {
+            Some(r) => r.step(&mut self.navigator, &mut self.sim),
+            None => self.navigator.step(&mut self.sim),
+        }
+        .context("the robot's hardware failed")?;
         let t = self.sim.time();
+        if self.replanning.is_some() && self.navigator.path() != self.path.as_slice() {
+            // Re-planned: deviation and progress are measured on the new path.
+            self.path = self.navigator.path().to_vec();
+            self.best_progress = arc_length_at(&self.path, self.sim.true_pose().position());
+            self.last_progress_time = t;
+        }
 
         let deviation = distance_to_path(&self.path, truth.position());
         let estimated_deviation = distance_to_path(&self.path, report.pose.position());
@@ -366,6 +376,43 @@ impl Mission {
             self.rows.push(row);
             Ok(self.rows.last())
         }
+    }
+
+    /// Beyond the thesis: build a sonar local map as the robot drives and
+    /// re-plan (scenario's planner, known map + local map) when the robot
+    /// is blocked; see `docs/replanning.md`. Call before the first step.
+    pub fn enable_replanning(&mut self) -> anyhow::Result<()> {
+        use fuzzynav_nav::local_map::{LocalMap, LocalMapConfig};
+        use fuzzynav_nav::replan::{MonitorConfig, Replanner, Replanning};
+        let s = &self.scenario;
+        let map = LocalMap::new(
+            s.arena.bounds(),
+            LocalMapConfig {
+                robot_radius: s.robot.radius,
+                ..LocalMapConfig::default()
+            },
+        );
+        let replanner = Replanner::new(
+            s.known.clone(),
+            s.arena.clone(),
+            fuzzynav_plan::cspace::CSpaceSettings::from_scenario(s),
+            scenario_planner(s)?,
+            s.goal(),
+        );
+        self.replanning = Some(Replanning::new(
+            self.navigator.pose().position(),
+            *self.navigator.config(),
+            map,
+            MonitorConfig::default(),
+            replanner,
+            3,
+        ));
+        Ok(())
+    }
+
+    /// The re-plannings so far (empty without [`Mission::enable_replanning`]).
+    pub fn replan_events(&self) -> &[fuzzynav_nav::replan::ReplanEvent] {
+        self.replanning.as_ref().map_or(&[], |r| r.events())
     }
 
     /// Run cycles until the mission ends, calling `each` after every cycle.
@@ -578,6 +625,31 @@ pub fn plan_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<(Stri
         );
     }
     Ok((planner.name().to_string(), points))
+}
+
+/// The scenario's planner with its settings, as [`plan_path`] builds it
+/// (for re-planning).
+pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_plan::Planner>> {
+    use fuzzynav_plan::planner::PlannerKind;
+    let settings = &scenario.planner;
+    let kind: PlannerKind = settings.name.name().parse().context("unknown planner")?;
+    let mut params: Vec<(String, f64)> = settings
+        .options
+        .iter()
+        .map(|(k, v)| (k.clone(), *v))
+        .collect();
+    let has = |k: &str, params: &Vec<(String, f64)>| params.iter().any(|(n, _)| n == k);
+    match kind {
+        PlannerKind::Warren if !has("epsilon", &params) => {
+            params.push(("epsilon".into(), settings.epsilon));
+        }
+        PlannerKind::Grid | PlannerKind::Theta if !has("resolution", &params) => {
+            params.push(("resolution".into(), settings.resolution));
+        }
+        _ => {}
+    }
+    fuzzynav_plan::planner::build_planner(kind, &params)
+        .with_context(|| format!("cannot build the {} planner", kind.name()))
 }
 
 /// Distance from `p` to the polyline `path`.

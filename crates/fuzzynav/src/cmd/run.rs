@@ -33,6 +33,10 @@ pub struct RunArgs {
     /// length, at least 120 s).
     #[arg(long, value_name = "SECONDS")]
     pub max_time: Option<f64>,
+    /// Beyond the thesis: map the sonar echoes and re-plan when the robot
+    /// is blocked (docs/replanning.md).
+    #[arg(long)]
+    pub replan: bool,
 }
 
 /// Run the subcommand.
@@ -47,6 +51,9 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     // Everything that can be wrong with the input fails here, before any
     // file is written.
     let mut mission = Mission::new(&scenario, &name, pilot, options)?;
+    if args.replan {
+        mission.enable_replanning()?;
+    }
 
     let bar = progress_bar(args.quiet, mission.path_length());
     while !mission.finished() {
@@ -68,6 +75,17 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         println!("{}: {}", summary.scenario, summary.outcome.describe());
     } else {
         print!("{}", mission::format_summary(&summary));
+        for e in mission.replan_events() {
+            match &e.result {
+                Ok(path) => println!(
+                    "  re-planned at {:.1} s ({}): {} way-points",
+                    e.time_s,
+                    e.blockage,
+                    path.len()
+                ),
+                Err(why) => println!("  re-planning at {:.1} s failed: {why}", e.time_s),
+            }
+        }
         for p in &written {
             println!("  wrote {}", p.display());
         }
