@@ -142,5 +142,9 @@ fn with_replanning_the_robot_turns_back_and_takes_the_other_route() {
         assert!(r.replans >= 1);
         // It went round through the upper corridor (above the block, y > 5.8).
         assert!(r.max_y > 5.8, "max y {}", r.max_y);
+        // And came down the far side, past the closure, to the goal's end.
+        // (Arrival is the robot's own judgement, on its dead-reckoned pose;
+        // the detour's odometry drift is in docs/replanning.md.)
+        assert!(r.max_x > 10.0, "max x {}", r.max_x);
     }
 }
