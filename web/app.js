@@ -77,13 +77,13 @@
         updatePlanFacts();
         break;
       case "plan":
+        // (No clearError here: a broadcast may arrive after this page's
+        // own error reply; errors clear on the user's next action.)
         state.plan = msg.plan;
-        clearError();
         updatePlanFacts();
         break;
       case "run_started":
         state.run = { running: true, pods: msg.pods, track_width: msg.track_width, frames: [], summary: null };
-        clearError();
         updateRunFacts();
         break;
       case "telemetry": {
@@ -443,6 +443,14 @@
     else if (ev.key === "m") toggleSelected();
     else if (ev.key === "+" || ev.key === "=") zoomAt(1.25, map.clientWidth / 2, map.clientHeight / 2);
     else if (ev.key === "-") zoomAt(0.8, map.clientWidth / 2, map.clientHeight / 2);
+    else if (ev.key.startsWith("Arrow")) {
+      // Arrow keys pan by a tenth of the view.
+      const dx = { ArrowLeft: -1, ArrowRight: 1 }[ev.key] || 0, dy = { ArrowDown: -1, ArrowUp: 1 }[ev.key] || 0;
+      view.ox += (dx * map.clientWidth) / 10 / view.scale;
+      view.oy += (dy * map.clientHeight) / 10 / view.scale;
+      ev.preventDefault();
+      redraw();
+    }
     else if (keys[ev.key] && !ev.ctrlKey && !ev.metaKey) setTool(keys[ev.key]);
   });
   $("zoom-in").addEventListener("click", () => zoomAt(1.25, map.clientWidth / 2, map.clientHeight / 2));
@@ -462,7 +470,7 @@
     const rows = state.run.frames.map((f) => [
       f.cycle, f.t, f.pose.x, f.pose.y, f.pose.theta,
       f.true_pose ? f.true_pose.x : "", f.true_pose ? f.true_pose.y : "", f.true_pose ? f.true_pose.theta : "",
-      f.k, f.s, f.v, f.a, f.d, f.mode, f.segment, f.collisions, ...f.sonar.map((r) => r.reading),
+      f.k, f.s, f.v, f.a, f.d, f.mode, f.segment, f.collisions, ...f.sonar,
     ].join(","));
     download(`${(state.scene && state.scene.name || "run").replace(/[^A-Za-z0-9_-]/g, "_")}-telemetry.csv`, [head, ...rows].join("\n") + "\n", "text/csv");
   });
@@ -592,6 +600,8 @@
       ctx.strokeStyle = "rgba(31, 111, 235, 0.55)";
       ctx.setLineDash([5, 4]); ctx.lineWidth = 1;
       for (const g of state.plan.grown) { pathOf({ kind: "polygon", points: g }); ctx.fill(); ctx.stroke(); }
+      const [b0, b1] = state.plan.free_bounds, [fx0, fy0] = toScreen(b0), [fx1, fy1] = toScreen(b1);
+      ctx.strokeRect(fx0, fy1, fx1 - fx0, fy0 - fy1);
       ctx.setLineDash([]);
     }
     // Obstacles.
@@ -677,26 +687,26 @@
     // Sonar cones: from each pod, shaded by the raw reading (255 = near).
     r.pods.forEach((pod, i) => {
       const rd = f.sonar[i];
-      if (!rd) return;
+      if (rd === undefined) return;
       const c = Math.cos(pose.theta), sn = Math.sin(pose.theta);
       const px = pose.x + pod.x * c - pod.y * sn, py = pose.y + pod.x * sn + pod.y * c;
       const dir = pose.theta + pod.direction;
-      const range = sonarRange(rd.reading, pod.max_range);
+      const range = sonarRange(rd, pod.max_range);
       const [ox, oy] = toScreen([px, py]);
       const a0 = -(dir + pod.beam_width / 2), a1 = -(dir - pod.beam_width / 2);
-      const near = rd.reading / 255;
+      const near = rd / 255;
       ctx.fillStyle = `rgba(${Math.round(60 + 180 * near)}, ${Math.round(130 - 80 * near)}, 200, ${0.10 + 0.25 * near})`;
       ctx.beginPath(); ctx.moveTo(ox, oy); ctx.arc(ox, oy, range * view.scale, a0, a1); ctx.closePath(); ctx.fill();
       ctx.strokeStyle = "rgba(60, 80, 120, 0.35)"; ctx.lineWidth = 1; ctx.stroke();
       const [tx, ty] = toScreen([px + Math.cos(dir) * (range + 0.12), py + Math.sin(dir) * (range + 0.12)]);
       ctx.font = "11px system-ui, sans-serif"; ctx.fillStyle = "#334155";
-      ctx.fillText(String(rd.reading), tx - 8, ty + 4);
+      ctx.fillText(String(rd), tx - 8, ty + 4);
     });
     // The robot body.
     const [bx, by] = toScreen([pose.x, pose.y]);
     ctx.save(); ctx.translate(bx, by); ctx.rotate(-pose.theta);
     const L = 0.30 * view.scale, Wd = (r.track_width || 0.205) * view.scale;
-    ctx.fillStyle = f.collisions ? "rgba(198, 40, 40, 0.85)" : "rgba(22, 163, 74, 0.85)";
+    ctx.fillStyle = f.collisions ? "rgba(198, 40, 40, 0.85)" : f.touching ? "rgba(217, 130, 43, 0.9)" : "rgba(22, 163, 74, 0.85)";
     ctx.strokeStyle = "#0f2e1a"; ctx.lineWidth = 1.5;
     ctx.fillRect(-L / 2, -Wd / 2, L, Wd); ctx.strokeRect(-L / 2, -Wd / 2, L, Wd);
     ctx.beginPath(); ctx.moveTo(0, 0); ctx.lineTo(L / 2 + 6, 0); ctx.stroke();
@@ -757,8 +767,10 @@
     $("fuzzy").showModal();
     requestFuzzy();
   });
-  $("fuzzy-controller").addEventListener("change", requestFuzzy);
-  function requestFuzzy() {
+  $("fuzzy-controller").addEventListener("change", () => requestFuzzy(false));
+  $("fuzzy-x").addEventListener("change", () => requestFuzzy(true));
+  $("fuzzy-y").addEventListener("change", () => requestFuzzy(true));
+  function requestFuzzy(withAxes) {
     $("fuzzy-error").hidden = true;
     const c = $("fuzzy-controller").value;
     if (!c) {
@@ -766,10 +778,27 @@
       $("fuzzy-error").hidden = false;
       return;
     }
-    send({ type: "fuzzy", controller: c, resolution: 41 });
+    const msg = { type: "fuzzy", controller: c, resolution: 41 };
+    const x = Number($("fuzzy-x").value), y = Number($("fuzzy-y").value);
+    if (withAxes === true && x !== y) msg.axes = [x, y];
+    send(msg);
+  }
+  function fillAxes(msg) {
+    for (const [id, k] of [["fuzzy-x", 0], ["fuzzy-y", 1]]) {
+      const sel = $(id);
+      sel.innerHTML = "";
+      msg.inputs.forEach((v, i) => {
+        const o = document.createElement("option");
+        o.value = String(i); o.textContent = v.name;
+        sel.appendChild(o);
+      });
+      sel.value = String(msg.axes[k]);
+      sel.disabled = msg.inputs.length < 2;
+    }
   }
   const palette = ["#1f6feb", "#16a34a", "#d9822b", "#9333ea", "#c62828", "#0891b2", "#ca8a04", "#db2777", "#475569"];
   function showFuzzy(msg) {
+    fillAxes(msg);
     const body = $("fuzzy-body");
     body.innerHTML = "";
     const add = (title, cls) => {
@@ -787,7 +816,7 @@
     };
     for (const v of [...msg.inputs, ...msg.outputs]) {
       const [g, W, H] = add(`${v.name}  [${v.range[0]}, ${v.range[1]}]`);
-      const l = 30, r = 10, t = 18, b = 20;
+      const l = 30, r = 10, t = 30, b = 20;
       const X = (x) => l + ((x - v.range[0]) / (v.range[1] - v.range[0] || 1)) * (W - l - r);
       const Y = (m) => t + (1 - m) * (H - t - b);
       g.strokeStyle = "#dde3ea"; g.strokeRect(l, t, W - l - r, H - t - b);
@@ -800,15 +829,20 @@
         g.stroke();
         const peak = term.points.reduce((a, p) => (p[1] > a[1] ? p : a), term.points[0] || [0, 0]);
         g.fillStyle = palette[i % palette.length]; g.font = "600 10px system-ui, sans-serif";
-        g.fillText(term.name, Math.min(W - r - 18, Math.max(l, X(peak[0]) - 8)), t - 5 + (i % 2) * 0);
+        // Labels alternate between two rows so neighbours do not collide.
+        const tw = g.measureText(term.name).width;
+        g.fillText(term.name, Math.min(W - r - tw, Math.max(l, X(peak[0]) - tw / 2)), i % 2 ? t - 4 : t - 16);
       });
     }
     for (const s of msg.surfaces) {
-      const [g, W, H] = add(`${s.z} over ${s.x} (→) and ${s.y} (↑)`, "surface");
+      const held = msg.inputs.filter((_, i) => !msg.axes.includes(i)).map((v) => v.name);
+      const note = held.length ? `; ${held.join(", ")} at mid-range` : "";
+      const [g, W, H] = add(`${s.z} over ${s.x} (→)${s.y ? ` and ${s.y} (↑)` : ""}${note}`, "surface");
       const l = 40, r = 60, t = 10, b = 24;
       const cw = (W - l - r) / s.xs.length, ch = (H - t - b) / s.ys.length;
       const [z0, z1] = s.z_range;
       const color = (z) => {
+        if (z === null || !isFinite(z)) return "#c9ced6"; // no rule fired
         const u = Math.max(0, Math.min(1, (z - z0) / (z1 - z0 || 1)));
         // blue → white → orange diverging scale
         const a = [31, 111, 235], m = [247, 249, 251], c = [217, 130, 43];

@@ -5,11 +5,12 @@
 
 mod cmd;
 mod figure;
-#[allow(dead_code)] // until `fuzzy plot` lands
 mod fuzzy_plot;
 mod gui;
 mod mission;
+mod plan_figure;
 mod run_figure;
+mod scene_figure;
 
 use clap::{Parser, Subcommand};
 

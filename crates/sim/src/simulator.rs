@@ -91,12 +91,17 @@ pub struct Simulator {
     contact: Option<Contact>,
     collisions: Vec<Collision>,
     pub(crate) rays: PodRays,
+    /// Scratch queue of specular sonar rays to follow (reused per read).
+    pub(crate) bounce_queue: Vec<(P, P, f64)>,
     mounts: Vec<PodMount>,
     pub(crate) last_readings: Vec<PodReading>,
     motion_rng: ChaCha8Rng,
     pub(crate) sensor_rng: ChaCha8Rng,
     log: Option<SimLog>,
     logged_collisions: usize,
+    /// Scenario ids of the known, unmapped and moving obstacles (empty when
+    /// built from a bare configuration).
+    names: [Vec<String>; 3],
 }
 
 fn outline_of(shape: &Shape) -> Outline {
@@ -145,7 +150,14 @@ impl Simulator {
     /// A simulator of `scenario`'s true world, its random processes (sonar
     /// spread, slip and speed noise, cross-talk) seeded with `seed`.
     pub fn new(scenario: &fuzzynav_world::Scenario, seed: u64) -> Result<Simulator, SimError> {
-        Simulator::from_config(SimConfig::from_scenario(scenario), seed)
+        let mut sim = Simulator::from_config(SimConfig::from_scenario(scenario), seed)?;
+        let ids = |v: &[fuzzynav_world::Obstacle]| v.iter().map(|o| o.id.clone()).collect();
+        sim.names = [
+            ids(&scenario.known),
+            ids(&scenario.unmapped),
+            scenario.moving.iter().map(|m| m.id.clone()).collect(),
+        ];
+        Ok(sim)
     }
 
     /// A simulator of `config`, its random processes seeded with `seed`.
@@ -242,12 +254,14 @@ impl Simulator {
             contact: None,
             collisions: Vec::new(),
             rays,
+            bounce_queue: Vec::with_capacity(64),
             mounts,
             last_readings: vec![PodReading::default(); n_pods],
             motion_rng,
             sensor_rng,
             log: None,
             logged_collisions: 0,
+            names: Default::default(),
         };
         let pose = sim.pose;
         let c = sim.clearance_at(pose);
@@ -267,6 +281,7 @@ impl Simulator {
     pub fn enable_log(&mut self) {
         if self.log.is_none() {
             self.log = Some(SimLog::new(self.config.robot.pods.len()));
+            self.logged_collisions = self.collisions.len();
         }
     }
 
@@ -312,6 +327,43 @@ impl Simulator {
     /// whatever the robot side has read and cleared.
     pub fn total_pulses(&self) -> (u64, u64) {
         (self.pulses_total[0], self.pulses_total[1])
+    }
+
+    /// A readable name for an obstacle: its id in the scenario file, or
+    /// `wall south` / `east` / `north` / `west` for a rectangular arena's
+    /// walls (else the [`ObstacleId`] itself, e.g. `known[2]`).
+    pub fn obstacle_name(&self, id: ObstacleId) -> String {
+        let list = match id.kind {
+            ObstacleKind::Known => Some(&self.names[0]),
+            ObstacleKind::Unmapped => Some(&self.names[1]),
+            ObstacleKind::Moving => Some(&self.names[2]),
+            ObstacleKind::Wall => None,
+        };
+        if let Some(name) = list.and_then(|l| l.get(id.index)) {
+            return name.clone();
+        }
+        if id.kind == ObstacleKind::Wall && self.config.arena.len() == 4 && id.index < 4 {
+            return format!("wall {}", ["south", "east", "north", "west"][id.index]);
+        }
+        id.to_string()
+    }
+
+    /// Ground truth: the footprint's outline at the true pose, world frame
+    /// (for figures; a circular footprint is given as a polygon).
+    pub fn true_footprint(&self) -> Vec<Vec2> {
+        let (s, c) = self.pose.theta.sin_cos();
+        let at = self.pose.position();
+        match &self.footprint {
+            Footprint::Polygon(v) => v.iter().map(|p| at + rot(*p, c, s)).collect(),
+            Footprint::Circle { offset, radius } => {
+                let centre = at + rot(*offset, c, s);
+                (0..32)
+                    .map(|k| {
+                        centre + Vec2::from_angle(k as f64 * std::f64::consts::TAU / 32.0) * *radius
+                    })
+                    .collect()
+            }
+        }
     }
 
     /// Is the robot touching something now?
@@ -411,6 +463,7 @@ impl Simulator {
         let approach = self.scene.moving_max_speed() * h;
         let fraction = if self.contact.is_none() && self.free >= bound + approach {
             self.free -= bound + approach;
+            self.pose = Pose::new(candidate.x, candidate.y, wrap_angle(candidate.theta));
             1.0
         } else {
             let c = self.clearance_at(candidate);
@@ -420,14 +473,12 @@ impl Simulator {
                 if c.distance > RELEASE_GAP {
                     self.contact = None;
                 }
+                self.pose = Pose::new(candidate.x, candidate.y, wrap_angle(candidate.theta));
                 1.0
             } else {
                 self.block(ground, c.nearest, t_end)
             }
         };
-        if fraction == 1.0 {
-            self.pose = Pose::new(candidate.x, candidate.y, wrap_angle(candidate.theta));
-        }
         for ((enc, total), d) in self
             .encoders
             .iter_mut()
@@ -443,7 +494,8 @@ impl Simulator {
 
     /// The step would overlap an obstacle: move to the last free fraction
     /// of it, stop the tracks, fire the tactile sensor and count the
-    /// collision. Returns the fraction of the step's travel made.
+    /// collision (or, already touching, scrape along if possible). Returns
+    /// the fraction of the step's track travel made.
     fn block(&mut self, ground: [f64; 2], nearest: Option<(ObstacleId, P)>, t_end: u64) -> f64 {
         let (mut lo, mut hi) = (0.0f64, 1.0f64);
         let mut hit = nearest;
@@ -473,9 +525,51 @@ impl Simulator {
         }
         self.gap = best_gap;
         self.pose = Pose::new(best_pose.x, best_pose.y, wrap_angle(best_pose.theta));
-        self.motors[0].halt();
-        self.motors[1].halt();
         self.free = 0.0;
+        let was_touching = self.contact.is_some();
+        // Already touching before this step: the robot may scrape along the
+        // obstacle — the rest of the step as a translation along the
+        // obstacle's surface (its part into the obstacle removed), or else as
+        // a pure turn, if that is free (the tracks slip; the encoders count
+        // their full travel). The first touch always stops the robot.
+        let mut scraped = false;
+        if was_touching {
+            let rest = 1.0 - lo;
+            let st = arc_step(
+                self.pose.theta,
+                ground[0] * rest,
+                ground[1] * rest,
+                self.config.robot.track_width,
+            );
+            // Slide: the translation less its part into the obstacle.
+            let mut d = Vec2::new(st.dx, st.dy);
+            if let Some((_, point)) = hit {
+                if let Some(n) = (self.pose.position() - point).normalized() {
+                    let into = d.dot(n);
+                    if into < 0.0 {
+                        d -= n * into;
+                    }
+                }
+            }
+            let slide = Pose::new(self.pose.x + d.x, self.pose.y + d.y, self.pose.theta);
+            let turn = Pose::new(self.pose.x, self.pose.y, self.pose.theta + st.dtheta);
+            for cand in [slide, turn] {
+                if cand == self.pose {
+                    continue;
+                }
+                let c = self.clearance_at(cand);
+                if c.distance > 0.0 {
+                    self.pose = Pose::new(cand.x, cand.y, wrap_angle(cand.theta));
+                    self.gap = c.distance;
+                    scraped = true;
+                    break;
+                }
+            }
+        }
+        if !scraped {
+            self.motors[0].halt();
+            self.motors[1].halt();
+        }
         let (obstacle, point) = hit.unwrap_or((
             ObstacleId {
                 kind: ObstacleKind::Wall,
@@ -487,6 +581,11 @@ impl Simulator {
         let is_new = self.contact.is_none_or(|c| c.obstacle != obstacle);
         self.contact = Some(Contact { obstacle, pod });
         if is_new {
+            // A contact with a new obstacle stops the robot, scraping or not.
+            if scraped {
+                self.motors[0].halt();
+                self.motors[1].halt();
+            }
             self.collisions.push(Collision {
                 time: t_end as f64 * 1e-9,
                 x: self.pose.x,
@@ -497,7 +596,11 @@ impl Simulator {
                 pod,
             });
         }
-        lo
+        if scraped {
+            1.0
+        } else {
+            lo
+        }
     }
 
     /// The pod whose looking direction is nearest the bearing of `point`.
@@ -523,6 +626,8 @@ impl Simulator {
             return;
         };
         let new = self.collisions.len() - self.logged_collisions;
+        log.collisions
+            .extend_from_slice(&self.collisions[self.logged_collisions..]);
         self.logged_collisions = self.collisions.len();
         log.records.push(StepRecord {
             time: self.t_ns as f64 * 1e-9,

@@ -24,17 +24,19 @@ pub struct GuiArgs {
     /// Allow a non-loopback --bind; the page then needs an access token.
     #[arg(long)]
     pub allow_remote: bool,
+    /// Folder with tracing.fcl, avoidance.fcl and weight.fcl to use instead
+    /// of the built-in thesis controllers.
+    #[arg(long, value_name = "DIR")]
+    pub controller: Option<PathBuf>,
 }
 
 /// Run the subcommand: check everything, bind, print the URL, serve.
 pub fn run(args: GuiArgs) -> anyhow::Result<()> {
     let access = Access::for_bind(args.bind, args.allow_remote)?;
+    let (mut engine, scene) = Engine::open(args.scenario.clone(), args.controller.as_deref())?;
     if let Some(robot) = &args.robot {
-        anyhow::bail!(
-            "--robot {robot}: driving a robot daemon over the link is not wired into the GUI yet"
-        );
+        engine = engine.with_robot(robot)?;
     }
-    let (engine, scene) = Engine::open(args.scenario.clone())?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()
@@ -45,9 +47,16 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
             .await
             .with_context(|| format!("cannot listen on {}", args.bind))?;
         let addr = listener.local_addr()?;
+        // 0.0.0.0 / [::] are not addresses a browser can open: show this
+        // machine's loopback name, and say that any of its addresses works.
+        let shown = if addr.ip().is_unspecified() {
+            SocketAddr::new(std::net::Ipv4Addr::LOCALHOST.into(), addr.port())
+        } else {
+            addr
+        };
         let url = match &access.token {
-            Some(t) => format!("http://{addr}/?token={t}"),
-            None => format!("http://{addr}/"),
+            Some(t) => format!("http://{shown}/?token={t}"),
+            None => format!("http://{shown}/"),
         };
         if !access.loopback {
             eprintln!(
@@ -57,6 +66,13 @@ pub fn run(args: GuiArgs) -> anyhow::Result<()> {
         }
         println!("fuzzynav gui: scenario \"{}\"", scene.name);
         println!("fuzzynav gui: open {url}");
+        if addr.ip().is_unspecified() {
+            println!(
+                "fuzzynav gui: (listening on every interface: from another machine use this \
+                 machine's address instead of {})",
+                shown.ip()
+            );
+        }
         std::io::stdout().flush().ok();
         let hub = Hub::new(Arc::new(engine), scene);
         let app = App {

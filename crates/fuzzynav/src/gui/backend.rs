@@ -28,6 +28,11 @@ pub trait Drive: Send {
     fn step(&mut self) -> Step;
     /// Stop the robot now (motors off) and sum up.
     fn stop(&mut self) -> RunSummary;
+    /// A real robot keeps its own time: runs go at 1× whatever the page
+    /// asks.
+    fn realtime(&self) -> bool {
+        false
+    }
 }
 
 /// Scenario conversion, planning, robots and the fuzzy viewer.
@@ -40,8 +45,9 @@ pub trait Backend: Send + Sync {
     fn controllers(&self) -> Vec<String>;
     /// Plan a path on the scene's mapped obstacles.
     fn plan(&self, scene: &Scene) -> Result<PlanMsg, String>;
-    /// Plan and set up a robot to drive the path.
-    fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String>;
+    /// Plan and set up a robot to drive the path; returns the path it
+    /// will drive.
+    fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String>;
     /// Read scenario TOML into a scene (it becomes the base for the parts
     /// of a scenario the page does not edit).
     fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String>;
@@ -49,13 +55,18 @@ pub trait Backend: Send + Sync {
     fn export_toml(&self, scene: &Scene) -> Result<String, String>;
     /// Membership functions and control surfaces of one controller
     /// (a [`ServerMsg::Fuzzy`]).
-    fn fuzzy(&self, controller: &str, resolution: usize) -> Result<ServerMsg, String>;
+    fn fuzzy(
+        &self,
+        controller: &str,
+        resolution: usize,
+        axes: Option<[usize; 2]>,
+    ) -> Result<ServerMsg, String>;
 }
 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::gui::protocol::{Arena, Obstacle, PoseMsg, ShapeMsg, SonarMsg};
+    use crate::gui::protocol::{Arena, Obstacle, PoseMsg, ShapeMsg};
 
     /// A small scene for tests.
     pub fn scene() -> Scene {
@@ -87,17 +98,30 @@ pub(crate) mod tests {
     /// A backend whose robot drives straight for a set number of cycles.
     pub struct FakeBackend {
         cycles: u64,
+        cycle_s: f64,
     }
 
     impl FakeBackend {
         pub fn new(cycles: u64) -> FakeBackend {
-            FakeBackend { cycles }
+            FakeBackend {
+                cycles,
+                cycle_s: 0.2,
+            }
+        }
+
+        /// Cycles of 0.2 ms instead of 200 ms, for long runs in tests.
+        pub fn fast(cycles: u64) -> FakeBackend {
+            FakeBackend {
+                cycles,
+                cycle_s: 0.0002,
+            }
         }
     }
 
     struct FakeDrive {
         left: u64,
         n: u64,
+        cycle_s: f64,
     }
 
     impl FakeDrive {
@@ -121,11 +145,11 @@ pub(crate) mod tests {
             0.205
         }
         fn cycle_seconds(&self) -> f64 {
-            0.2
+            self.cycle_s
         }
         fn step(&mut self) -> Step {
             if self.left == 0 {
-                return Step::Done(self.summary("arrived"));
+                return Step::Done(self.summary("reached"));
             }
             self.left -= 1;
             self.n += 1;
@@ -138,11 +162,9 @@ pub(crate) mod tests {
                     theta: 0.0,
                 },
                 true_pose: None,
-                sonar: vec![SonarMsg {
-                    reading: 6,
-                    infrared: false,
-                    tactile: false,
-                }],
+                sonar: vec![6],
+                infrared: false,
+                touching: false,
                 k: 0.0,
                 s: 0.0,
                 v: 20.0,
@@ -179,15 +201,20 @@ pub(crate) mod tests {
                 points: vec![a, scene.goal],
                 length: ((scene.goal[0] - a[0]).powi(2) + (scene.goal[1] - a[1]).powi(2)).sqrt(),
                 grown: vec![],
+                free_bounds: [scene.arena.min, scene.arena.max],
                 millis: 0.0,
             })
         }
-        fn start(&self, scene: &Scene) -> Result<Box<dyn Drive>, String> {
-            self.plan(scene)?;
-            Ok(Box::new(FakeDrive {
-                left: self.cycles,
-                n: 0,
-            }))
+        fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
+            let plan = self.plan(scene)?;
+            Ok((
+                plan,
+                Box::new(FakeDrive {
+                    left: self.cycles,
+                    n: 0,
+                    cycle_s: self.cycle_s,
+                }),
+            ))
         }
         fn import_toml(&self, _name: &str, text: &str) -> Result<Scene, String> {
             if text.contains("bad") {
@@ -199,7 +226,12 @@ pub(crate) mod tests {
         fn export_toml(&self, scene: &Scene) -> Result<String, String> {
             Ok(format!("name = {:?}\n", scene.name))
         }
-        fn fuzzy(&self, controller: &str, _resolution: usize) -> Result<ServerMsg, String> {
+        fn fuzzy(
+            &self,
+            controller: &str,
+            _resolution: usize,
+            _axes: Option<[usize; 2]>,
+        ) -> Result<ServerMsg, String> {
             Err(format!("no controller {controller}"))
         }
     }

@@ -10,7 +10,7 @@
 //! trail so far.
 
 use super::backend::{Backend, Drive, Step};
-use super::protocol::{PlanMsg, RunState, RunSummary, Scene, ServerMsg};
+use super::protocol::{PlanMsg, RunState, Scene, ServerMsg};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
@@ -117,14 +117,18 @@ impl Hub {
         if self.lock().run.running {
             return Err("the robot is already running: stop it first".into());
         }
-        self.plan(scene.clone())?;
-        let drive = self.backend.start(&scene)?;
+        let (plan, drive) = self.backend.start(&scene)?;
+        let speed = if drive.realtime() { 1.0 } else { speed };
         let stop = Arc::new(AtomicBool::new(false));
         {
             let mut s = self.lock();
             if s.run.running {
                 return Err("the robot is already running: stop it first".into());
             }
+            s.scene = scene.clone();
+            s.plan = Some(plan.clone());
+            self.broadcast(&ServerMsg::Scene { scene });
+            self.broadcast(&ServerMsg::Plan { plan });
             s.run = RunState {
                 running: true,
                 pods: drive.pods(),
@@ -201,7 +205,8 @@ impl Hub {
     }
 
     /// Summary of the last finished run.
-    pub fn last_summary(&self) -> Option<RunSummary> {
+    #[cfg(test)]
+    pub fn last_summary(&self) -> Option<super::protocol::RunSummary> {
         self.lock().run.summary.clone()
     }
 }
@@ -235,7 +240,7 @@ pub(crate) mod tests {
         };
         assert_eq!(count(&mut a), 20);
         assert_eq!(count(&mut b), 20);
-        assert_eq!(hub.last_summary().unwrap().outcome, "arrived");
+        assert_eq!(hub.last_summary().unwrap().outcome, "reached");
         // A page joining afterwards sees the whole trail.
         let ServerMsg::Snapshot { run, plan, .. } = hub.snapshot() else {
             panic!()
@@ -247,7 +252,7 @@ pub(crate) mod tests {
     #[test]
     fn a_subscriber_that_never_reads_does_not_stall_the_run() {
         let hub = Hub::new(
-            Arc::new(FakeBackend::new(CHANNEL_CAPACITY as u64 * 3)),
+            Arc::new(FakeBackend::fast(CHANNEL_CAPACITY as u64 * 3)),
             scene(),
         );
         let mut idle = hub.subscribe(); // never read until the end

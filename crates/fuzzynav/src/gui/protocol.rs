@@ -141,6 +141,9 @@ pub enum ClientMsg {
         controller: String,
         /// Surface resolution per axis (2..=81).
         resolution: usize,
+        /// Inputs on the surfaces' x and y axes (default: the first two).
+        #[serde(default)]
+        axes: Option<[usize; 2]>,
     },
 }
 
@@ -195,7 +198,11 @@ impl ClientMsg {
             ClientMsg::Fuzzy {
                 controller,
                 resolution,
+                axes,
             } => {
+                if axes.is_some_and(|[x, y]| x == y || x > 64 || y > 64) {
+                    return Err("surface axes must be two different inputs".into());
+                }
                 if controller.is_empty() || controller.len() > 64 {
                     return Err("controller name must be 1..=64 bytes".into());
                 }
@@ -271,17 +278,6 @@ impl Scene {
     }
 }
 
-/// A sonar reading in a telemetry frame.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct SonarMsg {
-    /// Raw 8-bit reading (255 = very close).
-    pub reading: u8,
-    /// Infrared detector sees something.
-    pub infrared: bool,
-    /// Tactile switch pressed.
-    pub tactile: bool,
-}
-
 /// One sensor pod's mounting, sent once per run so the page can draw cones.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PodMsg {
@@ -308,8 +304,13 @@ pub struct Frame {
     pub pose: PoseMsg,
     /// Ground-truth pose (simulator only).
     pub true_pose: Option<PoseMsg>,
-    /// One reading per pod, in pod order.
-    pub sonar: Vec<SonarMsg>,
+    /// One 8-bit sonar reading per pod, in pod order (255 = very close):
+    /// the pilot's input for the pod's side.
+    pub sonar: Vec<u8>,
+    /// Some infrared detector sees something.
+    pub infrared: bool,
+    /// Some tactile switch is pressed.
+    pub touching: bool,
     /// Weight K (0 = tracing, 1 = avoiding).
     pub k: f64,
     /// Steering S (thesis units, about ±85).
@@ -320,7 +321,7 @@ pub struct Frame {
     pub a: f64,
     /// Pilot input D, centimetres.
     pub d: f64,
-    /// `tracing` or `avoiding`.
+    /// `tracing`, `avoiding` or (last frame) `arrived`.
     pub mode: String,
     /// Index of the path segment being traced.
     pub segment: usize,
@@ -334,7 +335,8 @@ pub struct Frame {
 /// How a run ended.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RunSummary {
-    /// `arrived`, `stopped`, `failed` or `timeout`.
+    /// `reached`, `collided`, `stuck`, `timeout` (the mission's verdicts),
+    /// `stopped` or `failed`.
     pub outcome: String,
     /// Human-readable detail.
     pub detail: String,
@@ -359,6 +361,9 @@ pub struct PlanMsg {
     pub length: f64,
     /// Grown (and merged) obstacles the planner saw, as polygons.
     pub grown: Vec<Vec<Point>>,
+    /// Where the robot's centre may be (the arena shrunk by the grown
+    /// walls): lower-left and upper-right corners.
+    pub free_bounds: [Point; 2],
     /// Planning time, milliseconds.
     pub millis: f64,
 }
@@ -482,8 +487,10 @@ pub enum ServerMsg {
         inputs: Vec<VariableMsg>,
         /// Outputs.
         outputs: Vec<VariableMsg>,
-        /// One surface per output over the first two inputs.
+        /// One surface per output over the two chosen inputs.
         surfaces: Vec<SurfaceMsg>,
+        /// The inputs on the surfaces' axes.
+        axes: [usize; 2],
     },
     /// A request failed; nothing changed.
     Error {

@@ -212,7 +212,8 @@ pub async fn handle(app: &App, text: &str) -> Option<ServerMsg> {
             ClientMsg::Fuzzy {
                 controller,
                 resolution,
-            } => hub.backend().fuzzy(&controller, resolution).map(Some),
+                axes,
+            } => hub.backend().fuzzy(&controller, resolution, axes).map(Some),
         }
     })
     .await;
@@ -333,7 +334,7 @@ mod tests {
             telemetry += (ty == "telemetry") as usize;
             types.push(ty.clone());
             if ty == "run_finished" {
-                assert_eq!(v["summary"]["outcome"], "arrived");
+                assert_eq!(v["summary"]["outcome"], "reached");
                 break;
             }
         }
