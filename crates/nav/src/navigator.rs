@@ -9,7 +9,11 @@
 //! 2. segment switching: the next way-point is reached when the robot is
 //!    within the arrival radius (0.2 m, the listing's `2.0` decimetres) of
 //!    it, or has passed the end of the current segment;
-//! 3. when the last way-point is reached: stop the motors, report arrival;
+//! 3. when the last way-point is reached: stop the motors, report arrival.
+//!    A robot pushed aside that passes the end of the final segment outside
+//!    the arrival radius gets one extra leg from where it is back to the
+//!    goal; passing the end of that one counts as arrival, as the listing
+//!    counts any pass of the end;
 //! 4. in avoidance mode: resume from the nearest path segment
 //!    (`fndnearstseg`), and leave avoidance once K < 0.4;
 //! 5. read the pods, compute A, D and the sonar inputs;
@@ -161,6 +165,7 @@ pub struct Navigator {
     layout: Option<SonarLayout>,
     readings: Vec<PodReading>,
     hold: EchoHold,
+    homing: bool,
     cycle: u64,
 }
 
@@ -197,6 +202,7 @@ impl Navigator {
             layout: None,
             readings: Vec::new(),
             hold: EchoHold::new(config.echo_hold_fall),
+            homing: false,
             cycle: 0,
         })
     }
@@ -354,12 +360,23 @@ impl Navigator {
                 break;
             }
             if self.segment + 1 == last && !near {
-                // Past the end of the final segment but not at the goal: keep
-                // tracing it; the pilot turns the robot back onto its line.
+                if self.homing {
+                    // Past the goal a second time: done, as the listing
+                    // (which counts any pass of the end as arrival).
+                    self.segment = last;
+                    break;
+                }
+                // Past the end of the final segment but not within the
+                // arrival radius (an obstacle or a wall pushed the robot
+                // aside): one more leg, from here back to the goal.
+                self.path.insert(last, here);
+                self.segment = last;
+                self.homing = true;
                 break;
             }
             self.segment += 1;
         }
+        let last = self.path.len() - 1;
         if self.segment >= last {
             self.segment = last - 1;
             self.mode = Mode::Arrived;
