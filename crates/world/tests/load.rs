@@ -249,3 +249,53 @@ fn moving_obstacles_follow_their_waypoints() {
         "{msg}"
     );
 }
+
+/// The annotated example in docs/scenario.md, as a user would copy it.
+fn docs_example() -> (String, String) {
+    let doc = include_str!("../../../docs/scenario.md");
+    let after = doc
+        .split_once("## Annotated example")
+        .expect("docs/scenario.md has an annotated example")
+        .1;
+    let block = after
+        .split_once("```toml\n")
+        .expect("the example is a ```toml block")
+        .1
+        .split_once("```")
+        .expect("the block is closed")
+        .0;
+    (doc.to_string(), block.to_string())
+}
+
+#[test]
+fn the_annotated_example_in_the_docs_loads() {
+    let (_, block) = docs_example();
+    let s = Scenario::from_toml_str(&block, "docs/scenario.md")
+        .unwrap_or_else(|e| panic!("the docs example does not load:\n{e}"));
+    assert_eq!(s.name, "example");
+    assert_eq!(s.known.len(), 3);
+    assert_eq!(s.unmapped.len(), 1);
+    assert_eq!(s.moving.len(), 1);
+    // The example spells out every [sim] key with its default value.
+    assert_eq!(s.sim, fuzzynav_world::SimSettings::default());
+}
+
+#[test]
+fn every_sim_key_is_documented_in_the_scenario_reference() {
+    let (doc, block) = docs_example();
+    let keys = toml::Value::try_from(fuzzynav_world::SimSettings::default()).unwrap();
+    let keys = keys.as_table().unwrap();
+    assert!(keys.len() >= 18, "SimSettings has {} keys", keys.len());
+    for key in keys.keys() {
+        assert!(
+            doc.contains(&format!("`sim.{key}`")),
+            "docs/scenario.md's key table lacks `sim.{key}`"
+        );
+        assert!(
+            block
+                .lines()
+                .any(|l| l.trim_start().starts_with(&format!("{key} ="))),
+            "docs/scenario.md's annotated example lacks `{key}`"
+        );
+    }
+}
