@@ -165,3 +165,18 @@ fn a_bad_output_name_is_refused_before_anything() {
     assert!(!ok);
     assert!(err.contains("cannot read scenario"), "{err}");
 }
+
+#[test]
+fn an_unreadable_file_says_why_once() {
+    let d = scratch("unreadable");
+    for (path, why) in [
+        (d.join("missing.toml"), "No such file or directory"),
+        (d.clone(), "directory"),
+    ] {
+        let (ok, _, err) = run(bin().arg("check").arg(&path));
+        assert!(!ok);
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains("cannot read scenario"), "{err}");
+        assert_eq!(err.matches(why).count(), 1, "the reason once: {err}");
+    }
+}

@@ -84,13 +84,15 @@ impl fmt::Display for Problem {
 #[derive(Debug, Error)]
 pub enum ScenarioError {
     /// The file could not be read.
-    #[error("cannot read scenario {}: {source}", path.display())]
+    // The reason is in the message and deliberately not an error `source`:
+    // callers that print the whole chain (anyhow's `{:#}`) would show it
+    // twice, callers that print only `{}` would lose it.
+    #[error("cannot read scenario {}: {error}", path.display())]
     Io {
         /// The file.
         path: PathBuf,
         /// The operating system's reason.
-        #[source]
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// The file was read but is not a valid scenario. Every problem found
     /// is listed, each with its place in the file.
