@@ -161,6 +161,27 @@ pub enum Swatch {
     Cross,
 }
 
+/// Most grid lines [`SceneFigure::add_grid`] draws across the larger side.
+pub const MAX_GRID_LINES: usize = 1000;
+
+/// Largest side, in pixels, of a figure at its default scale.
+const MAX_DEFAULT_PX: f64 = 4000.0;
+
+/// The grid step for a scene: 1 m, or the next 2–5–10 step that draws
+/// at most about 50 lines across the larger side of a big arena.
+pub fn grid_step(world: Rect) -> f64 {
+    let side = world.width().max(world.height());
+    let mut k = 0;
+    loop {
+        let step = [1.0, 2.0, 5.0][k % 3] * 10f64.powi((k / 3) as i32);
+        // A NaN side (never from a valid scenario) also ends the search.
+        if side.is_nan() || side / step <= 50.0 {
+            return step;
+        }
+        k += 1;
+    }
+}
+
 /// A scene drawing under construction.
 #[derive(Debug, Clone)]
 pub struct SceneFigure {
@@ -180,7 +201,9 @@ impl SceneFigure {
         let side = world.width().max(world.height()).max(1e-3);
         SceneFigure {
             world,
-            scale: (800.0 / side).clamp(10.0, 400.0),
+            // At least 10 px/m so small things stay visible, but never a
+            // figure much larger than the screen (a 1 km arena is 4000 px).
+            scale: (800.0 / side).clamp(10.0, 400.0).min(MAX_DEFAULT_PX / side),
             pad: 40.0,
             legend_width: 190.0,
             title: None,
@@ -391,11 +414,19 @@ impl SceneFigure {
     }
 
     /// Grid lines every `step` metres with labels on the axes.
+    ///
+    /// A step that would draw more than [`MAX_GRID_LINES`] lines across the
+    /// world is coarsened tenfold until it does not (a huge arena must not
+    /// make a huge figure).
     pub fn add_grid(&mut self, step: f64) {
-        if step.is_nan() || step <= 0.0 {
+        if !(step.is_finite() && step > 0.0) {
             return;
         }
         let w = self.world;
+        let mut step = step;
+        while w.width().max(w.height()) / step > MAX_GRID_LINES as f64 {
+            step *= 10.0;
+        }
         let style = Style::line("#e3e3e3", 0.8);
         let label_every = (((w.width().max(w.height()) / step) / 20.0).ceil() as usize).max(1);
         let mut k = (w.min.x / step).ceil() as i64;
@@ -567,8 +598,13 @@ impl SceneFigure {
     /// with their routes) obstacles, the start pose and the goal, legend.
     pub fn of_scenario(s: &Scenario, cspace: Option<&ConfigSpace>) -> SceneFigure {
         let mut f = SceneFigure::new(s.arena.bounds()).with_title(&s.name);
-        f.add_grid(1.0);
-        f.add_legend("1 m grid", &Style::line("#cfcfcf", 1.0), Swatch::Line);
+        let step = grid_step(s.arena.bounds());
+        f.add_grid(step);
+        f.add_legend(
+            &format!("{} m grid", trim_num(step)),
+            &Style::line("#cfcfcf", 1.0),
+            Swatch::Line,
+        );
         if let Some(cs) = cspace {
             let g = styles::grown();
             for o in cs.obstacles() {

@@ -180,3 +180,31 @@ fn an_unreadable_file_says_why_once() {
         assert_eq!(err.matches(why).count(), 1, "the reason once: {err}");
     }
 }
+
+#[test]
+fn a_huge_arena_draws_a_bounded_figure_quickly() {
+    let d = scratch("huge");
+    let text = std::fs::read_to_string(example()).unwrap();
+    for width in ["1e12", "1e300"] {
+        let f = d.join("huge.toml");
+        std::fs::write(&f, text.replace("width = 8.0", &format!("width = {width}"))).unwrap();
+        let out = d.join("huge.svg");
+        let (ok, _, err) = run(bin().arg("draw").arg(&f).arg("--out").arg(&out));
+        assert!(ok, "{err}");
+        // Once this drew 10¹² grid lines (hours and gigabytes).
+        let svg = std::fs::read_to_string(&out).unwrap();
+        assert!(svg.len() < 1_000_000, "{width}: {} bytes", svg.len());
+    }
+    // An explicit scale that would make a gigapixel figure is refused first.
+    let out = d.join("big.png");
+    let (ok, _, err) = run(bin()
+        .arg("draw")
+        .arg(example())
+        .arg("--out")
+        .arg(&out)
+        .arg("--scale")
+        .arg("100000"));
+    assert!(!ok);
+    assert!(err.contains("--scale") && err.contains("px"), "{err}");
+    assert!(!out.exists());
+}

@@ -10,6 +10,10 @@ use fuzzynav_plan::cspace::{ConfigSpace, Nearby};
 use fuzzynav_world::Scenario;
 use std::path::PathBuf;
 
+/// Largest side of a figure drawn with `--scale`, pixels (a PNG this size
+/// already takes 1.6 GB to render).
+const MAX_SCALED_PX: f64 = 20000.0;
+
 /// Arguments of `check`.
 #[derive(clap::Args)]
 pub struct CheckArgs {
@@ -171,6 +175,15 @@ pub fn draw(args: DrawArgs) -> anyhow::Result<()> {
     let (s, cs) = load(&args.scenario)?;
     let mut fig = SceneFigure::of_scenario(&s, (!args.no_grown).then_some(&cs));
     if let Some(k) = args.scale {
+        let side = s.arena.width.max(s.arena.height) * k;
+        if side > MAX_SCALED_PX {
+            bail!(
+                "--scale {k} px/m would draw the {} × {} m arena {side:.0} px wide; at most {MAX_SCALED_PX} px (hint: use --scale {:.3} or less)",
+                s.arena.width,
+                s.arena.height,
+                MAX_SCALED_PX / s.arena.width.max(s.arena.height)
+            );
+        }
         fig = fig.with_scale(k);
     }
     crate::figure::save(&fig.to_svg(), &args.out)?;
