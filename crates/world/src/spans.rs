@@ -67,10 +67,28 @@ impl<'a> Spans<'a> {
 
     /// Paths of every NaN or infinite number in the file.
     pub(crate) fn non_finite(&self) -> Vec<String> {
-        let mut out = Vec::new();
+        self.findings().non_finite
+    }
+
+    /// Paths and lengths of arrays of more than two numbers. Every array
+    /// of numbers in a scenario is an `[x, y]` pair, and serde would
+    /// silently ignore the extra numbers (`[1, 2, 3]` read as `[1, 2]`).
+    pub(crate) fn long_pairs(&self) -> Vec<(String, usize)> {
+        self.findings().long_pairs
+    }
+
+    fn findings(&self) -> Findings {
+        let mut out = Findings::default();
         walk(self.doc.as_item(), String::new(), &mut out);
         out
     }
+}
+
+/// What the walk over the document collects.
+#[derive(Default)]
+struct Findings {
+    non_finite: Vec<String>,
+    long_pairs: Vec<(String, usize)>,
 }
 
 fn join(prefix: &str, key: &str) -> String {
@@ -81,7 +99,7 @@ fn join(prefix: &str, key: &str) -> String {
     }
 }
 
-fn walk(item: &Item, path: String, out: &mut Vec<String>) {
+fn walk(item: &Item, path: String, out: &mut Findings) {
     match item {
         Item::None => {}
         Item::Value(v) => walk_value(v, path, out),
@@ -100,10 +118,14 @@ fn walk(item: &Item, path: String, out: &mut Vec<String>) {
     }
 }
 
-fn walk_value(v: &toml_edit::Value, path: String, out: &mut Vec<String>) {
+fn walk_value(v: &toml_edit::Value, path: String, out: &mut Findings) {
     match v {
-        toml_edit::Value::Float(f) if !f.value().is_finite() => out.push(path),
+        toml_edit::Value::Float(f) if !f.value().is_finite() => out.non_finite.push(path),
         toml_edit::Value::Array(a) => {
+            let number = |x: &toml_edit::Value| x.is_float() || x.is_integer();
+            if a.len() > 2 && a.iter().all(number) {
+                out.long_pairs.push((path.clone(), a.len()));
+            }
             for (i, x) in a.iter().enumerate() {
                 walk_value(x, format!("{path}[{i}]"), out);
             }

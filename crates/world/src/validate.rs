@@ -35,6 +35,13 @@ pub(crate) fn load(text: &str, source: &str) -> Result<Scenario, ScenarioError> 
             "give a finite number (metres, degrees or seconds)",
         );
     }
+    for (path, n) in spans.long_pairs() {
+        v.problem(
+            &path,
+            format!("a point is two numbers [x, y], got {n}"),
+            "write [x, y] in metres; a list of points is [[x, y], …]",
+        );
+    }
     if !v.problems.is_empty() {
         return Err(invalid(v.finish()));
     }

@@ -299,3 +299,17 @@ fn every_sim_key_is_documented_in_the_scenario_reference() {
         );
     }
 }
+
+#[test]
+fn a_point_with_three_numbers_is_rejected_not_truncated() {
+    let text =
+        format!("{BASE}[[known]]\nid = \"box\"\npolygon = [[2, 1.5], [3, 1.5, 7], [3, 2.5]]\n");
+    let (msg, loc) = one_problem(&text);
+    assert!(
+        msg.contains("known[0].polygon[1]") && msg.contains("two numbers [x, y], got 3"),
+        "{msg}"
+    );
+    assert_eq!(loc.unwrap().line, line_of(&text, "polygon ="));
+    let (msg, _) = one_problem(&BASE.replace("goal = [4.0, 3.0]", "goal = [4.0, 3.0, 0.0]"));
+    assert!(msg.contains("goal: a point is two numbers"), "{msg}");
+}
