@@ -100,10 +100,15 @@ impl SimSettings {
     /// scenario is loaded; the field names are keys of the `[sim]` table.
     pub fn check(&self) -> Vec<(&'static str, String, &'static str)> {
         let mut out = Vec::new();
-        if !(self.physics_step > 0.0 && self.physics_step <= 0.2) {
+        // Below 0.1 ms a run takes thousands of steps per control cycle
+        // (10⁻³⁰⁰ s would never finish) for no gain in accuracy.
+        if !(self.physics_step >= 1e-4 && self.physics_step <= 0.2) {
             out.push((
                 "physics_step",
-                format!("physics step {} s must be in (0, 0.2]", self.physics_step),
+                format!(
+                    "physics step {} s must be in [0.0001, 0.2]",
+                    self.physics_step
+                ),
                 "use a step no longer than the 0.2 s control cycle, e.g. 0.01",
             ));
         }

@@ -313,3 +313,16 @@ fn a_point_with_three_numbers_is_rejected_not_truncated() {
     let (msg, _) = one_problem(&BASE.replace("goal = [4.0, 3.0]", "goal = [4.0, 3.0, 0.0]"));
     assert!(msg.contains("goal: a point is two numbers"), "{msg}");
 }
+
+#[test]
+fn a_physics_step_too_short_to_finish_is_rejected() {
+    // 10⁻³⁰⁰ s passed the old (0, 0.2] check and made every run hang.
+    for step in ["1e-300", "0.00001"] {
+        let (msg, _) = one_problem(&format!("{BASE}[sim]\nphysics_step = {step}\n"));
+        assert!(
+            msg.contains("sim.physics_step") && msg.contains("[0.0001, 0.2]"),
+            "{msg}"
+        );
+    }
+    assert!(load(&format!("{BASE}[sim]\nphysics_step = 0.0001\n")).is_ok());
+}
