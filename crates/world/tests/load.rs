@@ -249,3 +249,80 @@ fn moving_obstacles_follow_their_waypoints() {
         "{msg}"
     );
 }
+
+/// The annotated example in docs/scenario.md, as a user would copy it.
+fn docs_example() -> (String, String) {
+    let doc = include_str!("../../../docs/scenario.md");
+    let after = doc
+        .split_once("## Annotated example")
+        .expect("docs/scenario.md has an annotated example")
+        .1;
+    let block = after
+        .split_once("```toml\n")
+        .expect("the example is a ```toml block")
+        .1
+        .split_once("```")
+        .expect("the block is closed")
+        .0;
+    (doc.to_string(), block.to_string())
+}
+
+#[test]
+fn the_annotated_example_in_the_docs_loads() {
+    let (_, block) = docs_example();
+    let s = Scenario::from_toml_str(&block, "docs/scenario.md")
+        .unwrap_or_else(|e| panic!("the docs example does not load:\n{e}"));
+    assert_eq!(s.name, "example");
+    assert_eq!(s.known.len(), 3);
+    assert_eq!(s.unmapped.len(), 1);
+    assert_eq!(s.moving.len(), 1);
+    // The example spells out every [sim] key with its default value.
+    assert_eq!(s.sim, fuzzynav_world::SimSettings::default());
+}
+
+#[test]
+fn every_sim_key_is_documented_in_the_scenario_reference() {
+    let (doc, block) = docs_example();
+    let keys = toml::Value::try_from(fuzzynav_world::SimSettings::default()).unwrap();
+    let keys = keys.as_table().unwrap();
+    assert!(keys.len() >= 18, "SimSettings has {} keys", keys.len());
+    for key in keys.keys() {
+        assert!(
+            doc.contains(&format!("`sim.{key}`")),
+            "docs/scenario.md's key table lacks `sim.{key}`"
+        );
+        assert!(
+            block
+                .lines()
+                .any(|l| l.trim_start().starts_with(&format!("{key} ="))),
+            "docs/scenario.md's annotated example lacks `{key}`"
+        );
+    }
+}
+
+#[test]
+fn a_point_with_three_numbers_is_rejected_not_truncated() {
+    let text =
+        format!("{BASE}[[known]]\nid = \"box\"\npolygon = [[2, 1.5], [3, 1.5, 7], [3, 2.5]]\n");
+    let (msg, loc) = one_problem(&text);
+    assert!(
+        msg.contains("known[0].polygon[1]") && msg.contains("two numbers [x, y], got 3"),
+        "{msg}"
+    );
+    assert_eq!(loc.unwrap().line, line_of(&text, "polygon ="));
+    let (msg, _) = one_problem(&BASE.replace("goal = [4.0, 3.0]", "goal = [4.0, 3.0, 0.0]"));
+    assert!(msg.contains("goal: a point is two numbers"), "{msg}");
+}
+
+#[test]
+fn a_physics_step_too_short_to_finish_is_rejected() {
+    // 10⁻³⁰⁰ s passed the old (0, 0.2] check and made every run hang.
+    for step in ["1e-300", "0.00001"] {
+        let (msg, _) = one_problem(&format!("{BASE}[sim]\nphysics_step = {step}\n"));
+        assert!(
+            msg.contains("sim.physics_step") && msg.contains("[0.0001, 0.2]"),
+            "{msg}"
+        );
+    }
+    assert!(load(&format!("{BASE}[sim]\nphysics_step = 0.0001\n")).is_ok());
+}
