@@ -248,7 +248,7 @@ impl Mission {
             }
         }
         let start = scenario.start();
-        let navigator = Navigator::new(pilot, &path, start, NavigatorConfig::default())
+        let navigator = Navigator::new(pilot, &path, start, navigator_config(scenario))
             .with_context(|| format!("cannot start the navigator on {name}"))?;
         let time_limit = options
             .max_time_s
@@ -937,4 +937,29 @@ pub fn direction_at(path: &[Vec2], s: f64) -> Vec2 {
     (path[n - 1] - path[n - 2])
         .normalized()
         .unwrap_or(Vec2::new(1.0, 0.0))
+}
+
+/// The navigator's settings for this scenario's robot: the Tag robot's
+/// defaults, with dead reckoning using the robot's own track width (a
+/// robot knows its build; the simulator drives with the same width).
+pub fn navigator_config(scenario: &Scenario) -> NavigatorConfig {
+    let mut config = NavigatorConfig::default();
+    config.odometry.track_separation = scenario.robot.track_width;
+    config
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dead_reckoning_uses_the_scenarios_track_width() {
+        let (mut scenario, _) = load_scenario(None, None).unwrap();
+        assert_eq!(
+            navigator_config(&scenario).odometry.track_separation,
+            fuzzynav_hal::constants::TRACK_SEPARATION
+        );
+        scenario.robot.track_width = 0.3;
+        assert_eq!(navigator_config(&scenario).odometry.track_separation, 0.3);
+    }
 }

@@ -23,7 +23,7 @@ use fuzzynav_link::{
     Version, WirePoint,
 };
 use fuzzynav_nav::input::Side;
-use fuzzynav_nav::{CycleReport, Navigator, NavigatorConfig};
+use fuzzynav_nav::{CycleReport, Navigator};
 use fuzzynav_sim::Simulator;
 use fuzzynav_world::Scenario;
 use std::io::Write;
@@ -265,7 +265,12 @@ impl Robot {
             Ok(p) => p,
             Err(e) => return Message::Refused(Refusal::new(RefusalCode::NotNow, format!("{e:#}"))),
         };
-        match Navigator::new(pilot, &path, self.pose, NavigatorConfig::default()) {
+        match Navigator::new(
+            pilot,
+            &path,
+            self.pose,
+            mission::navigator_config(&self.scenario),
+        ) {
             Ok(nav) => {
                 self.nav = Some(nav);
                 self.mode = Mode::Tracing;
