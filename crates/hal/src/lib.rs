@@ -162,3 +162,104 @@ pub trait RobotIo {
     /// Let `duration` pass: a real robot sleeps, a simulator steps its world.
     fn wait(&mut self, duration: Duration) -> Result<(), HalError>;
 }
+
+/// A [`RobotIo`] that passes everything through to `inner` and keeps the
+/// last reading of each pod in `readings`, so telemetry or a local map sees
+/// exactly what the pilot saw — without reading the pods a second time
+/// (which would draw fresh sensor noise and change the run).
+pub struct PodRecorder<'a> {
+    /// The hardware (or simulator) being driven.
+    pub inner: &'a mut dyn RobotIo,
+    /// Last reading of each pod, indexed like [`RobotIo::pod_mounts`].
+    pub readings: &'a mut Vec<PodReading>,
+}
+
+impl RobotIo for PodRecorder<'_> {
+    fn pod_mounts(&self) -> &[PodMount] {
+        self.inner.pod_mounts()
+    }
+    fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
+        let r = self.inner.read_pod(index)?;
+        if self.readings.len() <= index {
+            self.readings.resize(index + 1, PodReading::default());
+        }
+        self.readings[index] = r;
+        Ok(r)
+    }
+    fn read_and_clear_encoders(&mut self) -> Result<EncoderCounts, HalError> {
+        self.inner.read_and_clear_encoders()
+    }
+    fn write_motors(&mut self, command: MotorCommand) -> Result<(), HalError> {
+        self.inner.write_motors(command)
+    }
+    fn now(&self) -> Duration {
+        self.inner.now()
+    }
+    fn wait(&mut self, duration: Duration) -> Result<(), HalError> {
+        self.inner.wait(duration)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Pod `i` reads `10 + i` and counts how often it was read.
+    struct Fake {
+        mounts: Vec<PodMount>,
+        reads: usize,
+    }
+
+    impl RobotIo for Fake {
+        fn pod_mounts(&self) -> &[PodMount] {
+            &self.mounts
+        }
+        fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
+            self.reads += 1;
+            Ok(PodReading {
+                sonar: 10 + index as u8,
+                ..PodReading::default()
+            })
+        }
+        fn read_and_clear_encoders(&mut self) -> Result<EncoderCounts, HalError> {
+            Ok(EncoderCounts::default())
+        }
+        fn write_motors(&mut self, _: MotorCommand) -> Result<(), HalError> {
+            Ok(())
+        }
+        fn now(&self) -> Duration {
+            Duration::ZERO
+        }
+        fn wait(&mut self, _: Duration) -> Result<(), HalError> {
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn pod_recorder_keeps_what_was_read_without_reading_again() {
+        let mount = PodMount {
+            x: 0.0,
+            y: 0.0,
+            direction: 0.0,
+            beam_width: 0.5,
+            max_range: 2.0,
+        };
+        let mut fake = Fake {
+            mounts: vec![mount; 3],
+            reads: 0,
+        };
+        let mut readings = Vec::new();
+        let mut rec = PodRecorder {
+            inner: &mut fake,
+            readings: &mut readings,
+        };
+        assert_eq!(rec.read_pod(2).unwrap().sonar, 12);
+        assert_eq!(rec.read_pod(0).unwrap().sonar, 10);
+        assert_eq!(rec.pod_count(), 3);
+        assert_eq!(fake.reads, 2);
+        assert_eq!(
+            readings.iter().map(|r| r.sonar).collect::<Vec<_>>(),
+            [10, 0, 12]
+        );
+    }
+}

@@ -21,10 +21,8 @@
 //! 3. [`ReplanningNavigator`] hands the new path to a fresh [`Navigator`]
 //!    that starts from the current estimate.
 
-use std::time::Duration;
-
 use fuzzynav_geom::{Shape, Vec2};
-use fuzzynav_hal::{EncoderCounts, HalError, MotorCommand, PodMount, PodReading, RobotIo};
+use fuzzynav_hal::{MotorCommand, PodReading, PodRecorder, RobotIo};
 use fuzzynav_plan::cspace::{CSpaceError, CSpaceSettings, ConfigSpace};
 use fuzzynav_plan::{PlanError, Planner};
 use fuzzynav_world::{Arena, Obstacle};
@@ -303,39 +301,6 @@ pub struct ReplanEvent {
     pub result: Result<Vec<Vec2>, String>,
 }
 
-/// A [`RobotIo`] that passes everything through and keeps the last reading
-/// of each pod, so the local map sees exactly what the pilot saw.
-struct Recorder<'a> {
-    inner: &'a mut dyn RobotIo,
-    readings: &'a mut Vec<PodReading>,
-}
-
-impl RobotIo for Recorder<'_> {
-    fn pod_mounts(&self) -> &[PodMount] {
-        self.inner.pod_mounts()
-    }
-    fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
-        let r = self.inner.read_pod(index)?;
-        if self.readings.len() <= index {
-            self.readings.resize(index + 1, PodReading::default());
-        }
-        self.readings[index] = r;
-        Ok(r)
-    }
-    fn read_and_clear_encoders(&mut self) -> Result<EncoderCounts, HalError> {
-        self.inner.read_and_clear_encoders()
-    }
-    fn write_motors(&mut self, command: MotorCommand) -> Result<(), HalError> {
-        self.inner.write_motors(command)
-    }
-    fn now(&self) -> Duration {
-        self.inner.now()
-    }
-    fn wait(&mut self, duration: Duration) -> Result<(), HalError> {
-        self.inner.wait(duration)
-    }
-}
-
 /// The local map, the monitor and the re-planner around someone's
 /// [`Navigator`]: call [`Replanning::step`] instead of [`Navigator::step`];
 /// after a re-plan the navigator is replaced by one on the new path.
@@ -473,7 +438,7 @@ impl Replanning {
         }
         self.readings.clear();
         let report = {
-            let mut rec = Recorder {
+            let mut rec = PodRecorder {
                 inner: io,
                 readings: &mut self.readings,
             };

@@ -16,7 +16,7 @@ use super::pc::{endpoint, from_wire, Endpoint};
 use crate::mission;
 use anyhow::{bail, Context};
 use fuzzynav_geom::{Pose, Vec2};
-use fuzzynav_hal::{EncoderCounts, HalError, MotorCommand, PodMount, PodReading, RobotIo};
+use fuzzynav_hal::{MotorCommand, PodReading, PodRecorder, RobotIo};
 use fuzzynav_link::transport::{SerialTransport, TcpTransport};
 use fuzzynav_link::{
     MapObject, Message, Mode, Pod, Refusal, RefusalCode, Sensors, Server, Telemetry, Transport,
@@ -74,39 +74,6 @@ pub struct RobotArgs {
 const START_TOLERANCE: f64 = 0.3;
 /// How far outside the arena a map point may lie (rounding, walls), m.
 const ARENA_TOLERANCE: f64 = 0.2;
-
-/// A [`RobotIo`] pass-through that remembers the last reading of each pod,
-/// so telemetry reports exactly what the pilot saw.
-struct Recording<'a> {
-    inner: &'a mut Simulator,
-    last: &'a mut Vec<PodReading>,
-}
-
-impl RobotIo for Recording<'_> {
-    fn pod_mounts(&self) -> &[PodMount] {
-        self.inner.pod_mounts()
-    }
-    fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
-        let r = self.inner.read_pod(index)?;
-        if self.last.len() <= index {
-            self.last.resize(index + 1, PodReading::default());
-        }
-        self.last[index] = r;
-        Ok(r)
-    }
-    fn read_and_clear_encoders(&mut self) -> Result<EncoderCounts, HalError> {
-        self.inner.read_and_clear_encoders()
-    }
-    fn write_motors(&mut self, command: MotorCommand) -> Result<(), HalError> {
-        self.inner.write_motors(command)
-    }
-    fn now(&self) -> Duration {
-        self.inner.now()
-    }
-    fn wait(&mut self, duration: Duration) -> Result<(), HalError> {
-        self.inner.wait(duration)
-    }
-}
 
 /// The robot: simulated hardware, and the navigator once it has a job.
 pub(crate) struct Robot {
@@ -299,9 +266,9 @@ impl Robot {
         let Some(nav) = self.nav.as_mut() else {
             return Ok(());
         };
-        let mut io = Recording {
+        let mut io = PodRecorder {
             inner: &mut self.sim,
-            last: &mut self.pods,
+            readings: &mut self.pods,
         };
         match nav.step(&mut io) {
             Ok(report) => {
