@@ -99,6 +99,7 @@ pub(crate) mod tests {
     pub struct FakeBackend {
         cycles: u64,
         cycle_s: f64,
+        pub realtime: bool,
     }
 
     impl FakeBackend {
@@ -106,6 +107,7 @@ pub(crate) mod tests {
             FakeBackend {
                 cycles,
                 cycle_s: 0.2,
+                realtime: false,
             }
         }
 
@@ -114,6 +116,7 @@ pub(crate) mod tests {
             FakeBackend {
                 cycles,
                 cycle_s: 0.0002,
+                realtime: false,
             }
         }
     }
@@ -122,6 +125,7 @@ pub(crate) mod tests {
         left: u64,
         n: u64,
         cycle_s: f64,
+        realtime: bool,
     }
 
     impl FakeDrive {
@@ -146,6 +150,9 @@ pub(crate) mod tests {
         }
         fn cycle_seconds(&self) -> f64 {
             self.cycle_s
+        }
+        fn realtime(&self) -> bool {
+            self.realtime
         }
         fn step(&mut self) -> Step {
             if self.left == 0 {
@@ -213,6 +220,7 @@ pub(crate) mod tests {
                     left: self.cycles,
                     n: 0,
                     cycle_s: self.cycle_s,
+                    realtime: self.realtime,
                 }),
             ))
         }

@@ -294,6 +294,27 @@ pub(crate) mod tests {
     }
 
     #[test]
+    fn a_real_robot_runs_at_real_time_whatever_the_page_asks() {
+        let mut backend = FakeBackend::new(4);
+        backend.realtime = true;
+        let hub = Hub::new(Arc::new(backend), scene());
+        let mut rx = hub.subscribe();
+        let t0 = Instant::now();
+        hub.start(scene(), 100.0).unwrap();
+        wait_until("run ends", || !hub.running());
+        // 4 cycles of 0.2 s at 1x, not at 100x.
+        assert!(
+            t0.elapsed() >= Duration::from_millis(750),
+            "{:?}",
+            t0.elapsed()
+        );
+        let started = std::iter::from_fn(|| rx.try_recv().ok())
+            .find(|m| m.contains(r#""type":"run_started""#))
+            .unwrap();
+        assert!(started.contains(r#""speed":1.0"#), "{started}");
+    }
+
+    #[test]
     fn a_failed_plan_changes_nothing() {
         let hub = Hub::new(Arc::new(FakeBackend::new(5)), scene());
         let mut bad = scene();
