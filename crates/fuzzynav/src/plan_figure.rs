@@ -1,40 +1,13 @@
-//! Figures of planned paths: the configuration space (grown obstacles over
-//! the real ones), start, goal and one path per panel, panels side by side.
-//! Plain SVG text, saved by `figure::save`.
+//! Figures of planning results: several scene figures (one per planner,
+//! drawn with [`crate::scene_figure::SceneFigure`]) side by side, and the
+//! planner benchmark's bar chart. Plain SVG text, saved by `figure::save`.
 
-use fuzzynav_geom::{Polygon, Rect, Vec2};
 use std::fmt::Write;
 
-/// One panel: a title, a path (or a failure message), and a colour.
-pub struct Panel {
-    /// Heading, e.g. the planner's name.
-    pub title: String,
-    /// Second line: length and time, or the error.
-    pub note: String,
-    /// Way-points, empty when planning failed.
-    pub path: Vec<Vec2>,
-    /// Stroke colour.
-    pub color: &'static str,
-}
-
-/// Colours for panels, in `PlannerKind::ALL` order.
+/// Colours for planners' paths, in `PlannerKind::ALL` order.
 pub const COLORS: [&str; 6] = [
     "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
 ];
-
-/// What every panel shows under its path.
-pub struct Backdrop<'a> {
-    /// Arena bounds.
-    pub arena: Rect,
-    /// Real (workspace) obstacles.
-    pub obstacles: &'a [Polygon],
-    /// Grown configuration-space obstacles.
-    pub grown: &'a [Polygon],
-    /// Start point.
-    pub start: Vec2,
-    /// Goal point.
-    pub goal: Vec2,
-}
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -42,119 +15,44 @@ fn escape(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// Draw `panels` in a grid of `columns`, each `panel_px` wide.
-pub fn draw(backdrop: &Backdrop, panels: &[Panel], columns: usize, panel_px: f64) -> String {
+/// The `width`/`height` attribute of an SVG document's root element.
+fn root_size(svg: &str) -> (f64, f64) {
+    let root = &svg[..svg.find('>').unwrap_or(svg.len())];
+    let attr = |name: &str| {
+        root.split(&format!(" {name}=\""))
+            .nth(1)
+            .and_then(|r| r.split('"').next())
+            .and_then(|v| v.parse::<f64>().ok())
+            .unwrap_or(0.0)
+    };
+    (attr("width"), attr("height"))
+}
+
+/// Lay complete SVG documents out in a grid of `columns`, as nested SVGs.
+pub fn side_by_side(panels: &[String], columns: usize) -> String {
+    if panels.len() == 1 {
+        return panels[0].clone();
+    }
     let columns = columns.clamp(1, panels.len().max(1));
-    let rows = panels.len().div_ceil(columns).max(1);
-    let a = backdrop.arena;
-    let scale = panel_px / a.width().max(a.height());
-    let (pw, ph) = (a.width() * scale, a.height() * scale);
-    let head = 46.0;
-    let gap = 16.0;
-    let width = columns as f64 * (pw + gap) + gap;
-    let height = rows as f64 * (ph + head + gap) + gap;
+    let sizes: Vec<(f64, f64)> = panels.iter().map(|p| root_size(p)).collect();
+    let cw = sizes.iter().map(|s| s.0).fold(0.0, f64::max);
+    let ch = sizes.iter().map(|s| s.1).fold(0.0, f64::max);
+    let rows = panels.len().div_ceil(columns);
+    let (width, height) = (cw * columns as f64, ch * rows as f64);
     let mut s = String::new();
     let _ = writeln!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.1} {height:.1}" font-family="DejaVu Sans">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.0} {height:.0}" font-family="DejaVu Sans">"#
     );
     let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
-    for (k, panel) in panels.iter().enumerate() {
-        let ox = gap + (k % columns) as f64 * (pw + gap);
-        let oy = gap + (k / columns) as f64 * (ph + head + gap) + head;
-        let tx = |p: Vec2| (ox + (p.x - a.min.x) * scale, oy + (a.max.y - p.y) * scale);
-        let poly_path = |poly: &Polygon| {
-            let mut d = String::new();
-            for (i, &p) in poly.vertices().iter().enumerate() {
-                let (x, y) = tx(p);
-                let _ = write!(d, "{}{x:.2},{y:.2} ", if i == 0 { "M" } else { "L" });
-            }
-            d.push('Z');
-            d
-        };
-        let _ = writeln!(
-            s,
-            r#"<text x="{:.1}" y="{:.1}" font-size="15" font-weight="bold">{}</text>"#,
-            ox,
-            oy - 26.0,
-            escape(&panel.title)
-        );
-        // The note in up to two lines that fit the panel.
-        let per_line = (pw / 6.3) as usize;
-        let chars: Vec<char> = panel.note.chars().collect();
-        let lines: Vec<String> = chars
-            .chunks(per_line.max(10))
-            .take(2)
-            .map(|c| c.iter().collect())
-            .collect();
-        for (li, line) in lines.iter().enumerate() {
-            let _ = writeln!(
-                s,
-                r#"<text x="{:.1}" y="{:.1}" font-size="10" fill="{}">{}</text>"#,
-                ox,
-                oy - 16.0 + 12.0 * li as f64 - if lines.len() > 1 { 0.0 } else { -10.0 },
-                if panel.path.is_empty() {
-                    "#b00"
-                } else {
-                    "#333"
-                },
-                escape(line)
-            );
-        }
-        let _ = writeln!(
-            s,
-            r##"<rect x="{ox:.1}" y="{oy:.1}" width="{pw:.1}" height="{ph:.1}" fill="#fafafa" stroke="#444"/>"##
-        );
-        for g in backdrop.grown {
-            let _ = writeln!(
-                s,
-                r##"<path d="{}" fill="#f3d9a4" stroke="#d9a441" stroke-width="0.8"/>"##,
-                poly_path(g)
-            );
-        }
-        for o in backdrop.obstacles {
-            let _ = writeln!(s, r##"<path d="{}" fill="#555"/>"##, poly_path(o));
-        }
-        if panel.path.len() >= 2 {
-            let pts: Vec<String> = panel
-                .path
-                .iter()
-                .map(|&p| {
-                    let (x, y) = tx(p);
-                    format!("{x:.2},{y:.2}")
-                })
-                .collect();
-            let _ = writeln!(
-                s,
-                r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="2.2" stroke-linejoin="round"/>"#,
-                pts.join(" "),
-                panel.color
-            );
-            for &p in &panel.path[1..panel.path.len() - 1] {
-                let (x, y) = tx(p);
-                let _ = writeln!(
-                    s,
-                    r#"<circle cx="{x:.2}" cy="{y:.2}" r="2.5" fill="{}"/>"#,
-                    panel.color
-                );
-            }
-        }
-        let (sx, sy) = tx(backdrop.start);
-        let (gx, gy) = tx(backdrop.goal);
-        let _ = writeln!(
-            s,
-            r##"<circle cx="{sx:.2}" cy="{sy:.2}" r="5" fill="#2a2" stroke="black"/><text x="{:.1}" y="{:.1}" font-size="11">S</text>"##,
-            sx + 7.0,
-            sy + 4.0
-        );
-        let _ = writeln!(
-            s,
-            r##"<rect x="{:.2}" y="{:.2}" width="10" height="10" fill="#c22" stroke="black"/><text x="{:.1}" y="{:.1}" font-size="11">G</text>"##,
-            gx - 5.0,
-            gy - 5.0,
-            gx + 7.0,
-            gy + 4.0
-        );
+    for (k, p) in panels.iter().enumerate() {
+        let (x, y) = ((k % columns) as f64 * cw, (k / columns) as f64 * ch);
+        let body = p
+            .trim_start_matches("<?xml version=\"1.0\" encoding=\"UTF-8\"?>")
+            .trim_start();
+        let nested = body.replacen("<svg ", &format!(r#"<svg x="{x:.0}" y="{y:.0}" "#), 1);
+        s.push_str(&nested);
+        s.push('\n');
     }
     s.push_str("</svg>\n");
     s

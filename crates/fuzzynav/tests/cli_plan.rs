@@ -72,7 +72,7 @@ fn plan_all_draws_every_planner() {
         "quadtree",
     ] {
         assert!(so.contains(&format!("{name}:")), "{so}");
-        assert!(svg.contains(&format!(">{name}<")), "{name} panel missing");
+        assert!(svg.contains(&format!(">{name}: ")), "{name} panel missing");
     }
 }
 

@@ -2,12 +2,13 @@
 //! planner (or all of them) and print way-points, length and planning time;
 //! optionally draw the result.
 
-use crate::plan_figure::{self, Backdrop, Panel};
+use crate::plan_figure;
+use crate::scene_figure::{SceneFigure, Style};
 use anyhow::{bail, Context};
-use fuzzynav_geom::{Polygon, Vec2};
+use fuzzynav_geom::Vec2;
 use fuzzynav_plan::cspace::ConfigSpace;
 use fuzzynav_plan::planner::{parameter_names, planner_from_settings, PlannerKind};
-use fuzzynav_plan::{Path, PlanSpace, Planner};
+use fuzzynav_plan::{Path, Planner};
 use fuzzynav_world::Scenario;
 use serde_json::json;
 use std::path::PathBuf;
@@ -104,7 +105,7 @@ pub fn run(args: PlanArgs) -> anyhow::Result<()> {
         .iter()
         .map(|&k| planner_for(k, &scenario, &sets, strict))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    let (cspace, space) = fuzzynav_plan::bridge::space_from_scenario(&scenario)
+    let (cspace, _) = fuzzynav_plan::bridge::space_from_scenario(&scenario)
         .with_context(|| format!("{}: building the configuration space", scenario.source))?;
     let start = scenario.start().position();
     let outcomes: Vec<Outcome> = kinds
@@ -122,7 +123,7 @@ pub fn run(args: PlanArgs) -> anyhow::Result<()> {
         .collect();
     print_outcomes(&args, &scenario, &outcomes)?;
     if let Some(f) = &args.svg {
-        let svg = figure(&scenario, &space, &outcomes);
+        let svg = figure(&scenario, &cspace, &outcomes);
         crate::figure::save(&svg, f)?;
         if !args.json {
             println!("figure written to {}", f.display());
@@ -198,42 +199,49 @@ fn print_outcomes(
     Ok(())
 }
 
-fn figure(scenario: &Scenario, space: &PlanSpace, outcomes: &[Outcome]) -> String {
-    let obstacles: Vec<Polygon> = scenario
-        .known
-        .iter()
-        .map(|o| o.shape.to_polygon(0.005))
-        .collect();
-    let backdrop = Backdrop {
-        arena: scenario.arena.bounds(),
-        obstacles: &obstacles,
-        grown: space.obstacles(),
-        start: scenario.start().position(),
-        goal: scenario.goal(),
-    };
-    let panels: Vec<Panel> = outcomes
+fn figure(scenario: &Scenario, cspace: &ConfigSpace, outcomes: &[Outcome]) -> String {
+    let panels: Vec<String> = outcomes
         .iter()
         .map(|o| {
             let color = plan_figure::COLORS[PlannerKind::ALL
                 .iter()
                 .position(|k| *k == o.kind)
                 .unwrap_or(0)];
+            let title = match &o.result {
+                Ok(p) => format!("{}: {:.2} m, {:.2} ms", o.kind, p.length, o.seconds * 1e3),
+                Err(_) => format!("{}: failed", o.kind),
+            };
+            let mut f = SceneFigure::of_scenario(scenario, Some(cspace)).with_title(&title);
             match &o.result {
-                Ok(p) => Panel {
-                    title: o.kind.name().to_string(),
-                    note: format!("{:.2} m, {:.2} ms", p.length, o.seconds * 1e3),
-                    path: p.waypoints.clone(),
-                    color,
-                },
-                Err(e) => Panel {
-                    title: o.kind.name().to_string(),
-                    note: e.clone(),
-                    path: Vec::new(),
-                    color,
-                },
+                Ok(p) => f.add_path(&p.waypoints, &Style::line(color, 2.5)),
+                Err(e) => {
+                    // The error, wrapped to a few lines, over the arena.
+                    let a = scenario.arena.bounds();
+                    let words: Vec<&str> = e.split(' ').collect();
+                    let mut lines = vec![String::new()];
+                    for w in words {
+                        if lines.last().is_some_and(|l| l.len() + w.len() > 48) {
+                            lines.push(String::new());
+                        }
+                        let l = lines.last_mut().expect("non-empty");
+                        if !l.is_empty() {
+                            l.push(' ');
+                        }
+                        l.push_str(w);
+                    }
+                    for (i, l) in lines.iter().take(4).enumerate() {
+                        f.add_text(
+                            Vec2::new(a.min.x, a.max.y),
+                            l,
+                            12.0,
+                            (8.0, 18.0 + 15.0 * i as f64),
+                            "#b00000",
+                        );
+                    }
+                }
             }
+            f.to_svg()
         })
         .collect();
-    let columns = if panels.len() > 3 { 3 } else { panels.len() };
-    plan_figure::draw(&backdrop, &panels, columns, 360.0)
+    plan_figure::side_by_side(&panels, 3)
 }
