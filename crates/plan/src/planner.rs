@@ -120,72 +120,9 @@ pub fn check_endpoints(space: &PlanSpace, start: Vec2, goal: Vec2) -> Result<(),
     Ok(())
 }
 
-/// The planners, by name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum PlannerKind {
-    /// Warren's method (the thesis's planner).
-    Warren,
-    /// Visibility graph + A* (shortest).
-    Visibility,
-    /// Grid A* on a rasterised configuration space.
-    Grid,
-    /// Theta* on a rasterised configuration space.
-    Theta,
-    /// Virtual-force-field potential field.
-    Potential,
-    /// Quadtree decomposition + A*.
-    Quadtree,
-}
-
-impl PlannerKind {
-    /// Every planner, in the order figures and tables list them.
-    pub const ALL: [PlannerKind; 6] = [
-        PlannerKind::Warren,
-        PlannerKind::Visibility,
-        PlannerKind::Grid,
-        PlannerKind::Theta,
-        PlannerKind::Potential,
-        PlannerKind::Quadtree,
-    ];
-
-    /// The planner's name.
-    pub fn name(self) -> &'static str {
-        match self {
-            PlannerKind::Warren => "warren",
-            PlannerKind::Visibility => "visibility",
-            PlannerKind::Grid => "grid",
-            PlannerKind::Theta => "theta",
-            PlannerKind::Potential => "potential",
-            PlannerKind::Quadtree => "quadtree",
-        }
-    }
-
-    /// Whether the planner finds a path whenever one exists (at its
-    /// resolution) and proves it when none does.
-    pub fn is_complete(self) -> bool {
-        !matches!(self, PlannerKind::Warren | PlannerKind::Potential)
-    }
-}
-
-impl std::fmt::Display for PlannerKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl std::str::FromStr for PlannerKind {
-    type Err = PlanError;
-    fn from_str(s: &str) -> Result<Self, PlanError> {
-        PlannerKind::ALL
-            .into_iter()
-            .find(|k| k.name().eq_ignore_ascii_case(s.trim()))
-            .ok_or_else(|| {
-                PlanError::BadParameter(format!(
-                    "unknown planner `{s}` (expected one of warren, visibility, grid, theta, potential, quadtree)"
-                ))
-            })
-    }
-}
+/// The planners, by name: the scenario vocabulary's own type, so a
+/// scenario's `[planner] name` needs no conversion.
+pub use fuzzynav_world::PlannerKind;
 
 /// The parameter names [`build_planner`] accepts for `kind`.
 pub fn parameter_names(kind: PlannerKind) -> &'static [&'static str] {
@@ -231,20 +168,6 @@ pub fn parameter_names(kind: PlannerKind) -> &'static [&'static str] {
             "smoothing",
             "min_cell",
         ],
-    }
-}
-
-impl From<fuzzynav_world::PlannerKind> for PlannerKind {
-    fn from(k: fuzzynav_world::PlannerKind) -> Self {
-        use fuzzynav_world::PlannerKind as W;
-        match k {
-            W::Warren => PlannerKind::Warren,
-            W::Visibility => PlannerKind::Visibility,
-            W::Grid => PlannerKind::Grid,
-            W::Theta => PlannerKind::Theta,
-            W::Potential => PlannerKind::Potential,
-            W::Quadtree => PlannerKind::Quadtree,
-        }
     }
 }
 

@@ -65,7 +65,7 @@ mod validate;
 pub use error::{Location, Problem, ScenarioError};
 pub use model::{
     Arena, CircleGrowth, Motion, MovingObstacle, Obstacle, PlannerKind, PlannerSettings, Repeat,
-    Robot, Scenario, SensorPod,
+    Robot, Scenario, SensorPod, UnknownPlanner,
 };
 pub use sim::{degrees, SimSettings, SpecularMode};
 

@@ -238,11 +238,38 @@ impl PlannerKind {
     pub fn from_name(name: &str) -> Option<PlannerKind> {
         PlannerKind::ALL.into_iter().find(|k| k.name() == name)
     }
+
+    /// Whether the planner finds a path whenever one exists (at its
+    /// resolution) and proves it when none does; Warren's method and the
+    /// potential field can fail on solvable maps (thesis ch. 5 §3).
+    pub fn is_complete(self) -> bool {
+        !matches!(self, PlannerKind::Warren | PlannerKind::Potential)
+    }
 }
 
 impl std::fmt::Display for PlannerKind {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())
+    }
+}
+
+/// A planner name that is none of [`PlannerKind::ALL`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "unknown planner `{0}` (expected one of warren, visibility, grid, theta, potential, quadtree)"
+)]
+pub struct UnknownPlanner(pub String);
+
+impl std::str::FromStr for PlannerKind {
+    type Err = UnknownPlanner;
+    /// Parse a name as typed on a command line: surrounding blanks and
+    /// letter case are ignored (files use [`PlannerKind::from_name`], which
+    /// is exact).
+    fn from_str(s: &str) -> Result<Self, UnknownPlanner> {
+        PlannerKind::ALL
+            .into_iter()
+            .find(|k| k.name().eq_ignore_ascii_case(s.trim()))
+            .ok_or_else(|| UnknownPlanner(s.to_owned()))
     }
 }
 

@@ -97,7 +97,7 @@ pub fn run(args: PlanArgs) -> anyhow::Result<()> {
     } else if let Some(name) = &args.planner {
         vec![name.parse::<PlannerKind>()?]
     } else {
-        vec![scenario.planner.name.into()]
+        vec![scenario.planner.name]
     };
     // Build every planner first so bad parameters fail before any work.
     let strict = !args.all;
