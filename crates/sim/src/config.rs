@@ -217,11 +217,11 @@ pub fn pods_from_world(pods: &[fuzzynav_world::SensorPod]) -> Vec<SimPod> {
         .collect()
 }
 
-fn bad(name: &'static str, value: f64, expected: &'static str) -> SimError {
+fn bad(name: &'static str, value: f64, expected: impl Into<String>) -> SimError {
     SimError::Setting {
         name,
         value,
-        expected,
+        expected: expected.into(),
     }
 }
 
@@ -231,8 +231,15 @@ impl SimConfig {
         let d = &self.drive;
         let finite_pos = |v: f64| v.is_finite() && v > 0.0;
         let finite_nonneg = |v: f64| v.is_finite() && v >= 0.0;
-        if !(finite_pos(d.physics_step) && d.physics_step <= 0.2) {
-            return Err(bad("physics_step", d.physics_step, "a step in (0, 0.2] s"));
+        // The scenario's bounds, so a config built in code is held to what
+        // a file is.
+        if !fuzzynav_world::physics_step_ok(d.physics_step) {
+            use fuzzynav_world::{MAX_PHYSICS_STEP, MIN_PHYSICS_STEP};
+            return Err(bad(
+                "physics_step",
+                d.physics_step,
+                format!("a step in [{MIN_PHYSICS_STEP}, {MAX_PHYSICS_STEP}] s"),
+            ));
         }
         if !finite_nonneg(d.motor_time_constant) {
             return Err(bad("motor_time_constant", d.motor_time_constant, "≥ 0 s"));

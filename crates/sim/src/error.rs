@@ -13,7 +13,7 @@ pub enum SimError {
         /// The value given.
         value: f64,
         /// What would be accepted.
-        expected: &'static str,
+        expected: String,
     },
     /// The DAC calibration's points are not increasing.
     #[error("the DAC calibration needs full_count > stop_count and volts_at_full > volts_at_stop")]

@@ -178,3 +178,32 @@ fn collisions_name_the_scenarios_obstacles() {
     };
     assert_eq!(sim.obstacle_name(wall), "wall east");
 }
+
+#[test]
+fn the_simulator_and_the_scenario_agree_on_the_physics_step() {
+    // A step either check accepts, the other accepts too; one set of bounds.
+    let base = scenario("").unwrap();
+    for step in [
+        0.0,
+        1e-300,
+        5e-5,
+        fuzzynav_world::MIN_PHYSICS_STEP,
+        0.01,
+        fuzzynav_world::MAX_PHYSICS_STEP,
+        0.2000001,
+        -0.01,
+        f64::INFINITY,
+    ] {
+        let in_file = scenario(&format!("[sim]\nphysics_step = {step:?}\n")).is_ok();
+        let mut cfg = fuzzynav_sim::SimConfig::from_scenario(&base);
+        cfg.drive.physics_step = step;
+        let in_code = cfg.validate();
+        assert_eq!(in_file, in_code.is_ok(), "step {step}: {in_code:?}");
+        if let Err(e) = in_code {
+            assert!(e.to_string().contains("[0.0001, 0.2] s"), "{e}");
+        }
+    }
+    let mut cfg = fuzzynav_sim::SimConfig::from_scenario(&base);
+    cfg.drive.physics_step = f64::NAN;
+    assert!(cfg.validate().is_err());
+}

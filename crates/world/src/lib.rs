@@ -67,7 +67,9 @@ pub use model::{
     Arena, CircleGrowth, Motion, MovingObstacle, Obstacle, PlannerKind, PlannerSettings, Repeat,
     Robot, Scenario, SensorPod, UnknownPlanner,
 };
-pub use sim::{degrees, SimSettings, SpecularMode};
+pub use sim::{
+    degrees, physics_step_ok, SimSettings, SpecularMode, MAX_PHYSICS_STEP, MIN_PHYSICS_STEP,
+};
 
 use std::path::Path;
 

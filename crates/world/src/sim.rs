@@ -7,6 +7,19 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Shortest physics step accepted, seconds: below 0.1 ms a run takes
+/// thousands of steps per control cycle (10⁻³⁰⁰ s would never finish) for
+/// no gain in accuracy. The simulator's own validation uses the same bound.
+pub const MIN_PHYSICS_STEP: f64 = 1e-4;
+/// Longest physics step accepted, seconds: the pilot's 0.2 s control cycle.
+pub const MAX_PHYSICS_STEP: f64 = 0.2;
+
+/// Whether `step` (seconds) lies in [[`MIN_PHYSICS_STEP`],
+/// [`MAX_PHYSICS_STEP`]] (false for NaN).
+pub fn physics_step_ok(step: f64) -> bool {
+    (MIN_PHYSICS_STEP..=MAX_PHYSICS_STEP).contains(&step)
+}
+
 /// Settings of the simulator (`[sim]` table). Every field has a default.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -100,13 +113,11 @@ impl SimSettings {
     /// scenario is loaded; the field names are keys of the `[sim]` table.
     pub fn check(&self) -> Vec<(&'static str, String, &'static str)> {
         let mut out = Vec::new();
-        // Below 0.1 ms a run takes thousands of steps per control cycle
-        // (10⁻³⁰⁰ s would never finish) for no gain in accuracy.
-        if !(self.physics_step >= 1e-4 && self.physics_step <= 0.2) {
+        if !physics_step_ok(self.physics_step) {
             out.push((
                 "physics_step",
                 format!(
-                    "physics step {} s must be in [0.0001, 0.2]",
+                    "physics step {} s must be in [{MIN_PHYSICS_STEP}, {MAX_PHYSICS_STEP}]",
                     self.physics_step
                 ),
                 "use a step no longer than the 0.2 s control cycle, e.g. 0.01",
