@@ -56,6 +56,7 @@
 
 mod error;
 mod model;
+pub mod number;
 pub mod pods;
 mod raw;
 mod sim;

@@ -5,6 +5,7 @@
 //! still load). Angles are degrees in the file and radians here (see
 //! [`degrees`]).
 
+use crate::number::num;
 use serde::{Deserialize, Serialize};
 
 /// Shortest physics step accepted, seconds: below 0.1 ms a run takes
@@ -118,7 +119,7 @@ impl SimSettings {
                 "physics_step",
                 format!(
                     "physics step {} s must be in [{MIN_PHYSICS_STEP}, {MAX_PHYSICS_STEP}]",
-                    self.physics_step
+                    num(self.physics_step)
                 ),
                 "use a step no longer than the 0.2 s control cycle, e.g. 0.01",
             ));
@@ -128,7 +129,7 @@ impl SimSettings {
                 "motor_time_constant",
                 format!(
                     "motor time constant {} s is negative",
-                    self.motor_time_constant
+                    num(self.motor_time_constant)
                 ),
                 "use 0 for an ideal motor or a small positive value",
             ));
@@ -136,14 +137,14 @@ impl SimSettings {
         if !(0.0..1.0).contains(&self.slip) {
             out.push((
                 "slip",
-                format!("slip {} must be in [0, 1)", self.slip),
+                format!("slip {} must be in [0, 1)", num(self.slip)),
                 "slip is the fraction of track travel lost, e.g. 0.02",
             ));
         }
         if self.sonar_noise < 0.0 {
             out.push((
                 "sonar_noise",
-                format!("sonar noise {} counts is negative", self.sonar_noise),
+                format!("sonar noise {} counts is negative", num(self.sonar_noise)),
                 "use 0 for noise-free sonars",
             ));
         }
@@ -152,7 +153,7 @@ impl SimSettings {
                 "specular_angle",
                 format!(
                     "specular angle {:.1}° must be in [0°, 90°]",
-                    self.specular_angle.to_degrees()
+                    num(self.specular_angle.to_degrees())
                 ),
                 "90 turns specular reflection off",
             ));
@@ -169,7 +170,7 @@ impl SimSettings {
                 "crosstalk_probability",
                 format!(
                     "crosstalk probability {} must be in [0, 1]",
-                    self.crosstalk_probability
+                    num(self.crosstalk_probability)
                 ),
                 "a chance per read, e.g. 0.1",
             );
@@ -184,7 +185,10 @@ impl SimSettings {
         if !(self.sonar_min_range >= 0.0 && self.sonar_min_range.is_finite()) {
             bad(
                 "sonar_min_range",
-                format!("sonar minimum range {} m must be ≥ 0", self.sonar_min_range),
+                format!(
+                    "sonar minimum range {} m must be ≥ 0",
+                    num(self.sonar_min_range)
+                ),
                 "0 for no blind zone",
             );
         }
@@ -200,7 +204,7 @@ impl SimSettings {
                 "infrared_beam_width",
                 format!(
                     "infrared beam width {:.1}° must be in (0°, 360°)",
-                    self.infrared_beam_width.to_degrees()
+                    num(self.infrared_beam_width.to_degrees())
                 ),
                 "infrared beams are narrow, e.g. 5",
             );
@@ -215,14 +219,14 @@ impl SimSettings {
         if !(0.0..=0.5).contains(&self.slip_noise) {
             bad(
                 "slip_noise",
-                format!("slip noise {} must be in [0, 0.5]", self.slip_noise),
+                format!("slip noise {} must be in [0, 0.5]", num(self.slip_noise)),
                 "a standard deviation of the slip fraction, e.g. 0.01",
             );
         }
         if !(0.0..=0.5).contains(&self.speed_noise) {
             bad(
                 "speed_noise",
-                format!("speed noise {} must be in [0, 0.5]", self.speed_noise),
+                format!("speed noise {} must be in [0, 0.5]", num(self.speed_noise)),
                 "a relative standard deviation, e.g. 0.02",
             );
         }
@@ -235,7 +239,8 @@ impl SimSettings {
                 "dac_volts_at_full",
                 format!(
                     "DAC calibration {} V at 0x20 to {} V at 0x55 must rise from ≥ 0 V",
-                    self.dac_volts_at_stop, self.dac_volts_at_full
+                    num(self.dac_volts_at_stop),
+                    num(self.dac_volts_at_full)
                 ),
                 "the thesis assumption is 2 V at 0x20 and 12 V at 0x55",
             );
@@ -243,7 +248,7 @@ impl SimSettings {
         if !(self.grid_cell > 0.0 && self.grid_cell.is_finite()) {
             bad(
                 "grid_cell",
-                format!("grid cell {} m must be > 0", self.grid_cell),
+                format!("grid cell {} m must be > 0", num(self.grid_cell)),
                 "about the size of a typical obstacle, e.g. 0.5",
             );
         }

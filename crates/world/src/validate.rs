@@ -2,6 +2,7 @@
 
 use crate::error::{Location, Problem, ScenarioError};
 use crate::model::*;
+use crate::number::num;
 use crate::pods;
 use crate::raw::*;
 use crate::spans::Spans;
@@ -98,12 +99,53 @@ impl Validator<'_, '_> {
         if value > 0.0 {
             true
         } else {
-            self.problem(path, format!("{what} must be positive, got {value}"), hint);
+            self.problem(
+                path,
+                format!("{what} must be positive, got {}", num(value)),
+                hint,
+            );
             false
         }
     }
 
+    /// An angle in degrees within one turn either way, or a problem at
+    /// `path`: 1e300° is finite but is no heading anyone meant, and its
+    /// sine is noise.
+    fn angle(&mut self, path: &str, what: &str, degrees: f64, hint: &str) -> bool {
+        if degrees.abs() <= 360.0 + 1e-9 {
+            true
+        } else {
+            self.problem(
+                path,
+                format!(
+                    "{what} {}° is more than one turn (must be within [-360°, 360°])",
+                    num(degrees)
+                ),
+                hint,
+            );
+            false
+        }
+    }
+
+    /// A name that is not blank, or a problem at `path`.
+    fn named(&mut self, path: &str, what: &str, name: &str, hint: &str) -> bool {
+        if name.trim().is_empty() {
+            self.problem(path, format!("{what} is empty"), hint);
+            false
+        } else {
+            true
+        }
+    }
+
     fn build(&mut self, raw: RawScenario, source: &str) -> Option<Scenario> {
+        if let Some(n) = &raw.name {
+            self.named(
+                "name",
+                "the scenario's name",
+                n,
+                "give a short name (it titles figures and reports), or leave `name` out to use the file's name",
+            );
+        }
         let arena = self.arena(&raw.arena);
         let mut ids: HashMap<String, String> = HashMap::new();
         let known = self.obstacles("known", &raw.known, &mut ids, arena.as_ref());
@@ -208,10 +250,19 @@ impl Validator<'_, '_> {
                 &p,
                 format!(
                     "rectangle size [{}, {}] must be positive",
-                    r.size[0], r.size[1]
+                    num(r.size[0]),
+                    num(r.size[1])
                 ),
                 "size = [width, height] in metres, before rotation",
             );
+            return None;
+        }
+        if !self.angle(
+            &format!("{path}.rectangle.angle"),
+            "rectangle angle",
+            r.angle,
+            "degrees CCW, e.g. 30",
+        ) {
             return None;
         }
         let rect = Rect::from_center_size(r.center.into(), r.size[0], r.size[1]).ok()?;
@@ -248,7 +299,25 @@ impl Validator<'_, '_> {
                     ),
                     _ => (path.to_string(), "give finite coordinates in metres"),
                 };
-                self.problem(&at, format!("invalid polygon: {e}"), hint);
+                // geom prints the crossing in full; keep absurd coordinates short.
+                let what = match e {
+                    GeomError::SelfIntersection {
+                        edge_a,
+                        edge_b,
+                        x,
+                        y,
+                    } if x.is_finite() && y.is_finite() => format!(
+                        "edges {edge_a} and {edge_b} intersect at ({:.3}, {:.3}): the polygon crosses itself",
+                        num(x),
+                        num(y)
+                    ),
+                    // The crossing's coordinates overflowed: say only which edges.
+                    GeomError::SelfIntersection { edge_a, edge_b, .. } => {
+                        format!("edges {edge_a} and {edge_b} intersect: the polygon crosses itself")
+                    }
+                    e => e.to_string(),
+                };
+                self.problem(&at, format!("invalid polygon: {what}"), hint);
                 None
             }
         }
@@ -294,7 +363,9 @@ impl Validator<'_, '_> {
                         &path,
                         format!(
                             "obstacle `{}` lies entirely outside the {} × {} m arena",
-                            o.id, a.width, a.height
+                            o.id,
+                            num(a.width),
+                            num(a.height)
                         ),
                         "coordinates are metres from the arena's south-west corner",
                     );
@@ -439,8 +510,9 @@ impl Validator<'_, '_> {
                 self.problem(
                     "robot.track_width",
                     format!(
-                        "track width {track_width} m is wider than the footprint ({:.3} m)",
-                        bb.height()
+                        "track width {} m is wider than the footprint ({:.3} m)",
+                        num(track_width),
+                        num(bb.height())
                     ),
                     "the tracks must lie within the footprint",
                 );
@@ -477,7 +549,9 @@ impl Validator<'_, '_> {
                     self.problem(
                         "robot.radius",
                         format!(
-                            "radius {rad} m does not enclose the footprint (it reaches {reach:.3} m from the centre)"
+                            "radius {} m does not enclose the footprint (it reaches {:.3} m from the centre)",
+                            num(rad),
+                            num(reach)
                         ),
                         "leave `radius` out to use the enclosing radius, or enlarge it",
                     );
@@ -487,6 +561,12 @@ impl Validator<'_, '_> {
             }
             None => reach,
         };
+        ok &= self.angle(
+            "robot.start.heading",
+            "start heading",
+            r.start.heading,
+            "degrees CCW from +x (east): 0 faces east, 90 north, -90 or 270 south",
+        );
         let heading = r.start.heading.to_radians();
         let start = Pose::new(
             r.start.x,
@@ -549,6 +629,13 @@ impl Validator<'_, '_> {
                 let mut out = Vec::new();
                 for (i, v) in list.iter().enumerate() {
                     match v.clone().try_into::<RawPod>() {
+                        Ok(p)
+                            if !self.angle(
+                                &format!("robot.pods[{i}].direction"),
+                                "pod direction",
+                                p.direction,
+                                "degrees CCW from the robot's heading: 0 ahead, 90 left, -90 right",
+                            ) => {}
                         Ok(p) => out.push(SensorPod {
                             name: p.name.unwrap_or_else(|| format!("pod{i}")),
                             position: Vec2::new(p.x, p.y),
@@ -582,13 +669,20 @@ impl Validator<'_, '_> {
                     "robot.pods".to_string()
                 }
             };
+            ok &= self.named(
+                &at("name"),
+                "pod name",
+                &p.name,
+                "name the pod (e.g. \"front\") or leave `name` out",
+            );
             let bw = p.beam_width.to_degrees();
             if !(bw > 0.0 && bw < 360.0) {
                 self.problem(
                     &at("beam_width"),
                     format!(
-                        "pod `{}`: beam width {bw}° must be between 0° and 360°",
-                        p.name
+                        "pod `{}`: beam width {}° must be between 0° and 360°",
+                        p.name,
+                        num(bw)
                     ),
                     "the full width of the sonar cone, degrees (typically 15–30)",
                 );
@@ -605,7 +699,8 @@ impl Validator<'_, '_> {
                     &at("infrared_range"),
                     format!(
                         "pod `{}`: infrared range {} m is negative",
-                        p.name, p.infrared_range
+                        p.name,
+                        num(p.infrared_range)
                     ),
                     "metres; 0 means no infrared detector",
                 );
@@ -616,7 +711,9 @@ impl Validator<'_, '_> {
                     &at("x"),
                     format!(
                         "pod `{}` at ({}, {}) lies outside the robot's footprint",
-                        p.name, p.position.x, p.position.y
+                        p.name,
+                        num(p.position.x),
+                        num(p.position.y)
                     ),
                     "pod positions are in the robot frame (x forward, y left, metres) and must be on or inside the footprint",
                 );
@@ -648,7 +745,7 @@ impl Validator<'_, '_> {
             if m < 0.0 {
                 self.problem(
                     "planner.margin",
-                    format!("margin {m} m is negative"),
+                    format!("margin {} m is negative", num(m)),
                     "the safety margin added to the robot radius, metres",
                 );
                 ok = false;
@@ -659,7 +756,7 @@ impl Validator<'_, '_> {
             if e < 0.0 {
                 self.problem(
                     "planner.epsilon",
-                    format!("epsilon {e} m is negative"),
+                    format!("epsilon {} m is negative", num(e)),
                     "how far past an obstacle intermediate goals are pushed, metres",
                 );
                 ok = false;
@@ -671,7 +768,7 @@ impl Validator<'_, '_> {
             if g < 0.0 {
                 self.problem(
                     "planner.merge_gap",
-                    format!("merge gap {g} m is negative"),
+                    format!("merge gap {} m is negative", num(g)),
                     "grown obstacles closer than this are merged; 0 merges only overlapping ones",
                 );
                 ok = false;
@@ -753,7 +850,7 @@ impl Validator<'_, '_> {
         if !pl.arena.contains(p) {
             self.problem(
                 path,
-                format!("start ({}, {}) is outside the arena", p.x, p.y),
+                format!("start ({}, {}) is outside the arena", num(p.x), num(p.y)),
                 "coordinates are metres from the arena's south-west corner",
             );
             return;
@@ -761,7 +858,7 @@ impl Validator<'_, '_> {
         if pl.arena.walls && pl.arena.distance_to_wall(p) < pl.growth {
             self.problem(
                 path,
-                format!("start is {:.3} m from the arena wall, inside the grown wall (robot radius + margin = {:.3} m)", pl.arena.distance_to_wall(p), pl.growth),
+                format!("start is {:.3} m from the arena wall, inside the grown wall (robot radius + margin = {:.3} m)", num(pl.arena.distance_to_wall(p)), num(pl.growth)),
                 "move the start away from the wall",
             );
         }
@@ -777,7 +874,7 @@ impl Validator<'_, '_> {
                     "move the start or the obstacle",
                 );
             } else if d < pl.radius {
-                self.problem(path, format!("the robot would start overlapping unmapped obstacle `{}` ({d:.3} m away, robot radius {:.3} m)", o.id, pl.radius), "move the start or the obstacle");
+                self.problem(path, format!("the robot would start overlapping unmapped obstacle `{}` ({:.3} m away, robot radius {:.3} m)", o.id, num(d), num(pl.radius)), "move the start or the obstacle");
             }
         }
         for m in pl.moving {
@@ -805,7 +902,7 @@ impl Validator<'_, '_> {
         } else if d < growth {
             self.problem(
                 path,
-                format!("{what} lies inside the grown obstacle `{}`: {d:.3} m from it, closer than robot radius + margin ({growth:.3} m)", o.id),
+                format!("{what} lies inside the grown obstacle `{}`: {:.3} m from it, closer than robot radius + margin ({:.3} m)", o.id, num(d), num(growth)),
                 &format!("move the {what} away, or lower planner.margin"),
             );
         }
@@ -818,7 +915,10 @@ impl Validator<'_, '_> {
                 path,
                 format!(
                     "{what} ({}, {}) is outside the {} × {} m arena",
-                    p.x, p.y, pl.arena.width, pl.arena.height
+                    num(p.x),
+                    num(p.y),
+                    num(pl.arena.width),
+                    num(pl.arena.height)
                 ),
                 "coordinates are metres from the arena's south-west corner",
             );
@@ -827,7 +927,7 @@ impl Validator<'_, '_> {
         if pl.arena.walls && pl.arena.distance_to_wall(p) < pl.growth {
             self.problem(
                 path,
-                format!("{what} is {:.3} m from the arena wall, inside the grown wall (robot radius + margin = {:.3} m)", pl.arena.distance_to_wall(p), pl.growth),
+                format!("{what} is {:.3} m from the arena wall, inside the grown wall (robot radius + margin = {:.3} m)", num(pl.arena.distance_to_wall(p)), num(pl.growth)),
                 &format!("move the {what} away from the wall"),
             );
         }

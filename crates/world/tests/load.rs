@@ -326,3 +326,86 @@ fn a_physics_step_too_short_to_finish_is_rejected() {
     }
     assert!(load(&format!("{BASE}[sim]\nphysics_step = 0.0001\n")).is_ok());
 }
+
+#[test]
+fn extreme_numbers_are_written_compactly_in_messages() {
+    // `{}` of 1e300 is a 301-digit number; the user typed `1e300`.
+    let cases = [
+        BASE.replace("goal = [4.0, 3.0]", "goal = [1e300, 3.0]"),
+        BASE.replace("width = 5.0", "width = -1e300"),
+        format!("{BASE}[planner]\nmargin = -1e300\n"),
+        format!("{BASE}[sim]\nphysics_step = 1e300\n"),
+        format!("{BASE}[[known]]\nid = \"r\"\nrectangle = {{ center = [1, 1], size = [-1e300, 1] }}\n"),
+        format!("{BASE}[[known]]\nid = \"bow\"\npolygon = [[0, 0], [1e150, 1e150], [1e150, 0], [0, 1e150]]\n"),
+    ];
+    for text in &cases {
+        let err = load(text).expect_err("rejected").to_string();
+        assert!(
+            err.contains("e300") || err.contains("(5e149, 5e149)"),
+            "{err}"
+        );
+        assert!(!err.contains("00000000"), "number written in full: {err}");
+        assert!(err.len() < 400, "{} chars: {err}", err.len());
+    }
+}
+
+#[test]
+fn an_empty_name_is_rejected_at_its_key() {
+    let text = format!("name = \"\"\n{BASE}");
+    let (msg, loc) = one_problem(&text);
+    assert!(
+        msg.starts_with("t.toml:1:8: name: the scenario's name is empty"),
+        "{msg}"
+    );
+    assert_eq!(loc.map(|l| l.line), Some(1));
+    let (msg, _) = one_problem(&format!("name = \"   \"\n{BASE}"));
+    assert!(msg.contains("name is empty"), "{msg}");
+    assert_eq!(
+        load(&format!("name = \"lab\"\n{BASE}")).unwrap().name,
+        "lab"
+    );
+    // Left out, the name is the file's.
+    assert_eq!(load(BASE).unwrap().name, "t");
+
+    let pods = format!("{BASE}[[robot.pods]]\nname = \"\"\nx = 0.1\ny = 0.0\ndirection = 0\n");
+    let (msg, _) = one_problem(&pods);
+    assert!(
+        msg.contains("robot.pods[0].name: pod name is empty"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn an_angle_beyond_one_turn_is_rejected_at_its_key() {
+    let text = BASE.replace("heading = 0", "heading = 1e300");
+    let (msg, loc) = one_problem(&text);
+    assert!(
+        msg.contains("robot.start.heading: start heading 1e300° is more than one turn"),
+        "{msg}"
+    );
+    let l = loc.expect("located");
+    assert_eq!(l.line, line_of(&text, "heading = 1e300"));
+    assert_eq!(
+        l.column,
+        text.lines().nth(l.line - 1).unwrap().find("1e300").unwrap() + 1
+    );
+    // Every heading within one turn either way is fine, and normalised.
+    for h in ["-360", "-90", "270", "360", "359.9"] {
+        let s = load(&BASE.replace("heading = 0", &format!("heading = {h}"))).unwrap();
+        assert!(s.robot.start.theta.abs() <= std::f64::consts::PI, "{h}");
+    }
+    let rect = format!(
+        "{BASE}[[known]]\nid = \"r\"\nrectangle = {{ center = [3, 1], size = [0.2, 0.2], angle = -720.5 }}\n"
+    );
+    let (msg, _) = one_problem(&rect);
+    assert!(
+        msg.contains("known[0].rectangle.angle: rectangle angle -720.5°"),
+        "{msg}"
+    );
+    let pod = format!("{BASE}[[robot.pods]]\nx = 0.1\ny = 0.0\ndirection = 1e9\n");
+    let (msg, _) = one_problem(&pod);
+    assert!(
+        msg.contains("robot.pods[0].direction: pod direction 1e9°"),
+        "{msg}"
+    );
+}
