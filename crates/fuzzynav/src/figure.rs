@@ -11,6 +11,14 @@
 use anyhow::{bail, Context};
 use std::path::{Path, PathBuf};
 
+/// `text` made safe inside SVG text and attribute values.
+pub fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
 /// Write `svg` to `path`: as-is for `.svg`, rendered for `.png`.
 pub fn save(svg: &str, path: &Path) -> anyhow::Result<()> {
     let bytes = match extension(path).as_deref() {

@@ -6,6 +6,7 @@
 //! the `from_engine` adapters sample an engine into that data, so the
 //! layout code knows nothing of the engine and is easy to test.
 
+use crate::figure::escape;
 use std::fmt::Write as _;
 
 /// One term's curve, sampled: `(x, μ)` points, or a spike at `x` of height `μ`.
@@ -112,13 +113,6 @@ fn tick_label(value: f64, ticks: &[f64]) -> String {
         decimals
     };
     format!("{value:.decimals$}")
-}
-
-fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
 }
 
 /// Membership functions of every variable, one panel each, two columns.

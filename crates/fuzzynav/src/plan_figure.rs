@@ -2,18 +2,13 @@
 //! drawn with [`crate::scene_figure::SceneFigure`]) side by side, and the
 //! planner benchmark's bar chart. Plain SVG text, saved by `figure::save`.
 
+use crate::figure::escape;
 use std::fmt::Write;
 
 /// Colours for planners' paths, in `PlannerKind::ALL` order.
 pub const COLORS: [&str; 6] = [
     "#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
 ];
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
 
 /// The `width`/`height` attribute of an SVG document's root element.
 fn root_size(svg: &str) -> (f64, f64) {

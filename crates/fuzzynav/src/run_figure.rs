@@ -4,246 +4,110 @@
 //! heading, at fixed time steps — so closely spaced lines mean the robot
 //! was slow (thesis ch. 5 §5: "this can be observed from the proximity of
 //! the points taken over constant time intervals").
+//!
+//! Drawn on the scene figure of the scenario ([`SceneFigure::of_scenario`]),
+//! so a run figure has the scale, grid and obstacle styles of `draw` and
+//! `plan`: it fits a bounded size and its grid coarsens past 50 lines, so a
+//! huge arena gives a figure of ordinary size. The simulated run
+//! ([`svg`]) and the PC's view over the link (`cmd::pc`) both go through
+//! [`draw`].
 
-use std::fmt::Write;
-
-use fuzzynav_geom::{Shape, Vec2};
+use fuzzynav_geom::{Pose, Vec2};
 use fuzzynav_nav::Mode;
+use fuzzynav_world::Scenario;
 
 use crate::mission::Mission;
+use crate::scene_figure::{styles, Layer, SceneFigure, Style, Swatch};
 
-/// Pixels per metre.
-const SCALE: f64 = 80.0;
-/// Margin round the arena, pixels.
-const MARGIN: f64 = 40.0;
-/// Space for the title, pixels.
-const TITLE: f64 = 46.0;
 /// Draw the robot every this many control cycles (1 s at 200 ms).
 const EVERY: usize = 5;
 
-struct Canvas {
-    height_m: f64,
+/// What a run figure shows, from whichever side recorded the run.
+pub struct RunDrawing<'a> {
+    /// The scenario run.
+    pub scenario: &'a Scenario,
+    /// The line under the title (outcome, time, planner, sampling).
+    pub subtitle: String,
+    /// The planned path.
+    pub path: &'a [Vec2],
+    /// The robot at fixed time steps, and whether it was avoiding.
+    pub robot: Vec<(Pose, bool)>,
+    /// A thin track (the odometry estimate, or the positions reported
+    /// over the link) and its legend label.
+    pub track: (Vec<Vec2>, &'a str),
+    /// Where the robot ended, marked with a dot.
+    pub end: Option<Vec2>,
 }
 
-impl Canvas {
-    fn x(&self, x: f64) -> f64 {
-        MARGIN + x * SCALE
+/// The run figure as SVG text.
+pub fn draw(d: &RunDrawing) -> String {
+    let s = d.scenario;
+    let mut f = SceneFigure::of_scenario(s, None).with_subtitle(&d.subtitle);
+    f.add_path(d.path, &styles::path());
+    f.add_legend("planned path", &styles::path(), Swatch::Line);
+    let (points, label) = &d.track;
+    if points.len() > 1 {
+        f.add_polyline(Layer::Robot, points, &styles::track());
+        f.add_legend(label, &styles::track(), Swatch::Line);
     }
-    fn y(&self, y: f64) -> f64 {
-        TITLE + MARGIN + (self.height_m - y) * SCALE
-    }
-    fn pt(&self, p: Vec2) -> String {
-        format!("{:.1},{:.1}", self.x(p.x), self.y(p.y))
-    }
-}
-
-fn shape_svg(c: &Canvas, shape: &Shape, style: &str) -> String {
-    match shape {
-        Shape::Circle(circle) => format!(
-            "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{:.1}\" {style}/>",
-            c.x(circle.center.x),
-            c.y(circle.center.y),
-            circle.radius * SCALE
-        ),
-        other => {
-            let poly = other.to_polygon(1e-3);
-            let pts: Vec<String> = poly.vertices().iter().map(|&v| c.pt(v)).collect();
-            format!("<polygon points=\"{}\" {style}/>", pts.join(" "))
+    let width = robot_width(s);
+    for (avoid, style, label) in [
+        (false, styles::trail(), "robot (tracing)"),
+        (true, styles::avoiding(), "robot (avoiding)"),
+    ] {
+        let poses: Vec<Pose> = d
+            .robot
+            .iter()
+            .filter(|(_, a)| *a == avoid)
+            .map(|(p, _)| *p)
+            .collect();
+        if !poses.is_empty() {
+            f.add_robot_trail(&poses, width, &style);
+            f.add_legend(label, &style, Swatch::Line);
         }
     }
+    if let Some(last) = d.end {
+        let r = 4.0 / f.scale();
+        f.add_circle(Layer::Robot, last, r, &Style::filled("#111", "none", 0.0));
+    }
+    f.to_svg()
 }
 
-/// The figure as SVG text.
+/// The figure of a simulated run: true poses every second, the odometry
+/// estimate as a thin line.
 pub fn svg(mission: &Mission) -> String {
-    let s = mission.scenario();
-    let (w, h) = (s.arena.width, s.arena.height);
-    let c = Canvas { height_m: h };
-    let width = 2.0 * MARGIN + w * SCALE;
-    let height = TITLE + 2.0 * MARGIN + h * SCALE + 30.0;
-    let mut out = String::new();
-    let _ = write!(
-        out,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" \
-         viewBox=\"0 0 {width:.0} {height:.0}\" font-family=\"DejaVu Sans\">\n\
-         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
-         <defs><pattern id=\"hatch\" width=\"8\" height=\"8\" patternUnits=\"userSpaceOnUse\" \
-         patternTransform=\"rotate(45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"8\" stroke=\"#c0392b\" \
-         stroke-width=\"2\"/></pattern></defs>\n"
-    );
     let summary = mission.summary();
-    let _ = writeln!(
-        out,
-        "<text x=\"{MARGIN}\" y=\"24\" font-size=\"17\">{}</text>\n\
-         <text x=\"{MARGIN}\" y=\"42\" font-size=\"12\" fill=\"#555\">{} · {:.1} s · {} · 1 m grid · robot drawn every {:.1} s</text>",
-        xml(&s.name),
-        xml(&summary.outcome.describe()),
-        summary.time_s,
-        xml(&summary.planner),
-        EVERY as f64 * fuzzynav_hal::constants::CONTROL_PERIOD
-    );
-    // 1 m grid.
-    for i in 0..=(w.floor() as i64) {
-        let x = c.x(i as f64);
-        let _ = writeln!(
-            out,
-            "<line x1=\"{x:.1}\" y1=\"{:.1}\" x2=\"{x:.1}\" y2=\"{:.1}\" stroke=\"#ddd\" stroke-width=\"1\"/>",
-            c.y(0.0),
-            c.y(h)
-        );
-    }
-    for j in 0..=(h.floor() as i64) {
-        let y = c.y(j as f64);
-        let _ = writeln!(
-            out,
-            "<line x1=\"{:.1}\" y1=\"{y:.1}\" x2=\"{:.1}\" y2=\"{y:.1}\" stroke=\"#ddd\" stroke-width=\"1\"/>",
-            c.x(0.0),
-            c.x(w)
-        );
-    }
-    let _ = writeln!(
-        out,
-        "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"none\" stroke=\"#222\" stroke-width=\"2\"/>",
-        c.x(0.0),
-        c.y(h),
-        w * SCALE,
-        h * SCALE
-    );
-    for o in &s.known {
-        out += &shape_svg(
-            &c,
-            &o.shape,
-            "fill=\"#9aa5b1\" stroke=\"#3d4852\" stroke-width=\"1.5\"",
-        );
-        out.push('\n');
-    }
-    for o in &s.unmapped {
-        out += &shape_svg(
-            &c,
-            &o.shape,
-            "fill=\"url(#hatch)\" stroke=\"#c0392b\" stroke-width=\"2\"",
-        );
-        out.push('\n');
-    }
-    for m in &s.moving {
-        out += &shape_svg(
-            &c,
-            &m.shape,
-            "fill=\"none\" stroke=\"#8e44ad\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"",
-        );
-        out.push('\n');
-    }
-    // Planned path.
-    let pts: Vec<String> = mission.path().iter().map(|&p| c.pt(p)).collect();
-    let _ = writeln!(
-        out,
-        "<polyline points=\"{}\" fill=\"none\" stroke=\"#2471a3\" stroke-width=\"2\" stroke-dasharray=\"8 4\"/>",
-        pts.join(" ")
-    );
-    for &p in mission.path() {
-        let _ = writeln!(
-            out,
-            "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3.5\" fill=\"#2471a3\"/>",
-            c.x(p.x),
-            c.y(p.y)
-        );
-    }
-    // The robot's own estimate of its track, thin.
-    let est: Vec<String> = mission
-        .rows()
-        .iter()
-        .map(|r| c.pt(r.report.pose.position()))
-        .collect();
-    if est.len() > 1 {
-        let _ = writeln!(
-            out,
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"#27ae60\" stroke-width=\"1\" opacity=\"0.8\"/>",
-            est.join(" ")
-        );
-    }
-    // The robot as a line of its width, every EVERY cycles (true pose).
-    let half = 0.5 * robot_width(s);
-    for (i, r) in mission.rows().iter().enumerate() {
-        if i % EVERY != 0 {
-            continue;
-        }
-        let p = r.truth;
-        let left = Vec2::new(p.x - half * p.theta.sin(), p.y + half * p.theta.cos());
-        let right = Vec2::new(p.x + half * p.theta.sin(), p.y - half * p.theta.cos());
-        let colour = match r.report.mode {
-            Mode::Avoiding => "#d35400",
-            _ => "#111",
-        };
-        let _ = writeln!(
-            out,
-            "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{colour}\" stroke-width=\"2\"/>",
-            c.x(left.x),
-            c.y(left.y),
-            c.x(right.x),
-            c.y(right.y)
-        );
-    }
-    if let Some(last) = mission.rows().last() {
-        let p = last.truth;
-        let _ = writeln!(
-            out,
-            "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"4\" fill=\"#111\"/>",
-            c.x(p.x),
-            c.y(p.y)
-        );
-    }
-    // Start and goal.
-    let start = s.start();
-    let tip = Vec2::new(
-        start.x + 0.35 * start.theta.cos(),
-        start.y + 0.35 * start.theta.sin(),
-    );
-    let _ = writeln!(
-        out,
-        "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"#27ae60\" stroke-width=\"3\"/>\n\
-         <circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"6\" fill=\"none\" stroke=\"#27ae60\" stroke-width=\"2.5\"/>",
-        c.x(start.x),
-        c.y(start.y),
-        c.x(tip.x),
-        c.y(tip.y),
-        c.x(start.x),
-        c.y(start.y)
-    );
-    let g = s.goal();
-    let _ = writeln!(
-        out,
-        "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"{:.1}\" fill=\"none\" stroke=\"#c0392b\" stroke-width=\"2\"/>\n\
-         <circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"3\" fill=\"#c0392b\"/>",
-        c.x(g.x),
-        c.y(g.y),
-        0.2 * SCALE,
-        c.x(g.x),
-        c.y(g.y)
-    );
-    // Legend.
-    let ly = height - 16.0;
-    let items = [
-        ("<rect x=\"0\" y=\"-9\" width=\"14\" height=\"10\" fill=\"#9aa5b1\" stroke=\"#3d4852\"/>", "known obstacle"),
-        ("<rect x=\"0\" y=\"-9\" width=\"14\" height=\"10\" fill=\"url(#hatch)\" stroke=\"#c0392b\"/>", "unmapped obstacle"),
-        ("<line x1=\"0\" y1=\"-4\" x2=\"18\" y2=\"-4\" stroke=\"#2471a3\" stroke-width=\"2\" stroke-dasharray=\"6 3\"/>", "planned path"),
-        ("<line x1=\"8\" y1=\"-10\" x2=\"8\" y2=\"2\" stroke=\"#111\" stroke-width=\"2\"/>", "robot (tracing)"),
-        ("<line x1=\"8\" y1=\"-10\" x2=\"8\" y2=\"2\" stroke=\"#d35400\" stroke-width=\"2\"/>", "robot (avoiding)"),
-        ("<line x1=\"0\" y1=\"-4\" x2=\"18\" y2=\"-4\" stroke=\"#27ae60\" stroke-width=\"1\"/>", "odometry estimate"),
-    ];
-    let mut lx = MARGIN;
-    for (icon, label) in items {
-        let _ = writeln!(
-            out,
-            "<g transform=\"translate({lx:.0},{ly:.0})\">{icon}<text x=\"22\" y=\"0\" font-size=\"11\">{label}</text></g>"
-        );
-        lx += 30.0 + 6.2 * label.len() as f64;
-    }
-    out.push_str("</svg>\n");
-    out
+    draw(&RunDrawing {
+        scenario: mission.scenario(),
+        subtitle: format!(
+            "{} · {:.1} s · {} · robot drawn every {:.1} s",
+            summary.outcome.describe(),
+            summary.time_s,
+            summary.planner,
+            EVERY as f64 * fuzzynav_hal::constants::CONTROL_PERIOD
+        ),
+        path: mission.path(),
+        robot: mission
+            .rows()
+            .iter()
+            .step_by(EVERY)
+            .map(|r| (r.truth, r.report.mode == Mode::Avoiding))
+            .collect(),
+        track: (
+            mission
+                .rows()
+                .iter()
+                .map(|r| r.report.pose.position())
+                .collect(),
+            "odometry estimate",
+        ),
+        end: mission.rows().last().map(|r| r.truth.position()),
+    })
 }
 
 /// Width of the robot across its tracks (the footprint's extent along the
 /// robot's y axis).
-fn robot_width(s: &fuzzynav_world::Scenario) -> f64 {
+fn robot_width(s: &Scenario) -> f64 {
     let ys = s.robot.footprint.vertices().iter().map(|v| v.y);
     let (lo, hi) = ys.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), y| {
         (lo.min(y), hi.max(y))
@@ -255,8 +119,79 @@ fn robot_width(s: &fuzzynav_world::Scenario) -> f64 {
     }
 }
 
-fn xml(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mission::{load_pilot, MissionOptions};
+
+    fn run_in(width: f64, height: f64) -> String {
+        let text = format!(
+            "goal = [3.0, 1.0]\n[arena]\nwidth = {width}\nheight = {height}\n\
+             [robot]\nstart = {{ x = 1.0, y = 1.0, heading = 0 }}\n[planner]\nname = \"visibility\"\n"
+        );
+        let s = Scenario::from_toml_str(&text, "t.toml").unwrap();
+        let mut m = Mission::new(
+            &s,
+            "t",
+            load_pilot(None).unwrap(),
+            MissionOptions::default(),
+        )
+        .unwrap();
+        m.run_to_end(|_| {}).unwrap();
+        assert!(m.summary().reached);
+        svg(&m)
+    }
+
+    fn root_size(svg: &str) -> (f64, f64) {
+        let attr = |n: &str| -> f64 {
+            let at = svg.find(&format!(" {n}=\"")).unwrap() + n.len() + 3;
+            svg[at..at + svg[at..].find('"').unwrap()].parse().unwrap()
+        };
+        (attr("width"), attr("height"))
+    }
+
+    fn grid_lines(svg: &str) -> usize {
+        let g = svg.find(r#"<g id="Grid""#).unwrap();
+        svg[g..svg[g..].find("</g>").unwrap() + g]
+            .matches("<polyline")
+            .count()
+    }
+
+    #[test]
+    fn a_run_figure_has_the_thesis_look() {
+        let svg = run_in(6.0, 4.0);
+        // 1 m grid: 7 + 5 lines; the legend says so.
+        assert_eq!(grid_lines(&svg), 12);
+        assert!(svg.contains(">1 m grid<"), "{svg}");
+        for label in [
+            "planned path",
+            "robot (tracing)",
+            "odometry estimate",
+            "goal",
+        ] {
+            assert!(svg.contains(&format!(">{label}<")), "{label}");
+        }
+        assert!(svg.contains("reached the goal"));
+        assert!(svg.contains("robot drawn every 1.0 s"));
+        // Robot lines (at least one per second of the run) on the Robot layer.
+        let robot = svg.find(r#"<g id="Robot""#).unwrap();
+        assert!(svg[robot..].matches("stroke=\"#111\"").count() >= 3);
+        let png = crate::figure::render_png(&svg).unwrap();
+        assert_eq!(&png[1..4], b"PNG");
+    }
+
+    #[test]
+    fn a_huge_arena_gives_a_figure_of_ordinary_size() {
+        // At the old fixed 80 px/m this was 160,000 px wide with 4,002 lines.
+        let svg = run_in(2000.0, 1500.0);
+        let (w, h) = root_size(&svg);
+        assert!(w <= 4500.0 && h <= 4500.0, "{w} × {h} px");
+        assert!(
+            grid_lines(&svg) <= 2 * 51,
+            "{} grid lines",
+            grid_lines(&svg)
+        );
+        assert!(!svg.contains(">1 m grid<"));
+        assert!(svg.len() < 200_000, "{} bytes", svg.len());
+    }
 }

@@ -1,21 +1,20 @@
-// The overlay methods (paths, robot trails, text) are there for the plan,
-// run and campaign commands to draw on a scenario; not all are used yet.
-#![allow(dead_code)]
-
 //! A reusable drawing of a scene: arena, 1 m grid, obstacles, grown
 //! obstacles, start and goal — and layers that other commands draw on
 //! (planned paths, the robot's trail as in thesis figs. 23–32).
 //!
 //! World coordinates (metres, y north) are mapped to screen pixels with y
-//! flipped, in one place ([`SceneFigure::to_screen`]). Elements go into
-//! [`Layer`]s drawn in a fixed order, so an overlay added late still lands
+//! flipped, in one place ([`SceneFigure::to_screen`]), when the SVG is
+//! written — so a scale or title set after drawing still holds for every
+//! element. Elements go into [`Layer`]s drawn in a fixed order, so an overlay added late still lands
 //! above the obstacles and below the legend. Output is SVG text, saved
 //! with `crate::figure::save` as `.svg` or `.png`.
 
+use crate::figure::escape;
 use fuzzynav_geom::{Polygon, Pose, Rect, Shape, Vec2};
 use fuzzynav_plan::cspace::ConfigSpace;
 use fuzzynav_world::{Motion, Scenario};
 use std::fmt::Write as _;
+use std::rc::Rc;
 
 /// Drawing order, bottom to top.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -135,18 +134,26 @@ pub mod styles {
     pub fn grown() -> Style {
         Style::line("#1f5fbf", 1.2).dashed("6 4")
     }
-    /// A planned path.
+    /// A planned path: dashed blue.
     pub fn path() -> Style {
-        Style::line("#8e44ad", 2.0)
+        Style::line("#2471a3", 2.0).dashed("8 4")
     }
     /// The robot's footprint and heading.
     pub fn robot() -> Style {
         Style::filled("#abebc6", "#1e8449", 1.5)
     }
     /// The robot's trail (thesis figs. 23–32: the robot drawn as a line of
-    /// its width at fixed time steps).
+    /// its width at fixed time steps), black while tracing the path.
     pub fn trail() -> Style {
-        Style::line("#1e8449", 1.0)
+        Style::line("#111", 2.0)
+    }
+    /// The trail while avoiding an obstacle: orange.
+    pub fn avoiding() -> Style {
+        Style::line("#d35400", 2.0)
+    }
+    /// A track of positions (odometry estimate, reported positions): thin.
+    pub fn track() -> Style {
+        Style::line("#27ae60", 1.0).with_opacity(0.8)
     }
 }
 
@@ -182,16 +189,59 @@ pub fn grid_step(world: Rect) -> f64 {
     }
 }
 
+/// Where the world lands on the page: fixed only when the SVG is written,
+/// so a scale or title set after drawing still moves every element.
+#[derive(Debug, Clone, Copy)]
+struct Frame {
+    world: Rect,
+    scale: f64,
+    pad: f64,
+    top: f64,
+}
+
+impl Frame {
+    fn screen(&self, p: Vec2) -> (f64, f64) {
+        (
+            self.pad + (p.x - self.world.min.x) * self.scale,
+            self.top + (self.world.max.y - p.y) * self.scale,
+        )
+    }
+
+    fn points_attr(&self, pts: &[Vec2]) -> String {
+        let mut s = String::new();
+        for p in pts {
+            let (x, y) = self.screen(*p);
+            let _ = write!(s, "{x:.2},{y:.2} ");
+        }
+        s.trim_end().to_string()
+    }
+}
+
+/// An element, written to SVG in the final frame.
+type Element = Rc<dyn Fn(&Frame) -> String>;
+
 /// A scene drawing under construction.
-#[derive(Debug, Clone)]
+#[derive(Clone)]
 pub struct SceneFigure {
     world: Rect,
     scale: f64,
     pad: f64,
     legend_width: f64,
     title: Option<String>,
-    layers: Vec<(Layer, String)>,
+    subtitle: Option<String>,
+    layers: Vec<(Layer, Element)>,
     legend: Vec<(String, Style, Swatch)>,
+}
+
+impl std::fmt::Debug for SceneFigure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SceneFigure")
+            .field("world", &self.world)
+            .field("scale", &self.scale)
+            .field("title", &self.title)
+            .field("elements", &self.layers.len())
+            .finish_non_exhaustive()
+    }
 }
 
 impl SceneFigure {
@@ -207,6 +257,7 @@ impl SceneFigure {
             pad: 40.0,
             legend_width: 190.0,
             title: None,
+            subtitle: None,
             layers: Vec::new(),
             legend: Vec::new(),
         }
@@ -226,67 +277,73 @@ impl SceneFigure {
         self
     }
 
+    /// A line of smaller text under the title (what a run did, say).
+    pub fn with_subtitle(mut self, subtitle: &str) -> SceneFigure {
+        self.subtitle = Some(subtitle.to_string());
+        self
+    }
+
     /// Pixels per metre.
     pub fn scale(&self) -> f64 {
         self.scale
     }
 
     fn top(&self) -> f64 {
-        self.pad + if self.title.is_some() { 24.0 } else { 0.0 }
+        self.pad
+            + if self.title.is_some() { 24.0 } else { 0.0 }
+            + if self.subtitle.is_some() { 18.0 } else { 0.0 }
     }
 
-    /// World point → screen pixel (y flipped: north is up).
-    pub fn to_screen(&self, p: Vec2) -> (f64, f64) {
-        (
-            self.pad + (p.x - self.world.min.x) * self.scale,
-            self.top() + (self.world.max.y - p.y) * self.scale,
-        )
-    }
-
-    fn push(&mut self, layer: Layer, element: String) {
-        self.layers.push((layer, element));
-    }
-
-    fn points_attr(&self, pts: &[Vec2]) -> String {
-        let mut s = String::new();
-        for p in pts {
-            let (x, y) = self.to_screen(*p);
-            let _ = write!(s, "{x:.2},{y:.2} ");
+    fn frame(&self) -> Frame {
+        Frame {
+            world: self.world,
+            scale: self.scale,
+            pad: self.pad,
+            top: self.top(),
         }
-        s.trim_end().to_string()
+    }
+
+    /// World point → screen pixel (y flipped: north is up), in the frame
+    /// as it stands now.
+    pub fn to_screen(&self, p: Vec2) -> (f64, f64) {
+        self.frame().screen(p)
+    }
+
+    fn push(&mut self, layer: Layer, element: impl Fn(&Frame) -> String + 'static) {
+        self.layers.push((layer, Rc::new(element)));
     }
 
     /// A closed polygon.
     pub fn add_polygon(&mut self, layer: Layer, polygon: &Polygon, style: &Style) {
-        let e = format!(
-            r#"<polygon points="{}" {}/>"#,
-            self.points_attr(polygon.vertices()),
-            style.attrs()
-        );
-        self.push(layer, e);
+        let (pts, attrs) = (polygon.vertices().to_vec(), style.attrs());
+        self.push(layer, move |f| {
+            format!(r#"<polygon points="{}" {attrs}/>"#, f.points_attr(&pts))
+        });
     }
 
     /// A circle (radius in metres).
     pub fn add_circle(&mut self, layer: Layer, center: Vec2, radius: f64, style: &Style) {
-        let (x, y) = self.to_screen(center);
-        let e = format!(
-            r#"<circle cx="{x:.2}" cy="{y:.2}" r="{:.2}" {}/>"#,
-            radius * self.scale,
-            style.attrs()
-        );
-        self.push(layer, e);
+        let attrs = style.attrs();
+        self.push(layer, move |f| {
+            let (x, y) = f.screen(center);
+            format!(
+                r#"<circle cx="{x:.2}" cy="{y:.2}" r="{:.2}" {attrs}/>"#,
+                radius * f.scale
+            )
+        });
     }
 
     /// An axis-aligned rectangle.
     pub fn add_rect(&mut self, layer: Layer, r: &Rect, style: &Style) {
-        let (x, y) = self.to_screen(Vec2::new(r.min.x, r.max.y));
-        let e = format!(
-            r#"<rect x="{x:.2}" y="{y:.2}" width="{:.2}" height="{:.2}" {}/>"#,
-            r.width() * self.scale,
-            r.height() * self.scale,
-            style.attrs()
-        );
-        self.push(layer, e);
+        let (r, attrs) = (*r, style.attrs());
+        self.push(layer, move |f| {
+            let (x, y) = f.screen(Vec2::new(r.min.x, r.max.y));
+            format!(
+                r#"<rect x="{x:.2}" y="{y:.2}" width="{:.2}" height="{:.2}" {attrs}/>"#,
+                r.width() * f.scale,
+                r.height() * f.scale
+            )
+        });
     }
 
     /// Any obstacle shape.
@@ -303,30 +360,28 @@ impl SceneFigure {
         if points.len() < 2 {
             return;
         }
-        let e = format!(
-            r#"<polyline points="{}" {}/>"#,
-            self.points_attr(points),
-            Style {
-                fill: "none".into(),
-                ..style.clone()
-            }
-            .attrs()
-        );
-        self.push(layer, e);
+        let pts = points.to_vec();
+        let attrs = Style {
+            fill: "none".into(),
+            ..style.clone()
+        }
+        .attrs();
+        self.push(layer, move |f| {
+            format!(r#"<polyline points="{}" {attrs}/>"#, f.points_attr(&pts))
+        });
     }
 
     /// A planned path: the polyline with a dot at every way-point.
     pub fn add_path(&mut self, points: &[Vec2], style: &Style) {
         self.add_polyline(Layer::Paths, points, style);
-        let dot = Style::filled(&style.stroke, "none", 0.0);
-        for p in points {
-            let (x, y) = self.to_screen(*p);
-            let e = format!(
-                r#"<circle cx="{x:.2}" cy="{y:.2}" r="{:.2}" {}/>"#,
-                (style.width * 1.4).max(2.5),
-                dot.attrs()
-            );
-            self.push(Layer::Paths, e);
+        let attrs = Style::filled(&style.stroke, "none", 0.0).attrs();
+        let r = (style.width * 1.4).max(2.5);
+        for &p in points {
+            let attrs = attrs.clone();
+            self.push(Layer::Paths, move |f| {
+                let (x, y) = f.screen(p);
+                format!(r#"<circle cx="{x:.2}" cy="{y:.2}" r="{r:.2}" {attrs}/>"#)
+            });
         }
     }
 
@@ -364,31 +419,30 @@ impl SceneFigure {
         let side = pose.heading().perp() * (reach * 0.3).max(0.05);
         let head = Style::filled(&style.stroke, &style.stroke, 1.0);
         let tri = [tip, tip + back + side, tip + back - side];
-        let e = format!(
-            r#"<polygon points="{}" {}/>"#,
-            self.points_attr(&tri),
-            head.attrs()
-        );
-        self.push(Layer::Robot, e);
+        let attrs = head.attrs();
+        self.push(Layer::Robot, move |f| {
+            format!(r#"<polygon points="{}" {attrs}/>"#, f.points_attr(&tri))
+        });
     }
 
     /// A cross marker with an optional label.
     pub fn add_cross(&mut self, p: Vec2, size_px: f64, label: Option<&str>, style: &Style) {
-        let (x, y) = self.to_screen(p);
         let h = size_px / 2.0;
-        let e = format!(
-            r#"<path d="M{:.2},{:.2} L{:.2},{:.2} M{:.2},{:.2} L{:.2},{:.2}" {}/>"#,
-            x - h,
-            y - h,
-            x + h,
-            y + h,
-            x - h,
-            y + h,
-            x + h,
-            y - h,
-            style.attrs()
-        );
-        self.push(Layer::Markers, e);
+        let attrs = style.attrs();
+        self.push(Layer::Markers, move |f| {
+            let (x, y) = f.screen(p);
+            format!(
+                r#"<path d="M{:.2},{:.2} L{:.2},{:.2} M{:.2},{:.2} L{:.2},{:.2}" {attrs}/>"#,
+                x - h,
+                y - h,
+                x + h,
+                y + h,
+                x - h,
+                y + h,
+                x + h,
+                y - h
+            )
+        });
         if let Some(l) = label {
             self.add_text(p, l, 12.0, (h + 3.0, -h - 3.0), &style.stroke);
         }
@@ -403,14 +457,15 @@ impl SceneFigure {
         offset: (f64, f64),
         colour: &str,
     ) {
-        let (x, y) = self.to_screen(p);
-        let e = format!(
-            r#"<text x="{:.2}" y="{:.2}" font-size="{size_px:.1}" fill="{colour}" font-family="DejaVu Sans">{}</text>"#,
-            x + offset.0,
-            y + offset.1,
-            escape(text)
-        );
-        self.push(Layer::Markers, e);
+        let (text, colour) = (escape(text), colour.to_string());
+        self.push(Layer::Markers, move |f| {
+            let (x, y) = f.screen(p);
+            format!(
+                r#"<text x="{:.2}" y="{:.2}" font-size="{size_px:.1}" fill="{colour}" font-family="DejaVu Sans">{text}</text>"#,
+                x + offset.0,
+                y + offset.1
+            )
+        });
     }
 
     /// Grid lines every `step` metres with labels on the axes.
@@ -438,13 +493,16 @@ impl SceneFigure {
                 &style,
             );
             if k.unsigned_abs() as usize % label_every == 0 {
-                let (sx, sy) = self.to_screen(Vec2::new(x, w.min.y));
-                let e = format!(
-                    r##"<text x="{sx:.2}" y="{:.2}" font-size="11" fill="#666" text-anchor="middle" font-family="DejaVu Sans">{}</text>"##,
-                    sy + 15.0,
-                    trim_num(x)
-                );
-                self.push(Layer::Markers, e); // outside the clipped world
+                let label = trim_num(x);
+                let at = Vec2::new(x, w.min.y);
+                // On the Markers layer: outside the clipped world.
+                self.push(Layer::Markers, move |f| {
+                    let (sx, sy) = f.screen(at);
+                    format!(
+                        r##"<text x="{sx:.2}" y="{:.2}" font-size="11" fill="#666" text-anchor="middle" font-family="DejaVu Sans">{label}</text>"##,
+                        sy + 15.0
+                    )
+                });
             }
             k += 1;
         }
@@ -457,14 +515,16 @@ impl SceneFigure {
                 &style,
             );
             if k.unsigned_abs() as usize % label_every == 0 {
-                let (sx, sy) = self.to_screen(Vec2::new(w.min.x, y));
-                let e = format!(
-                    r##"<text x="{:.2}" y="{:.2}" font-size="11" fill="#666" text-anchor="end" font-family="DejaVu Sans">{}</text>"##,
-                    sx - 5.0,
-                    sy + 4.0,
-                    trim_num(y)
-                );
-                self.push(Layer::Markers, e); // outside the clipped world
+                let label = trim_num(y);
+                let at = Vec2::new(w.min.x, y);
+                self.push(Layer::Markers, move |f| {
+                    let (sx, sy) = f.screen(at);
+                    format!(
+                        r##"<text x="{:.2}" y="{:.2}" font-size="11" fill="#666" text-anchor="end" font-family="DejaVu Sans">{label}</text>"##,
+                        sx - 5.0,
+                        sy + 4.0
+                    )
+                });
             }
             k += 1;
         }
@@ -507,12 +567,22 @@ impl SceneFigure {
                 escape(t)
             );
         }
+        if let Some(t) = &self.subtitle {
+            let y = self.pad + if self.title.is_some() { 14.0 } else { -4.0 };
+            let _ = write!(
+                s,
+                r##"<text x="{:.1}" y="{y:.1}" font-size="12" fill="#555">{}</text>"##,
+                self.pad,
+                escape(t)
+            );
+        }
         // Clip everything drawn in world coordinates to the world rectangle.
         let (x0, y0) = self.to_screen(Vec2::new(self.world.min.x, self.world.max.y));
         let _ = write!(
             s,
             r#"<clipPath id="world"><rect x="{x0:.2}" y="{y0:.2}" width="{w_px:.2}" height="{h_px:.2}"/></clipPath>"#
         );
+        let frame = self.frame();
         for layer in LAYERS {
             let clip = if layer == Layer::Markers {
                 ""
@@ -521,7 +591,7 @@ impl SceneFigure {
             };
             let _ = write!(s, r#"<g id="{layer:?}"{clip}>"#);
             for (_, e) in self.layers.iter().filter(|(l, _)| *l == layer) {
-                s.push_str(e);
+                s.push_str(&e(&frame));
             }
             s.push_str("</g>");
         }
@@ -676,13 +746,6 @@ fn trim_num(v: f64) -> String {
     s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
-fn escape(t: &str) -> String {
-    t.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -694,6 +757,24 @@ mod tests {
         let (x0, y0) = f.to_screen(Vec2::new(0.0, 4.0));
         let (x1, y1) = f.to_screen(Vec2::new(8.0, 0.0));
         assert_eq!((x1 - x0, y1 - y0), (800.0, 400.0));
+    }
+
+    #[test]
+    fn a_scale_or_title_set_after_drawing_moves_what_was_drawn() {
+        // `draw --scale` set the scale after the scene was drawn, and a run
+        // figure's subtitle came after it: both left the early elements
+        // where the old frame put them.
+        let world = Rect::from_corners(Vec2::ZERO, Vec2::new(8.0, 4.0));
+        let mut f = SceneFigure::new(world);
+        f.add_circle(Layer::Known, Vec2::new(2.0, 1.0), 0.5, &styles::known());
+        let f = f.with_scale(40.0).with_title("t").with_subtitle("s");
+        let (x, y) = f.to_screen(Vec2::new(2.0, 1.0));
+        let svg = f.to_svg();
+        assert!(
+            svg.contains(&format!(r#"<circle cx="{x:.2}" cy="{y:.2}" r="20.00""#)),
+            "{svg}"
+        );
+        assert!(svg.contains(">s</text>"));
     }
 
     #[test]

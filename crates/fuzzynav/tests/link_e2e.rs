@@ -64,7 +64,20 @@ fn assert_arrived(out: &Output, dir: &std::path::Path) {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "pc failed:\n{stdout}\n{stderr}");
     assert!(stdout.contains("arrived"), "{stdout}");
-    assert!(dir.join("pc_fig24_unmapped_box.svg").is_file());
+    // The run figure's look (`fuzzynav run`): grid, legend, the robot
+    // drawn as lines of its width from the reported poses.
+    let svg = std::fs::read_to_string(dir.join("pc_fig24_unmapped_box.svg")).unwrap();
+    for label in [
+        "1 m grid",
+        "planned path",
+        "reported position",
+        "robot (tracing)",
+    ] {
+        assert!(
+            svg.contains(&format!(">{label}<")),
+            "no `{label}` in the PC figure"
+        );
+    }
     assert!(dir.join("pc_fig24_unmapped_box.png").is_file());
 }
 

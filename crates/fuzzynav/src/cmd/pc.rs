@@ -373,7 +373,8 @@ fn session<T: Transport>(
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create the output folder {}", args.out.display()))?;
     let stem = args.out.join(format!("pc_{}", file_stem(name)));
-    let written = crate::figure::save_svg_and_png(&figure(scenario, path, &trail), &stem)?;
+    let written =
+        crate::figure::save_svg_and_png(&figure(scenario, path, &trail, &outcome), &stem)?;
     let end = trail.last().map(|f| f.pos);
     println!(
         "{name}: {outcome} after {:.1} s{}; link: {} requests, {} frames, {} retransmissions, {} damaged replies",
@@ -409,73 +410,38 @@ fn file_stem(name: &str) -> String {
         .collect()
 }
 
-/// The run figure from the PC's point of view: arena, known obstacles
-/// (solid), unmapped ones (dashed: the robot meets them, the planner did
-/// not know them), the planned path and the trail the robot reported.
-fn figure(scenario: &Scenario, path: &[Vec2], trail: &[Fix]) -> String {
-    let (w, h) = (scenario.arena.width, scenario.arena.height);
-    let scale = (800.0 / w).min(600.0 / h);
-    let m = 30.0;
-    let (pw, ph) = (w * scale + 2.0 * m, h * scale + 2.0 * m + 24.0);
-    let x = |v: f64| m + v * scale;
-    let y = |v: f64| m + 24.0 + (h - v) * scale;
-    let pts = |ps: &[Vec2]| {
-        ps.iter()
-            .map(|p| format!("{:.1},{:.1}", x(p.x), y(p.y)))
-            .collect::<Vec<_>>()
-            .join(" ")
-    };
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{pw:.0}\" height=\"{ph:.0}\" viewBox=\"0 0 {pw:.0} {ph:.0}\" font-family=\"DejaVu Sans\">\n\
-         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
-         <text x=\"{m}\" y=\"20\" font-size=\"14\">{} — PC view over the link (planned path, reported trail)</text>\n\
-         <rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"none\" stroke=\"black\" stroke-width=\"2\"/>\n",
-        xml(&scenario.name),
-        x(0.0),
-        y(h),
-        w * scale,
-        h * scale
-    );
-    for (obstacles, style) in [
-        (&scenario.known, "fill=\"#9aa5b1\" stroke=\"#3e4c59\""),
-        (
-            &scenario.unmapped,
-            "fill=\"none\" stroke=\"#c0392b\" stroke-dasharray=\"5,3\"",
-        ),
-    ] {
-        for o in obstacles.iter() {
-            let poly = o.shape.to_polygon(0.01);
-            s += &format!("<polygon points=\"{}\" {style}/>\n", pts(poly.vertices()));
+/// The run figure from the PC's point of view: the scenario, the planned
+/// path, the trail of reported positions and — where the telemetry carries
+/// a heading (v2) — the robot as a line of its width once a second, as
+/// `fuzzynav run` draws it.
+fn figure(scenario: &Scenario, path: &[Vec2], trail: &[Fix], outcome: &str) -> String {
+    let mut robot = Vec::new();
+    let mut next_t = 0.0;
+    for f in trail {
+        if let (Some(theta), true) = (f.heading, f.t >= next_t) {
+            robot.push((
+                fuzzynav_geom::Pose::new(f.pos.x, f.pos.y, theta),
+                f.mode == Some(Mode::Avoiding),
+            ));
+            next_t = f.t + 1.0;
         }
     }
-    s += &format!(
-        "<polyline points=\"{}\" fill=\"none\" stroke=\"#2d7ff9\" stroke-width=\"2\" stroke-dasharray=\"8,4\"/>\n",
-        pts(path)
-    );
-    let trail_pts: Vec<Vec2> = trail.iter().map(|f| f.pos).collect();
-    if trail_pts.len() > 1 {
-        s += &format!(
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"#e67e22\" stroke-width=\"2\"/>\n",
-            pts(&trail_pts)
-        );
-    }
-    let start = scenario.start().position();
-    let goal = scenario.goal();
-    s += &format!(
-        "<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"5\" fill=\"#27ae60\"/>\n<circle cx=\"{:.1}\" cy=\"{:.1}\" r=\"6\" fill=\"none\" stroke=\"#c0392b\" stroke-width=\"2\"/>\n",
-        x(start.x),
-        y(start.y),
-        x(goal.x),
-        y(goal.y)
-    );
-    s += "</svg>\n";
-    s
-}
-
-fn xml(t: &str) -> String {
-    t.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+    crate::run_figure::draw(&crate::run_figure::RunDrawing {
+        scenario,
+        subtitle: format!(
+            "PC view over the link · {outcome} after {:.1} s · reported trail{}",
+            trail.last().map_or(0.0, |f| f.t),
+            if robot.is_empty() {
+                ""
+            } else {
+                ", robot drawn every 1 s"
+            }
+        ),
+        path,
+        robot,
+        track: (trail.iter().map(|f| f.pos).collect(), "reported position"),
+        end: trail.last().map(|f| f.pos),
+    })
 }
 
 #[cfg(test)]
