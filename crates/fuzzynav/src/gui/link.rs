@@ -161,7 +161,7 @@ impl Drive for LinkDrive {
         };
         let t = self.began.elapsed().as_secs_f64();
         let n = self.last.as_ref().map_or(0, |f| f.cycle + 1);
-        let frame = match reply {
+        let frame = match &reply {
             Message::Telemetry(tm) => {
                 let (sonar, infrared, touching) = sonar(&tm.sensors);
                 let mode = match tm.mode {
@@ -169,17 +169,6 @@ impl Drive for LinkDrive {
                     WireMode::Arrived => "arrived",
                     _ => "tracing",
                 };
-                match tm.mode {
-                    WireMode::Arrived => self.done = Some(self.summary("reached", String::new())),
-                    WireMode::Failed => {
-                        self.done =
-                            Some(self.summary("failed", "the robot reports a failure".into()))
-                    }
-                    WireMode::Stopped => {
-                        self.done = Some(self.summary("stopped", "the robot stopped".into()))
-                    }
-                    _ => {}
-                }
                 Frame {
                     cycle: u64::from(tm.cycle),
                     t,
@@ -243,6 +232,18 @@ impl Drive for LinkDrive {
             .length();
         }
         self.last = Some(frame.clone());
+        // Judged on this frame's pose (the one that says it ended), not the
+        // one before: the summary's distance to the goal is where it stopped.
+        if let Message::Telemetry(tm) = &reply {
+            self.done = match tm.mode {
+                WireMode::Arrived => Some(self.summary("reached", String::new())),
+                WireMode::Failed => {
+                    Some(self.summary("failed", "the robot reports a failure".into()))
+                }
+                WireMode::Stopped => Some(self.summary("stopped", "the robot stopped".into())),
+                _ => None,
+            };
+        }
         Step::Frame(frame)
     }
     fn stop(&mut self) -> RunSummary {
