@@ -54,6 +54,14 @@ pub fn check_extension(path: &Path) -> anyhow::Result<()> {
     }
 }
 
+/// Check, before any work, that a figure can be written at `path` (given
+/// with option `flag`): a `.svg` or `.png` name, not a folder, in a folder
+/// that is or can be made.
+pub fn check_figure(path: &Path, flag: &str) -> anyhow::Result<()> {
+    check_extension(path)?;
+    crate::files::check_out_file(path, flag)
+}
+
 /// Render SVG text to PNG bytes at its natural size.
 pub fn render_png(svg: &str) -> anyhow::Result<Vec<u8>> {
     let mut options = resvg::usvg::Options {
@@ -83,6 +91,7 @@ fn extension(path: &Path) -> Option<String> {
 }
 
 fn write_file(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    crate::files::check_out_file(path, "cannot write")?;
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("cannot create folder {}", dir.display()))?;

@@ -5,6 +5,7 @@
 
 mod cmd;
 mod figure;
+mod files;
 mod fuzzy_plot;
 mod gui;
 mod mission;
@@ -12,7 +13,7 @@ mod plan_figure;
 mod run_figure;
 mod scene_figure;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 /// Fuzzy-logic mobile-robot navigation (Hunt 1998, and beyond).
 #[derive(Parser)]
@@ -50,8 +51,32 @@ enum Command {
     Gui(cmd::gui::GuiArgs),
 }
 
+/// Let every number option take a negative value (`--scale -5`), so the
+/// subcommand says why it is wrong instead of clap calling it an unknown
+/// argument.
+fn negative_numbers(cmd: clap::Command) -> clap::Command {
+    cmd.allow_negative_numbers(true)
+        .mut_subcommands(negative_numbers)
+}
+
+/// The error and its causes on one line, each cause once: a library error
+/// that already prints its cause in its message (thiserror's `{source}`)
+/// would otherwise show it twice.
+fn one_line(err: &anyhow::Error) -> String {
+    let mut msg = err.to_string();
+    for cause in err.chain().skip(1) {
+        let c = cause.to_string();
+        if !msg.contains(&c) {
+            msg.push_str(": ");
+            msg.push_str(&c);
+        }
+    }
+    msg
+}
+
 fn main() {
-    let cli = Cli::parse();
+    let matches = negative_numbers(Cli::command()).get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
     let result = match cli.command {
         Command::Fuzzy(c) => cmd::fuzzy::run(c),
         Command::Check(a) => cmd::scenario::check(a),
@@ -66,7 +91,7 @@ fn main() {
         Command::Gui(a) => cmd::gui::run(a),
     };
     if let Err(err) = result {
-        eprintln!("error: {err:#}");
+        eprintln!("error: {}", one_line(&err));
         std::process::exit(1);
     }
 }

@@ -171,7 +171,7 @@ fn an_unreadable_file_says_why_once() {
     let d = scratch("unreadable");
     for (path, why) in [
         (d.join("missing.toml"), "No such file or directory"),
-        (d.clone(), "directory"),
+        (d.clone(), "it is a folder, not a file"),
     ] {
         let (ok, _, err) = run(bin().arg("check").arg(&path));
         assert!(!ok);

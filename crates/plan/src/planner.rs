@@ -227,10 +227,14 @@ pub fn build_planner(
     let mut rest = Vec::new();
     for (k, v) in params {
         let v = *v;
-        let bad = || PlanError::BadParameter(format!("{kind}: `{k}` = {v} is out of range"));
+        let n = fuzzynav_world::number::num(v);
+        let bad = || PlanError::BadParameter(format!("{kind}: `{k}` = {n} is out of range"));
         match k.as_str() {
             "max_iterations" if v >= 1.0 => opts.max_iterations = v as usize,
-            "time_limit" if v > 0.0 => opts.time_limit = Some(Duration::from_secs_f64(v)),
+            // try_: 1e300 s (or inf) is no Duration and must not panic.
+            "time_limit" if v > 0.0 => {
+                opts.time_limit = Some(Duration::try_from_secs_f64(v).map_err(|_| bad())?)
+            }
             "shortcut" => opts.shortcut = v != 0.0,
             "smoothing" if v >= 0.0 => opts.smoothing = (v > 0.0).then_some(v),
             "max_iterations" | "time_limit" | "smoothing" => return Err(bad()),
@@ -243,7 +247,8 @@ pub fn build_planner(
             Ok(v)
         } else {
             Err(PlanError::BadParameter(format!(
-                "{kind}: `{k}` must be > 0, got {v}"
+                "{kind}: `{k}` must be > 0, got {}",
+                fuzzynav_world::number::num(v)
             )))
         }
     };

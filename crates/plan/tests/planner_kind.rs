@@ -47,3 +47,16 @@ fn every_kind_has_one_name_that_files_and_the_command_line_share() {
     assert!(e.to_string().contains("unknown planner `astar`"), "{e}");
     assert!(e.to_string().contains("warren, visibility"), "{e}");
 }
+
+#[test]
+fn an_absurd_time_limit_is_a_parameter_error_not_a_panic() {
+    // 1e300 s is no `Duration`: `from_secs_f64` panicked on it.
+    for v in [1e300, f64::INFINITY, f64::NAN, 0.0, -1.0] {
+        let e = build_planner(PlannerKind::Visibility, &[("time_limit".into(), v)])
+            .err()
+            .unwrap_or_else(|| panic!("time_limit = {v} accepted"));
+        assert!(e.to_string().contains("`time_limit`"), "{e}");
+        assert!(e.to_string().len() < 120, "{e}");
+    }
+    assert!(build_planner(PlannerKind::Visibility, &[("time_limit".into(), 3600.0)]).is_ok());
+}

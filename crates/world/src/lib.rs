@@ -84,10 +84,32 @@ impl Scenario {
     /// Read, parse and validate a scenario file.
     pub fn load(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Io {
+        let io = |error| ScenarioError::Io {
             path: path.to_path_buf(),
             error,
+        };
+        if path.is_dir() {
+            return Err(io(std::io::Error::other("it is a folder, not a file")));
+        }
+        let bytes = std::fs::read(path).map_err(io)?;
+        let source = path.display().to_string();
+        let text = String::from_utf8(bytes).map_err(|e| {
+            // Binary data: say where the first byte that is not text lies.
+            let at = e.utf8_error().valid_up_to();
+            let valid = std::str::from_utf8(&e.as_bytes()[..at]).unwrap_or_default();
+            ScenarioError::Invalid {
+                source_name: source.clone(),
+                problems: vec![Problem {
+                    path: String::new(),
+                    location: Some(Location::of_offset(valid, at)),
+                    message: format!(
+                        "not a text file: byte 0x{:02x} at offset {at} is not UTF-8",
+                        e.as_bytes()[at]
+                    ),
+                    hint: Some("a scenario is a TOML text file; see docs/scenario.md".into()),
+                }],
+            }
         })?;
-        Scenario::from_toml_str(&text, &path.display().to_string())
+        Scenario::from_toml_str(&text, &source)
     }
 }

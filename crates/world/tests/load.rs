@@ -409,3 +409,21 @@ fn an_angle_beyond_one_turn_is_rejected_at_its_key() {
         "{msg}"
     );
 }
+
+#[test]
+fn binary_data_and_folders_are_named_not_parsed() {
+    let d = std::env::temp_dir().join(format!("fuzzynav-world-bin-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    let f = d.join("garbage.toml");
+    std::fs::write(&f, b"goal = [1, 2]\nname = \"a\xff\xfe\"\n").unwrap();
+    let e = Scenario::load(&f).unwrap_err().to_string();
+    assert!(
+        e.ends_with(
+            "garbage.toml:2:10: not a text file: byte 0xff at offset 23 is not UTF-8 (hint: a scenario is a TOML text file; see docs/scenario.md)"
+        ),
+        "{e}"
+    );
+    let e = Scenario::load(&d).unwrap_err().to_string();
+    assert!(e.ends_with("it is a folder, not a file"), "{e}");
+    std::fs::remove_dir_all(&d).unwrap();
+}

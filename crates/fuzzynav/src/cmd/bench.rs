@@ -377,10 +377,18 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 
 fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
     if let Some(f) = &a.plot {
-        crate::figure::check_extension(f)?;
+        crate::figure::check_figure(f, "--plot")?;
     }
     if a.n == 0 {
         bail!("--n must be at least 1");
+    }
+    for (flag, v) in [("--growth", a.growth), ("--merge-gap", a.merge_gap)] {
+        if !(v.is_finite() && v >= 0.0) {
+            bail!(
+                "{flag} must be a length ≥ 0 in metres, got {}",
+                fuzzynav_world::number::num(v)
+            );
+        }
     }
     let params = |kind: PlannerKind| -> Vec<(String, f64)> {
         let mut p = vec![("time_limit".to_string(), a.time_limit)];

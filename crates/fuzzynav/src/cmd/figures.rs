@@ -66,6 +66,7 @@ pub struct FiguresArgs {
 
 /// Run the subcommand.
 pub fn run(args: FiguresArgs) -> anyhow::Result<()> {
+    crate::files::check_out_dir(&args.out, "--out")?;
     let pilot = crate::mission::load_pilot(args.controller.as_deref())?;
     // Plan every scenario first: a broken one stops the command before any
     // figure is written.

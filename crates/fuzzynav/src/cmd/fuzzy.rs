@@ -94,8 +94,32 @@ pub fn run(command: FuzzyCommand) -> anyhow::Result<()> {
     }
 }
 
+/// Read an engine file: format from the extension, text checked by
+/// `files::read_text` (a folder or binary data is one clear error), and an
+/// engine with no input or no output refused — nothing could be computed
+/// or drawn from it.
 fn load(path: &Path) -> anyhow::Result<Engine> {
-    Ok(fuzzynav_fuzzy::load_file(path)?)
+    let Some(format) = Format::from_path(path) else {
+        bail!(
+            "{}: cannot tell the engine format from the extension (use .fcl, .fis or .fll)",
+            path.display()
+        );
+    };
+    let text = crate::files::read_text(path, "engine")?;
+    let engine = fuzzynav_fuzzy::load_str(&text, format)
+        .map_err(|e| anyhow::anyhow!("{}:{e}", path.display()))?;
+    for (kind, n) in [
+        ("input", engine.inputs().len()),
+        ("output", engine.outputs().len()),
+    ] {
+        if n == 0 {
+            bail!(
+                "{}: the engine defines no {kind} variable (is the file empty?)",
+                path.display()
+            );
+        }
+    }
+    Ok(engine)
 }
 
 /// `NAME=VALUE` pairs, checked against the engine's inputs.
@@ -117,6 +141,9 @@ fn assignments(engine: &Engine, set: &[String]) -> anyhow::Result<Vec<(usize, f6
             .trim()
             .parse()
             .with_context(|| format!("--set {item}: `{}` is not a number", value.trim()))?;
+        if !value.is_finite() {
+            bail!("--set {item}: give a finite number");
+        }
         if out.iter().any(|(i, _)| *i == index) {
             bail!("--set {item}: `{name}` is set twice");
         }
@@ -170,8 +197,7 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
         bail!("--tolerance must be a number ≥ 0");
     }
     let mut engine = load(&args.engine)?;
-    let text = std::fs::read_to_string(&args.data)
-        .with_context(|| format!("cannot read {}", args.data.display()))?;
+    let text = crate::files::read_text(&args.data, "dataset")?;
     let data = fuzzynav_fuzzy::fld::parse(&text)
         .map_err(|e| anyhow::anyhow!("{}: {e}", args.data.display()))?;
     let column = |name: &str| data.names.iter().position(|n| n == name);
@@ -268,6 +294,7 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
 }
 
 fn convert(args: ConvertArgs) -> anyhow::Result<()> {
+    crate::files::check_out_file(&args.output, "OUTPUT")?;
     let engine = load(&args.input)?;
     let Some(format) = Format::from_path(&args.output) else {
         bail!(
@@ -307,6 +334,7 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
         },
         None => PathBuf::from(args.file.file_stem().unwrap_or_default()),
     };
+    crate::files::check_out_file(&stem.with_extension("svg"), "--out")?;
     // Validate everything before drawing or writing anything.
     let surface = match &args.surface {
         Some(names) => {

@@ -224,6 +224,7 @@ pub fn run(args: PcArgs) -> anyhow::Result<()> {
     if args.poll_ms == 0 {
         bail!("--poll-ms must be at least 1");
     }
+    crate::files::check_out_dir(&args.out, "--out")?;
     let (scenario, name) = mission::load_scenario(args.scenario.as_deref(), None)?;
     let space = mission::plan_space(&scenario)?;
     let (planner, path) = mission::plan_path(&scenario, &space)?;

@@ -43,6 +43,9 @@ fn parse_sets(sets: &[String]) -> anyhow::Result<Vec<(String, f64)>> {
             let (k, v) = s
                 .split_once('=')
                 .with_context(|| format!("--set `{s}`: expected NAME=VALUE"))?;
+            if k.trim().is_empty() {
+                anyhow::bail!("--set `{s}`: the parameter name is missing (NAME=VALUE)");
+            }
             let v: f64 = v
                 .trim()
                 .parse()
@@ -89,7 +92,7 @@ fn planner_for(
 pub fn run(args: PlanArgs) -> anyhow::Result<()> {
     let scenario = Scenario::load(&args.scenario)?;
     if let Some(f) = &args.svg {
-        crate::figure::check_extension(f)?;
+        crate::figure::check_figure(f, "--svg")?;
     }
     let sets = parse_sets(&args.set)?;
     let kinds: Vec<PlannerKind> = if args.all {

@@ -348,7 +348,10 @@ impl Robot {
 /// Run the subcommand.
 pub fn run(args: RobotArgs) -> anyhow::Result<()> {
     if !(args.speed.is_finite() && args.speed > 0.0 && args.speed <= 1000.0) {
-        bail!("--speed must be in (0, 1000], got {}", args.speed);
+        bail!(
+            "--speed must be in (0, 1000], got {}",
+            fuzzynav_world::number::num(args.speed)
+        );
     }
     let listen = match (&args.listen, &args.serial) {
         (None, None) => Some("tcp://127.0.0.1:7010".to_string()),

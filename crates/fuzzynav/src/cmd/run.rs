@@ -51,6 +51,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     // Everything that can be wrong with the input fails here, before any
     // file is written.
     let mut mission = Mission::new(&scenario, &name, pilot, options)?;
+    crate::files::check_out_dir(&args.out, "--out")?;
     if args.replan {
         mission.enable_replanning()?;
     }

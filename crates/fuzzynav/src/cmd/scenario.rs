@@ -40,6 +40,10 @@ pub struct DrawArgs {
 /// Load and validate, then build the configuration space.
 fn load(path: &std::path::Path) -> anyhow::Result<(Scenario, ConfigSpace)> {
     let s = Scenario::load(path)?;
+    // `[planner.options]` are the planner's to judge: build it, so `check`
+    // refuses what `run` would.
+    fuzzynav_plan::planner::planner_from_settings(s.planner.name, &s.planner, s.seed, true)
+        .map_err(|e| anyhow::anyhow!("{}: [planner]: {e}", path.display()))?;
     let cs = ConfigSpace::from_scenario(&s)
         .with_context(|| format!("{}: cannot build the configuration space", path.display()))?;
     // The scenario checks use exact distances; the configuration space
@@ -166,7 +170,7 @@ pub fn check(args: CheckArgs) -> anyhow::Result<()> {
 
 /// Draw a scenario.
 pub fn draw(args: DrawArgs) -> anyhow::Result<()> {
-    crate::figure::check_extension(&args.out)?;
+    crate::figure::check_figure(&args.out, "--out")?;
     if let Some(k) = args.scale {
         if !(k.is_finite() && k > 0.0) {
             bail!("--scale must be a positive number of pixels per metre, got {k}");

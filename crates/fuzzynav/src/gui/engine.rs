@@ -93,8 +93,7 @@ impl Engine {
                  pass a scenario file",
             )?,
         };
-        let text = std::fs::read_to_string(&path)
-            .with_context(|| format!("cannot read scenario {}", path.display()))?;
+        let text = crate::files::read_text(&path, "scenario")?;
         let scenario = Scenario::from_toml_str(&text, &path.display().to_string())
             .map_err(|e| anyhow::anyhow!("{e}"))?;
         Ok((
