@@ -4,11 +4,14 @@
 //!
 //! Why lazy: a full visibility graph costs O(n²) segment tests before the
 //! first step, while A* with the Euclidean heuristic touches few vertices.
-//! Edges are offered in a cheap-to-expensive order: the *tangent* filter
-//! (reduced visibility graph: a shortest path only bends round an obstacle
-//! vertex along lines that touch the obstacle there without entering it), then
-//! a bound test against the best cost known, and only then the segment test.
-//! Exhausting the queue is a proof that no path exists in the graph.
+//! Edges are offered in a cheap-to-expensive order: the graph's own
+//! candidate ranges (whole groups of vertices ruled out at once), the
+//! *tangent* filter (reduced visibility graph: a shortest path only bends
+//! round an obstacle vertex along lines that touch the obstacle there
+//! without entering it), a bound test, and the segment test last — only
+//! when the edge is popped from the queue, so edges that never could
+//! settle a vertex are never tested. Exhausting the queue is a proof that
+//! no path exists in the graph.
 
 use crate::budget::{Budget, BudgetExceeded};
 use std::cmp::Ordering;
@@ -37,24 +40,27 @@ pub trait VisibilityGraph {
     }
 }
 
+/// A queued edge: reach `to` from the closed vertex `from` with cost `g`.
 #[derive(Clone, Copy, PartialEq)]
-struct Node {
+struct Entry {
     f: f64,
     g: f64,
-    idx: usize,
+    from: usize,
+    to: usize,
 }
-impl Eq for Node {}
-impl Ord for Node {
+impl Eq for Entry {}
+impl Ord for Entry {
     fn cmp(&self, o: &Self) -> Ordering {
         o.f.total_cmp(&self.f).then(self.g.total_cmp(&o.g))
     }
 }
-impl PartialOrd for Node {
+impl PartialOrd for Entry {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
     }
 }
 
+#[inline]
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
@@ -63,6 +69,14 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 /// whole reachable graph was searched and the goal is not in it.
 /// `reduced` applies the tangent filter; `upper_bound` is the length of
 /// some known path (or infinity) and prunes everything longer.
+///
+/// The queue holds *edges*, not vertices (lazy A*, as in LazySP / lazy
+/// weighted A*): an edge is tested for collision only when it is popped,
+/// i.e. when it would close its end vertex with the least `g + h` left.
+/// With a consistent heuristic the first free edge popped into a vertex
+/// gives its shortest distance, so the result is exact, while edges that
+/// are never popped (longer than the optimum, or into vertices reached
+/// some other way first) are never tested.
 pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     graph: &mut G,
     start: usize,
@@ -72,26 +86,38 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     budget: &Budget,
 ) -> Result<Option<VisPath>, BudgetExceeded> {
     let slack = 1e-9 * (1.0 + upper_bound.abs());
+    let limit = upper_bound + slack;
     let n = graph.positions().len();
     let pos = graph.positions().to_vec();
     let mut g = vec![f64::INFINITY; n];
     let mut parent = vec![usize::MAX; n];
     let mut closed = vec![false; n];
     let mut heap = BinaryHeap::new();
-    let h = |i: usize| dist(pos[i], pos[goal]);
-    g[start] = 0.0;
-    heap.push(Node {
-        f: h(start),
+    let pg = pos[goal];
+    let h = |p: [f64; 2]| dist(p, pg);
+    heap.push(Entry {
+        f: h(pos[start]),
         g: 0.0,
-        idx: start,
+        from: usize::MAX,
+        to: start,
     });
     let mut iterations = 0usize;
     let mut ranges = Vec::new();
-    while let Some(Node { g: gu, idx: u, .. }) = heap.pop() {
-        if closed[u] || gu > g[u] {
+    while let Some(Entry {
+        g: gu, from, to: u, ..
+    }) = heap.pop()
+    {
+        if closed[u] {
+            continue;
+        }
+        // The one collision test an edge ever gets, and only if it would
+        // settle its end vertex now.
+        if from != usize::MAX && !graph.visible(from, u) {
             continue;
         }
         closed[u] = true;
+        g[u] = gu;
+        parent[u] = from;
         if u == goal {
             let mut path = vec![goal];
             let mut v = goal;
@@ -106,12 +132,7 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
         budget.check(iterations)?;
         let pu = pos[u];
         ranges.clear();
-        graph.candidates(
-            u,
-            reduced,
-            g[goal].min(upper_bound + slack) - gu,
-            &mut ranges,
-        );
+        graph.candidates(u, reduced, limit - gu, &mut ranges);
         for v in ranges.iter().flat_map(|&(a, b)| a..b) {
             if closed[v] {
                 continue;
@@ -120,24 +141,20 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
             if reduced && !graph.tangent_at(u, v) {
                 continue;
             }
-            let step = dist(pu, pos[v]);
-            let gv = gu + step;
-            // Bound: no better than what v has, or than the goal already has.
-            if gv >= g[v] || gv + h(v) >= g[goal] || gv + h(v) > upper_bound + slack {
+            let pv = pos[v];
+            let gv = gu + dist(pu, pv);
+            let f = gv + h(pv);
+            if f > limit {
                 continue;
             }
             if reduced && !graph.tangent_at(v, u) {
                 continue;
             }
-            if !graph.visible(u, v) {
-                continue;
-            }
-            g[v] = gv;
-            parent[v] = u;
-            heap.push(Node {
-                f: gv + h(v),
+            heap.push(Entry {
+                f,
                 g: gv,
-                idx: v,
+                from: u,
+                to: v,
             });
         }
     }

@@ -46,30 +46,66 @@ struct Graph<'s> {
     /// For obstacle vertices: the vertex and the vectors to its polygon
     /// neighbours (previous, next); NaN for start and goal.
     corner: Vec<[f64; 6]>,
-    /// Per obstacle: its vertex index range and bounding circle.
+    /// Runs of consecutive convex vertices, each turning less than a
+    /// quarter turn.
+    chunks: Vec<Chunk>,
+    /// Per obstacle: its chunk index range and bounding circle.
     groups: Vec<Group>,
 }
 
-struct Group {
+/// A run of consecutive convex vertices of one outline whose edge
+/// directions turn CCW from `a` (the first vertex's incoming edge) to `b`
+/// (the last one's outgoing edge), less than a quarter turn in all.
+///
+/// A vertex is tangent towards a point only if the point lies on a line
+/// through the vertex with a direction between its two edges'; for the
+/// whole run those lines lie within `radius` of the double cone of
+/// directions `a`…`b` placed at `center`. One test per run therefore
+/// rules out most of an arc's vertices at once.
+struct Chunk {
     range: (usize, usize),
+    center: Vec2,
+    radius: f64,
+    a: Vec2,
+    b: Vec2,
+}
+
+struct Group {
+    chunks: (usize, usize),
     center: Vec2,
     radius: f64,
 }
 
 /// Distance from `c` to the cone of rays from the origin turning CCW from
 /// unit direction `a` to unit direction `b` (less than a half turn).
+#[inline]
 fn cone_distance(a: Vec2, b: Vec2, c: Vec2) -> f64 {
     if a.cross(c) >= 0.0 && c.cross(b) >= 0.0 {
         return 0.0;
     }
     let ray = |d: Vec2| {
         if c.dot(d) <= 0.0 {
-            c.length()
+            c.length_squared().sqrt()
         } else {
             d.cross(c).abs()
         }
     };
     ray(a).min(ray(b))
+}
+
+/// Whether a disc of radius `r` at `c` (relative to the apex) comes within
+/// reach of the double cone `±(a…b)`.
+#[inline]
+fn near_double_cone(a: Vec2, b: Vec2, c: Vec2, r: f64) -> bool {
+    cone_distance(a, b, c) <= r || cone_distance(a, b, -c) <= r
+}
+
+/// `v / |v|`, or `None` for a zero or non-finite vector (a plain square
+/// root: coordinates here are metres, far from overflow).
+#[inline]
+fn unit(v: Vec2) -> Option<Vec2> {
+    let l = v.length_squared().sqrt();
+    (l > 0.0 && l.is_finite()).then(|| v * (1.0 / l))
 }
 
 impl VisibilityGraph for Graph<'_> {
@@ -95,28 +131,48 @@ impl VisibilityGraph for Graph<'_> {
     }
 
     fn candidates(&self, u: usize, reduced: bool, _reach: f64, out: &mut Vec<(usize, usize)>) {
-        let [vx, vy, e1x, e1y, e2x, e2y] = self.corner[u];
         out.push((0, 2));
-        if !reduced || vx.is_nan() {
+        if !reduced {
             out.push((2, self.positions.len()));
             return;
         }
+        let [vx, vy, e1x, e1y, e2x, e2y] = self.corner[u];
+        let p = Vec2::from(self.positions[u]);
         // Lines tangent at u have directions from -e1 turning CCW to e2,
-        // or the opposite: a double cone. Offer only obstacles whose
-        // bounding circle comes within reach of it.
-        let (Some(ca), Some(cb)) = (
-            Vec2::new(-e1x, -e1y).normalized(),
-            Vec2::new(e2x, e2y).normalized(),
-        ) else {
-            out.push((2, self.positions.len()));
-            return;
+        // or the opposite: a double cone. Offer only runs whose bounding
+        // circle comes within reach of it (any run, from start or goal)
+        // and that can be tangent towards u themselves.
+        let at_u = if vx.is_nan() {
+            None
+        } else {
+            match (unit(Vec2::new(-e1x, -e1y)), unit(Vec2::new(e2x, e2y))) {
+                (Some(ca), Some(cb)) => Some((Vec2::new(vx, vy), ca, cb)),
+                _ => {
+                    out.push((2, self.positions.len()));
+                    return;
+                }
+            }
         };
-        let v = Vec2::new(vx, vy);
         for g in &self.groups {
-            let c = g.center - v;
-            let r = g.radius * (1.0 + 1e-9) + 1e-9;
-            if cone_distance(ca, cb, c) <= r || cone_distance(ca, cb, -c) <= r {
-                out.push(g.range);
+            if let Some((v, ca, cb)) = at_u {
+                let r = g.radius * (1.0 + 1e-9) + 1e-9;
+                if !near_double_cone(ca, cb, g.center - v, r) {
+                    continue;
+                }
+            }
+            for ch in &self.chunks[g.chunks.0..g.chunks.1] {
+                if let Some((v, ca, cb)) = at_u {
+                    let r = ch.radius * (1.0 + 1e-9) + 1e-9;
+                    if !near_double_cone(ca, cb, ch.center - v, r) {
+                        continue;
+                    }
+                }
+                // Slack as generous as `tangent_at`'s, and then some.
+                let w = p - ch.center;
+                let r = ch.radius * (1.0 + 1e-9) + 1e-9 * (1.0 + w.x.abs() + w.y.abs());
+                if near_double_cone(ch.a, ch.b, w, r) {
+                    out.push(ch.range);
+                }
             }
         }
     }
@@ -129,41 +185,99 @@ impl VisibilityGraph for Graph<'_> {
     }
 }
 
+/// Longest run of vertices one [`Chunk`] holds.
+const CHUNK_LEN: usize = 16;
+
+/// A chunk being gathered.
+struct Open {
+    first: usize,
+    last_vertex: usize,
+    a: Vec2,
+    b: Vec2,
+    lo: Vec2,
+    hi: Vec2,
+}
+
+impl Open {
+    fn close(self, end: usize) -> Chunk {
+        Chunk {
+            range: (self.first, end),
+            center: (self.lo + self.hi) * 0.5,
+            radius: 0.5 * (self.hi - self.lo).length_squared().sqrt() + 2.0 * VERTEX_OFFSET,
+            a: self.a,
+            b: self.b,
+        }
+    }
+}
+
 impl VisibilityPlanner {
     fn graph<'s>(space: &'s PlanSpace, start: Vec2, goal: Vec2) -> Graph<'s> {
         let mut positions = vec![[start.x, start.y], [goal.x, goal.y]];
         let mut corner = vec![[f64::NAN; 6]; 2];
+        let mut chunks = Vec::new();
         let mut groups = Vec::with_capacity(space.obstacles().len());
         for poly in space.obstacles() {
-            let first = positions.len();
+            let first_chunk = chunks.len();
             let v = poly.vertices();
             let n = v.len();
+            let mut open: Option<Open> = None;
             for i in 0..n {
                 let (p, c, q) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
                 // Convex vertex of a CCW polygon: a left turn.
                 if orient(p, c, q) <= 0.0 {
                     continue;
                 }
-                let n1 = (c - p).perp().normalized();
-                let n2 = (q - c).perp().normalized();
-                let (Some(n1), Some(n2)) = (n1, n2) else {
+                let (Some(d1), Some(d2)) = (unit(c - p), unit(q - c)) else {
                     continue;
                 };
                 // perp() of a CCW edge points inward (left); go the other way.
-                let Some(out) = (n1 + n2).normalized() else {
+                let Some(out) = unit(d1.perp() + d2.perp()) else {
                     continue;
                 };
                 let at = c - out * VERTEX_OFFSET;
                 // A vertex inside another obstacle is harmless (no segment
                 // from it is free), so only the cheap bounds test here.
-                if space.in_bounds(at) {
-                    positions.push([at.x, at.y]);
-                    corner.push([c.x, c.y, p.x - c.x, p.y - c.y, q.x - c.x, q.y - c.y]);
+                if !space.in_bounds(at) {
+                    continue;
                 }
+                let k = positions.len();
+                positions.push([at.x, at.y]);
+                corner.push([c.x, c.y, p.x - c.x, p.y - c.y, q.x - c.x, q.y - c.y]);
+                // Extend the open run while it stays consecutive, short,
+                // and within a quarter turn of its first edge.
+                match &mut open {
+                    Some(o)
+                        if o.last_vertex + 1 == i
+                            && k - o.first < CHUNK_LEN
+                            && o.a.cross(d2) > 0.0
+                            && o.a.dot(d2) > 0.0 =>
+                    {
+                        o.last_vertex = i;
+                        o.b = d2;
+                        o.lo = o.lo.min(c);
+                        o.hi = o.hi.max(c);
+                    }
+                    _ => {
+                        if let Some(o) = open.take() {
+                            chunks.push(o.close(k));
+                        }
+                        open = Some(Open {
+                            first: k,
+                            last_vertex: i,
+                            a: d1,
+                            b: d2,
+                            lo: c,
+                            hi: c,
+                        });
+                    }
+                }
+            }
+            if let Some(o) = open.take() {
+                chunks.push(o.close(positions.len()));
             }
             let bb = poly.bounding_box();
             groups.push(Group {
-                range: (first, positions.len()),
+                chunks: (first_chunk, chunks.len()),
                 center: bb.center(),
                 radius: 0.5 * (bb.width().hypot(bb.height())) + 2.0 * VERTEX_OFFSET,
             });
@@ -172,6 +286,7 @@ impl VisibilityPlanner {
             space,
             positions,
             corner,
+            chunks,
             groups,
         }
     }

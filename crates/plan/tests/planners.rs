@@ -433,3 +433,102 @@ fn warren_fails_in_a_maze_with_a_named_error_thesis_fig_8() {
         .unwrap();
     assert!(p.length > scene.start.distance(scene.goal));
 }
+
+/// Random scenes like the benchmark's, smaller: convex polygons grown by
+/// 0.2 m with round corners (many-vertex arcs) and merged when close.
+fn grown_scene(n: usize, seed: u64) -> PlanSpace {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let arena = Rect::new(v(0.0, 0.0), v(10.0, 10.0)).unwrap();
+    let obstacles: Vec<Polygon> = (0..n)
+        .map(|_| {
+            let c = v(rng.gen_range(1.5..8.5), rng.gen_range(1.5..8.5));
+            Polygon::regular(
+                c,
+                rng.gen_range(0.3..0.9),
+                rng.gen_range(3..9),
+                rng.gen_range(0.0..std::f64::consts::TAU),
+            )
+            .unwrap()
+        })
+        .collect();
+    fuzzynav_plan::bridge::space_from_obstacles(&obstacles, arena, 0.2, 0.1)
+        .unwrap()
+        .1
+}
+
+/// Reference shortest length: Dijkstra over the visibility graph of every
+/// convex outline vertex, each edge tested with the plain segment query.
+/// Shares nothing with the planner but `PlanSpace::is_segment_free`.
+fn brute_force_length(s: &PlanSpace, a: Vec2, b: Vec2) -> Option<f64> {
+    let mut pts = vec![a, b];
+    for p in s.obstacles() {
+        let w = p.vertices();
+        let n = w.len();
+        for i in 0..n {
+            let (p, c, q) = (w[(i + n - 1) % n], w[i], w[(i + 1) % n]);
+            if (c - p).cross(q - c) > 0.0 && s.in_bounds(c) {
+                pts.push(c);
+            }
+        }
+    }
+    let mut dist = vec![f64::INFINITY; pts.len()];
+    let mut done = vec![false; pts.len()];
+    dist[0] = 0.0;
+    loop {
+        let u = (0..pts.len())
+            .filter(|&i| !done[i] && dist[i].is_finite())
+            .min_by(|&i, &j| dist[i].total_cmp(&dist[j]))?;
+        if u == 1 {
+            return Some(dist[1]);
+        }
+        done[u] = true;
+        for w in 0..pts.len() {
+            let d = dist[u] + pts[u].distance(pts[w]);
+            if !done[w] && d < dist[w] && s.is_segment_free(pts[u], pts[w]) {
+                dist[w] = d;
+            }
+        }
+    }
+}
+
+#[test]
+fn visibility_is_the_shortest_path_round_grown_obstacles() {
+    use rand::{Rng, SeedableRng};
+    let reduced = planner(PlannerKind::Visibility);
+    let full = build_planner(PlannerKind::Visibility, &[("full_graph".into(), 1.0)]).unwrap();
+    let mut checked = 0;
+    for seed in 0..10u64 {
+        let s = grown_scene(8, seed);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(100 + seed);
+        let mut pairs = vec![(v(0.3, 0.3), v(9.7, 9.7))];
+        pairs.extend((0..5).map(|_| {
+            let mut p = || v(rng.gen_range(0.3..9.7), rng.gen_range(0.3..9.7));
+            (p(), p())
+        }));
+        let mut brute = 2;
+        for (a, b) in pairs {
+            if !(s.is_point_free(a) && s.is_point_free(b)) {
+                continue;
+            }
+            let l = reduced.plan_in(&s, a, b).map(|p| p.length);
+            let lf = full.plan_in(&s, a, b).map(|p| p.length);
+            match (&l, &lf) {
+                (Ok(x), Ok(y)) => assert!((x - y).abs() < 1e-9, "seed {seed}: {x} vs full {y}"),
+                _ => assert_eq!(l.is_ok(), lf.is_ok(), "seed {seed}: {l:?} vs {lf:?}"),
+            }
+            // The independent reference on two per scene (it is slow).
+            if brute > 0 {
+                brute -= 1;
+                let r = brute_force_length(&s, a, b);
+                match (&l, r) {
+                    // Vertices sit 1e-7 m outside the outlines.
+                    (Ok(x), Some(y)) => assert!((x - y).abs() < 1e-5, "seed {seed}: {x} vs {y}"),
+                    _ => assert_eq!(l.is_ok(), r.is_some(), "seed {seed}"),
+                }
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 30, "only {checked} free start/goal pairs");
+}
