@@ -137,17 +137,14 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
             if closed[v] {
                 continue;
             }
-            // Most selective first: leaving u along a tangent.
-            if reduced && !graph.tangent_at(u, v) {
+            // Arriving at v along a tangent, then leaving u along one.
+            if reduced && !(graph.tangent_at(v, u) && graph.tangent_at(u, v)) {
                 continue;
             }
             let pv = pos[v];
             let gv = gu + dist(pu, pv);
             let f = gv + h(pv);
             if f > limit {
-                continue;
-            }
-            if reduced && !graph.tangent_at(v, u) {
                 continue;
             }
             heap.push(Entry {

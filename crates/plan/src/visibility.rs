@@ -76,28 +76,14 @@ struct Group {
     radius: f64,
 }
 
-/// Distance from `c` to the cone of rays from the origin turning CCW from
-/// unit direction `a` to unit direction `b` (less than a half turn).
-#[inline]
-fn cone_distance(a: Vec2, b: Vec2, c: Vec2) -> f64 {
-    if a.cross(c) >= 0.0 && c.cross(b) >= 0.0 {
-        return 0.0;
-    }
-    let ray = |d: Vec2| {
-        if c.dot(d) <= 0.0 {
-            c.length_squared().sqrt()
-        } else {
-            d.cross(c).abs()
-        }
-    };
-    ray(a).min(ray(b))
-}
-
 /// Whether a disc of radius `r` at `c` (relative to the apex) comes within
-/// reach of the double cone `±(a…b)`.
+/// reach of the double cone of lines whose directions turn CCW from unit
+/// `a` to unit `b` (less than a half turn). Outside it, the nearest point
+/// is the foot of the perpendicular on one of the two boundary lines.
 #[inline]
 fn near_double_cone(a: Vec2, b: Vec2, c: Vec2, r: f64) -> bool {
-    cone_distance(a, b, c) <= r || cone_distance(a, b, -c) <= r
+    let (p, q) = (a.cross(c), c.cross(b));
+    p * q >= 0.0 || p.abs().min(q.abs()) <= r
 }
 
 /// `v / |v|`, or `None` for a zero or non-finite vector (a plain square
@@ -161,18 +147,20 @@ impl VisibilityGraph for Graph<'_> {
                 }
             }
             for ch in &self.chunks[g.chunks.0..g.chunks.1] {
+                // Can the run be tangent towards u at all? (Slack as
+                // generous as `tangent_at`'s, and then some.)
+                let w = p - ch.center;
+                let r = ch.radius * (1.0 + 1e-9) + 1e-9 * (1.0 + w.x.abs() + w.y.abs());
+                if !near_double_cone(ch.a, ch.b, w, r) {
+                    continue;
+                }
                 if let Some((v, ca, cb)) = at_u {
                     let r = ch.radius * (1.0 + 1e-9) + 1e-9;
                     if !near_double_cone(ca, cb, ch.center - v, r) {
                         continue;
                     }
                 }
-                // Slack as generous as `tangent_at`'s, and then some.
-                let w = p - ch.center;
-                let r = ch.radius * (1.0 + 1e-9) + 1e-9 * (1.0 + w.x.abs() + w.y.abs());
-                if near_double_cone(ch.a, ch.b, w, r) {
-                    out.push(ch.range);
-                }
+                out.push(ch.range);
             }
         }
     }
