@@ -207,7 +207,14 @@ impl VisibilityGraph for Query<'_, '_> {
         self.map.grid.segment_clear_half(self.half[a], self.half[b])
     }
 
-    fn candidates(&self, u: usize, _reduced: bool, reach: f64, out: &mut Vec<(usize, usize)>) {
+    fn candidates(
+        &self,
+        u: usize,
+        _from: Option<usize>,
+        _reduced: bool,
+        reach: f64,
+        out: &mut Vec<(usize, usize)>,
+    ) {
         out.push((0, 2));
         let (p, g) = (self.positions[u], self.positions[1]);
         let d = |q: [f64; 2], r: &[f64; 4]| {

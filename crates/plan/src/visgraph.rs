@@ -28,14 +28,37 @@ pub trait VisibilityGraph {
     /// `other` while bending at `at` (the tangent test; `true` for start and
     /// goal). Must be cheap.
     fn tangent_at(&self, at: usize, other: usize) -> bool;
+    /// Whether a shortest path that came to `at` from `from` (`None` at the
+    /// start) may go on to `to`. By default the tangent test; a graph may
+    /// also demand that the path stays *taut* — bends round the obstacle at
+    /// `at`, not away from it — and then must say so in
+    /// [`VisibilityGraph::depends_on_parent`].
+    fn leaves(&self, from: Option<usize>, at: usize, to: usize) -> bool {
+        let _ = from;
+        self.tangent_at(at, to)
+    }
+    /// Whether [`VisibilityGraph::leaves`] or the candidates depend on
+    /// `from`. The search then also follows every other parent that ties
+    /// for a vertex's shortest distance, so no optimum is lost to the
+    /// choice of one parent.
+    fn depends_on_parent(&self) -> bool {
+        false
+    }
     /// Whether the segment between two vertices lies in free space; `a` is
     /// always a vertex the search has reached (so itself free).
     fn visible(&mut self, a: usize, b: usize) -> bool;
     /// Index ranges of the vertices worth offering as successors of `u`
-    /// (a superset of those passing [`VisibilityGraph::tangent_at`]`(u, ·)`
-    /// when `reduced`, and of those `v` with `|uv| + |v goal| < reach`);
-    /// by default all of them.
-    fn candidates(&self, _u: usize, _reduced: bool, _reach: f64, out: &mut Vec<(usize, usize)>) {
+    /// reached from `from` (a superset of those passing
+    /// [`VisibilityGraph::leaves`]`(from, u, ·)` when `reduced`, and of
+    /// those `v` with `|uv| + |v goal| < reach`); by default all of them.
+    fn candidates(
+        &self,
+        _u: usize,
+        _from: Option<usize>,
+        _reduced: bool,
+        _reach: f64,
+        out: &mut Vec<(usize, usize)>,
+    ) {
         out.push((0, self.positions().len()));
     }
 }
@@ -89,12 +112,16 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     let limit = upper_bound + slack;
     let n = graph.positions().len();
     let pos = graph.positions().to_vec();
+    let ties = reduced && graph.depends_on_parent();
     let mut g = vec![f64::INFINITY; n];
     let mut parent = vec![usize::MAX; n];
     let mut closed = vec![false; n];
+    // (parent, vertex) pairs already expanded as tying parents.
+    let mut tied: Vec<(usize, usize)> = Vec::new();
     let mut heap = BinaryHeap::new();
     let pg = pos[goal];
     let h = |p: [f64; 2]| dist(p, pg);
+    let tie = |a: f64, b: f64| a <= b + 1e-9 * (1.0 + b);
     heap.push(Entry {
         f: h(pos[start]),
         g: 0.0,
@@ -108,16 +135,23 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     }) = heap.pop()
     {
         if closed[u] {
-            continue;
+            // Only another parent as good as the one u has matters, and
+            // only where the successors depend on the parent.
+            if !(ties && from != parent[u] && tie(gu, g[u]) && !tied.contains(&(from, u))) {
+                continue;
+            }
+            tied.push((from, u));
         }
         // The one collision test an edge ever gets, and only if it would
         // settle its end vertex now.
         if from != usize::MAX && !graph.visible(from, u) {
             continue;
         }
-        closed[u] = true;
-        g[u] = gu;
-        parent[u] = from;
+        if !closed[u] {
+            closed[u] = true;
+            g[u] = gu;
+            parent[u] = from;
+        }
         if u == goal {
             let mut path = vec![goal];
             let mut v = goal;
@@ -130,29 +164,33 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
         }
         iterations += 1;
         budget.check(iterations)?;
-        let pu = pos[u];
+        let (gu, pu) = (g[u], pos[u]);
+        let came = (from != usize::MAX).then_some(from);
         ranges.clear();
-        graph.candidates(u, reduced, limit - gu, &mut ranges);
-        for v in ranges.iter().flat_map(|&(a, b)| a..b) {
-            if closed[v] {
-                continue;
+        graph.candidates(u, came, reduced, limit - gu, &mut ranges);
+        for &(a, b) in &ranges {
+            for v in a..b {
+                if closed[v] && !ties {
+                    continue;
+                }
+                // Arriving at v along a tangent, then leaving u as a
+                // shortest path may.
+                if reduced && !(graph.tangent_at(v, u) && graph.leaves(came, u, v)) {
+                    continue;
+                }
+                let pv = pos[v];
+                let gv = gu + dist(pu, pv);
+                let f = gv + h(pv);
+                if f > limit || (closed[v] && !tie(gv, g[v])) {
+                    continue;
+                }
+                heap.push(Entry {
+                    f,
+                    g: gv,
+                    from: u,
+                    to: v,
+                });
             }
-            // Arriving at v along a tangent, then leaving u along one.
-            if reduced && !(graph.tangent_at(v, u) && graph.tangent_at(u, v)) {
-                continue;
-            }
-            let pv = pos[v];
-            let gv = gu + dist(pu, pv);
-            let f = gv + h(pv);
-            if f > limit {
-                continue;
-            }
-            heap.push(Entry {
-                f,
-                g: gv,
-                from: u,
-                to: v,
-            });
         }
     }
     Ok(None)

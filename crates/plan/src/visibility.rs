@@ -46,6 +46,9 @@ struct Graph<'s> {
     /// For obstacle vertices: the vertex and the vectors to its polygon
     /// neighbours (previous, next); NaN for start and goal.
     corner: Vec<[f64; 6]>,
+    /// For obstacle vertices: the unit vector into the obstacle, halfway
+    /// between its edges; NaN for start and goal.
+    inward: Vec<Vec2>,
     /// Runs of consecutive convex vertices, each turning less than a
     /// quarter turn.
     chunks: Vec<Chunk>,
@@ -74,6 +77,54 @@ struct Group {
     chunks: (usize, usize),
     center: Vec2,
     radius: f64,
+}
+
+/// Distance from `c` to the cone of rays from the origin turning CCW from
+/// unit direction `a` to unit direction `b` (less than a half turn).
+#[inline]
+fn cone_distance(a: Vec2, b: Vec2, c: Vec2) -> f64 {
+    if a.cross(c) >= 0.0 && c.cross(b) >= 0.0 {
+        return 0.0;
+    }
+    let ray = |d: Vec2| {
+        if c.dot(d) <= 0.0 {
+            c.length_squared().sqrt()
+        } else {
+            d.cross(c).abs()
+        }
+    };
+    ray(a).min(ray(b))
+}
+
+/// Where the successors of a vertex may lie, seen from it.
+#[derive(Clone, Copy)]
+enum Reach {
+    /// Anywhere (start and goal).
+    Anywhere,
+    /// Near the lines through the corner `apex` with directions `a`…`b`
+    /// (CCW) or their opposites: the tangent lines.
+    Lines { apex: Vec2, a: Vec2, b: Vec2 },
+    /// Near the rays from `apex` with directions `a`…`b` (CCW): the
+    /// tangent directions a taut path can leave in.
+    Rays { apex: Vec2, a: Vec2, b: Vec2 },
+}
+
+impl Reach {
+    /// Whether a disc at `c` of radius `r` may hold a successor.
+    #[inline]
+    fn meets(&self, c: Vec2, r: f64) -> bool {
+        match *self {
+            Reach::Anywhere => true,
+            Reach::Lines { apex, a, b } => {
+                near_double_cone(a, b, c - apex, r * (1.0 + 1e-9) + 1e-9)
+            }
+            Reach::Rays { apex, a, b } => {
+                let w = c - apex;
+                let slack = VERTEX_OFFSET + 1e-8 * (1.0 + w.x.abs() + w.y.abs());
+                cone_distance(a, b, w) <= r * (1.0 + 1e-9) + slack
+            }
+        }
+    }
 }
 
 /// Whether a disc of radius `r` at `c` (relative to the apex) comes within
@@ -116,51 +167,67 @@ impl VisibilityGraph for Graph<'_> {
         a * b >= -1e-12 * scale2
     }
 
-    fn candidates(&self, u: usize, reduced: bool, _reach: f64, out: &mut Vec<(usize, usize)>) {
+    /// Taut: a shortest path bends round the obstacle at `at`, turning
+    /// towards its inside, or goes straight on; a bend away from it could
+    /// be cut short. Again with slack in favour of keeping.
+    #[inline]
+    fn leaves(&self, from: Option<usize>, at: usize, to: usize) -> bool {
+        if !self.tangent_at(at, to) {
+            return false;
+        }
+        let m = self.inward[at];
+        let Some(from) = from.filter(|_| !m.x.is_nan()) else {
+            return true;
+        };
+        let u = Vec2::from(self.positions[at]);
+        let tin = u - Vec2::from(self.positions[from]);
+        let tout = Vec2::from(self.positions[to]) - u;
+        let s = tin.cross(tout);
+        let (ni, no) = (tin.length_squared(), tout.length_squared());
+        const EPS2: f64 = 1e-18;
+        if s * s <= EPS2 * ni * no && tin.dot(tout) > 0.0 {
+            return true;
+        }
+        let inside = |l: f64, n: f64| s * l >= 0.0 || l * l <= EPS2 * n;
+        inside(tin.cross(m), ni) && inside(tout.cross(m), no)
+    }
+
+    fn depends_on_parent(&self) -> bool {
+        true
+    }
+
+    fn candidates(
+        &self,
+        u: usize,
+        from: Option<usize>,
+        reduced: bool,
+        _reach: f64,
+        out: &mut Vec<(usize, usize)>,
+    ) {
         out.push((0, 2));
         if !reduced {
             out.push((2, self.positions.len()));
             return;
         }
-        let [vx, vy, e1x, e1y, e2x, e2y] = self.corner[u];
         let p = Vec2::from(self.positions[u]);
-        // Lines tangent at u have directions from -e1 turning CCW to e2,
-        // or the opposite: a double cone. Offer only runs whose bounding
-        // circle comes within reach of it (any run, from start or goal)
-        // and that can be tangent towards u themselves.
-        let at_u = if vx.is_nan() {
-            None
-        } else {
-            match (unit(Vec2::new(-e1x, -e1y)), unit(Vec2::new(e2x, e2y))) {
-                (Some(ca), Some(cb)) => Some((Vec2::new(vx, vy), ca, cb)),
-                _ => {
-                    out.push((2, self.positions.len()));
-                    return;
-                }
-            }
+        let Some(reach) = self.reach(u, from) else {
+            out.push((2, self.positions.len()));
+            return;
         };
+        // Offer only runs whose bounding circle comes within reach of u's
+        // tangent lines (or taut rays), and that can be tangent towards u
+        // themselves.
         for g in &self.groups {
-            if let Some((v, ca, cb)) = at_u {
-                let r = g.radius * (1.0 + 1e-9) + 1e-9;
-                if !near_double_cone(ca, cb, g.center - v, r) {
-                    continue;
-                }
+            if !reach.meets(g.center, g.radius) {
+                continue;
             }
             for ch in &self.chunks[g.chunks.0..g.chunks.1] {
-                // Can the run be tangent towards u at all? (Slack as
-                // generous as `tangent_at`'s, and then some.)
+                // Slack as generous as `tangent_at`'s, and then some.
                 let w = p - ch.center;
                 let r = ch.radius * (1.0 + 1e-9) + 1e-9 * (1.0 + w.x.abs() + w.y.abs());
-                if !near_double_cone(ch.a, ch.b, w, r) {
-                    continue;
+                if near_double_cone(ch.a, ch.b, w, r) && reach.meets(ch.center, ch.radius) {
+                    out.push(ch.range);
                 }
-                if let Some((v, ca, cb)) = at_u {
-                    let r = ch.radius * (1.0 + 1e-9) + 1e-9;
-                    if !near_double_cone(ca, cb, ch.center - v, r) {
-                        continue;
-                    }
-                }
-                out.push(ch.range);
             }
         }
     }
@@ -170,6 +237,55 @@ impl VisibilityGraph for Graph<'_> {
         // segments (or the checked start), so `a` is free.
         self.space
             .is_segment_free_from_free(self.positions[a].into(), self.positions[b].into())
+    }
+}
+
+impl Graph<'_> {
+    /// Where successors of `u` reached from `from` may lie; `None` for a
+    /// degenerate corner (then anywhere).
+    fn reach(&self, u: usize, from: Option<usize>) -> Option<Reach> {
+        let [vx, vy, e1x, e1y, e2x, e2y] = self.corner[u];
+        if vx.is_nan() {
+            return Some(Reach::Anywhere);
+        }
+        // Tangent lines at u have directions from -e1 turning CCW to e2.
+        let (ca, cb) = (unit(Vec2::new(-e1x, -e1y))?, unit(Vec2::new(e2x, e2y))?);
+        let apex = Vec2::new(vx, vy);
+        let lines = Reach::Lines { apex, a: ca, b: cb };
+        let Some(t) =
+            from.and_then(|f| unit(Vec2::from(self.positions[u]) - Vec2::from(self.positions[f])))
+        else {
+            return Some(lines);
+        };
+        let side = t.cross(self.inward[u]);
+        let apex = Vec2::from(self.positions[u]);
+        // Arriving with the obstacle on the left (along ca…cb), a taut
+        // path turns left: it leaves between its arrival direction and
+        // cb. With the obstacle on the right, mirrored.
+        let clamp = |t: Vec2, a: Vec2, b: Vec2| {
+            if a.cross(t) < 0.0 {
+                a
+            } else if t.cross(b) < 0.0 {
+                b
+            } else {
+                t
+            }
+        };
+        Some(if side > 1e-6 {
+            Reach::Rays {
+                apex,
+                a: clamp(t, ca, cb),
+                b: cb,
+            }
+        } else if side < -1e-6 {
+            Reach::Rays {
+                apex,
+                a: -ca,
+                b: clamp(t, -ca, -cb),
+            }
+        } else {
+            lines
+        })
     }
 }
 
@@ -202,6 +318,7 @@ impl VisibilityPlanner {
     fn graph<'s>(space: &'s PlanSpace, start: Vec2, goal: Vec2) -> Graph<'s> {
         let mut positions = vec![[start.x, start.y], [goal.x, goal.y]];
         let mut corner = vec![[f64::NAN; 6]; 2];
+        let mut inward = vec![Vec2::new(f64::NAN, f64::NAN); 2];
         let mut chunks = Vec::new();
         let mut groups = Vec::with_capacity(space.obstacles().len());
         for poly in space.obstacles() {
@@ -219,10 +336,10 @@ impl VisibilityPlanner {
                     continue;
                 };
                 // perp() of a CCW edge points inward (left); go the other way.
-                let Some(out) = unit(d1.perp() + d2.perp()) else {
+                let Some(inside) = unit(d1.perp() + d2.perp()) else {
                     continue;
                 };
-                let at = c - out * VERTEX_OFFSET;
+                let at = c - inside * VERTEX_OFFSET;
                 // A vertex inside another obstacle is harmless (no segment
                 // from it is free), so only the cheap bounds test here.
                 if !space.in_bounds(at) {
@@ -231,6 +348,7 @@ impl VisibilityPlanner {
                 let k = positions.len();
                 positions.push([at.x, at.y]);
                 corner.push([c.x, c.y, p.x - c.x, p.y - c.y, q.x - c.x, q.y - c.y]);
+                inward.push(inside);
                 // Extend the open run while it stays consecutive, short,
                 // and within a quarter turn of its first edge.
                 match &mut open {
@@ -274,6 +392,7 @@ impl VisibilityPlanner {
             space,
             positions,
             corner,
+            inward,
             chunks,
             groups,
         }
