@@ -159,17 +159,15 @@ impl<'g> AnyAngleMap<'g> {
             .map(|&(x, y)| [x as f64 / 2.0, y as f64 / 2.0])
             .collect();
         let upper = self.upper_bound(start, goal);
-        let mut graph = Query {
+        let graph = Query {
             map: self,
             half,
             positions,
         };
         Ok(
-            shortest_path(&mut graph, 0, 1, true, upper, budget)?.map(|(idx, length)| {
-                AnyAnglePath {
-                    points: idx.iter().map(|&i| graph.positions[i]).collect(),
-                    length,
-                }
+            shortest_path(&graph, 0, 1, true, upper, budget)?.map(|(idx, length)| AnyAnglePath {
+                points: idx.iter().map(|&i| graph.positions[i]).collect(),
+                length,
             }),
         )
     }
@@ -203,7 +201,7 @@ impl VisibilityGraph for Query<'_, '_> {
         })
     }
 
-    fn visible(&mut self, a: usize, b: usize) -> bool {
+    fn visible(&self, a: usize, b: usize) -> bool {
         self.map.grid.segment_clear_half(self.half[a], self.half[b])
     }
 

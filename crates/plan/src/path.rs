@@ -123,27 +123,85 @@ pub fn smooth_corners(space: &PlanSpace, points: &[Vec2], radius: f64, steps: us
 }
 
 /// Check every segment against the space; the error names the first
-/// segment that leaves free space and what it enters.
+/// segment that leaves free space and what it enters. The first point is
+/// checked on its own; each segment then starts where the previous one,
+/// checked free, ended.
 pub fn validate(
     space: &PlanSpace,
     planner: &'static str,
     points: &[Vec2],
 ) -> Result<(), PlanError> {
-    for (k, w) in points.windows(2).enumerate() {
-        if !space.in_bounds(w[0]) || !space.in_bounds(w[1]) {
-            return Err(PlanError::CollidingPath {
-                planner,
-                segment: k,
-                obstacle: "the arena boundary".into(),
-            });
+    let fail = |segment: usize, obstacle: String| PlanError::CollidingPath {
+        planner,
+        segment,
+        obstacle,
+    };
+    if let (Some(&p), true) = (points.first(), points.len() > 1) {
+        if !space.in_bounds(p) {
+            return Err(fail(0, "the arena boundary".into()));
         }
-        if let Some(o) = space.blocking_obstacle(w[0], w[1]) {
-            return Err(PlanError::CollidingPath {
-                planner,
-                segment: k,
-                obstacle: space.label(o).to_string(),
-            });
+        if let Some(o) = space.obstacle_at(p) {
+            return Err(fail(0, space.label(o).to_string()));
+        }
+    }
+    for (k, w) in points.windows(2).enumerate() {
+        if !space.in_bounds(w[1]) {
+            return Err(fail(k, "the arena boundary".into()));
+        }
+        if let Some(o) = space.blocking_obstacle_from_free(w[0], w[1]) {
+            return Err(fail(k, space.label(o).to_string()));
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fuzzynav_geom::{Polygon, Rect};
+
+    fn space() -> PlanSpace {
+        let square = Polygon::new(vec![
+            Vec2::new(4.0, 4.0),
+            Vec2::new(6.0, 4.0),
+            Vec2::new(6.0, 6.0),
+            Vec2::new(4.0, 6.0),
+        ])
+        .unwrap();
+        let bounds = Rect::new(Vec2::new(0.0, 0.0), Vec2::new(10.0, 10.0)).unwrap();
+        PlanSpace::new(vec![square], vec!["box".into()], bounds)
+    }
+
+    fn segment_of(e: PlanError) -> (usize, String) {
+        match e {
+            PlanError::CollidingPath {
+                segment, obstacle, ..
+            } => (segment, obstacle),
+            e => panic!("{e}"),
+        }
+    }
+
+    #[test]
+    fn validate_names_the_first_segment_that_leaves_free_space() {
+        let s = space();
+        let v = Vec2::new;
+        // Along the boundary and round the corner: free.
+        let round = [v(1.0, 4.0), v(4.0, 4.0), v(4.0, 6.0), v(9.0, 9.0)];
+        assert!(validate(&s, "t", &round).is_ok());
+        // Second segment through the box.
+        let through = [v(1.0, 1.0), v(1.0, 5.0), v(9.0, 5.0)];
+        assert_eq!(
+            segment_of(validate(&s, "t", &through).unwrap_err()),
+            (1, "box".into())
+        );
+        // Starting inside the box, or a segment wholly inside it.
+        let inside = [v(5.0, 5.0), v(5.5, 5.5), v(9.0, 9.0)];
+        assert_eq!(
+            segment_of(validate(&s, "t", &inside).unwrap_err()),
+            (0, "box".into())
+        );
+        // Leaving the arena.
+        let out = [v(1.0, 1.0), v(11.0, 1.0)];
+        assert_eq!(segment_of(validate(&s, "t", &out).unwrap_err()).0, 0);
+    }
 }

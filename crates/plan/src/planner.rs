@@ -68,7 +68,10 @@ pub trait Planner: Send + Sync {
         if let Some(r) = opts.smoothing {
             points = smooth_corners(space, &points, r, 8);
         }
-        validate(space, self.name(), &points)?;
+        // Post-processing keeps the path free; check that it did.
+        if opts.shortcut || opts.smoothing.is_some() {
+            validate(space, self.name(), &points)?;
+        }
         debug_assert!(polyline_length(&points).is_finite());
         Ok(Path::new(points))
     }

@@ -21,15 +21,26 @@ pub struct PlanSpace {
 
 /// A uniform grid over the obstacles' extent holding, per cell, the
 /// obstacle edges whose boxes overlap it: a segment test looks only at the
-/// edges near the segment.
+/// edges near the segment. Cells are one flat array (offsets per cell) of
+/// the edges themselves, so a walk reads them in order.
 #[derive(Clone, Debug)]
 struct EdgeIndex {
     origin: Vec2,
     cell: f64,
+    inv_cell: f64,
     nx: usize,
     ny: usize,
-    /// Per cell: (obstacle, edge start vertex).
-    cells: Vec<Vec<(u32, u32)>>,
+    /// Per cell `c`: its edges are `edges[start[c]..start[c + 1]]`.
+    start: Vec<u32>,
+    edges: Vec<IndexedEdge>,
+}
+
+/// An obstacle edge `p → q` of obstacle `obstacle`.
+#[derive(Clone, Copy, Debug)]
+struct IndexedEdge {
+    p: Vec2,
+    q: Vec2,
+    obstacle: u32,
 }
 
 impl EdgeIndex {
@@ -40,59 +51,87 @@ impl EdgeIndex {
             return EdgeIndex {
                 origin: Vec2::ZERO,
                 cell: 1.0,
+                inv_cell: 1.0,
                 nx: 0,
                 ny: 0,
-                cells: Vec::new(),
+                start: vec![0],
+                edges: Vec::new(),
             };
         };
         let side = ((edges as f64).sqrt() * 1.5).clamp(1.0, 256.0);
         let cell = (ext.width().max(ext.height()) / side).max(1e-9);
         let nx = ((ext.width() / cell).floor() as usize + 1).min(512);
         let ny = ((ext.height() / cell).floor() as usize + 1).min(512);
-        let mut cells = vec![Vec::new(); nx * ny];
-        let origin = ext.min;
-        for (i, p) in obstacles.iter().enumerate() {
-            let v = p.vertices();
+        let mut index = EdgeIndex {
+            origin: ext.min,
+            cell,
+            inv_cell: 1.0 / cell,
+            nx,
+            ny,
+            start: Vec::new(),
+            edges: Vec::new(),
+        };
+        let mut pairs: Vec<(u32, IndexedEdge)> = Vec::new();
+        for (i, poly) in obstacles.iter().enumerate() {
+            let v = poly.vertices();
             for k in 0..v.len() {
-                let (a, b) = (v[k], v[(k + 1) % v.len()]);
-                let (x0, y0) = Self::coord(origin, cell, nx, ny, a.min(b));
-                let (x1, y1) = Self::coord(origin, cell, nx, ny, a.max(b));
+                let (p, q) = (v[k], v[(k + 1) % v.len()]);
+                let (x0, y0) = index.coord(p.min(q));
+                let (x1, y1) = index.coord(p.max(q));
                 for y in y0..=y1 {
                     for x in x0..=x1 {
-                        cells[y * nx + x].push((i as u32, k as u32));
+                        let e = IndexedEdge {
+                            p,
+                            q,
+                            obstacle: i as u32,
+                        };
+                        pairs.push(((y * nx + x) as u32, e));
                     }
                 }
             }
         }
-        EdgeIndex {
-            origin,
-            cell,
-            nx,
-            ny,
-            cells,
+        // Stable: each cell keeps the outlines' order.
+        pairs.sort_by_key(|e| e.0);
+        let mut start = vec![0u32; nx * ny + 1];
+        for (c, _) in &pairs {
+            start[*c as usize + 1] += 1;
         }
+        for c in 0..nx * ny {
+            start[c + 1] += start[c];
+        }
+        index.start = start;
+        index.edges = pairs.into_iter().map(|e| e.1).collect();
+        index
     }
 
-    fn coord(origin: Vec2, cell: f64, nx: usize, ny: usize, p: Vec2) -> (usize, usize) {
-        let x = ((p.x - origin.x) / cell)
-            .floor()
-            .clamp(0.0, (nx - 1) as f64) as usize;
-        let y = ((p.y - origin.y) / cell)
-            .floor()
-            .clamp(0.0, (ny - 1) as f64) as usize;
-        (x, y)
+    /// The cell of `p`, clamped to the grid (the same function places
+    /// edges and walks segments, so both agree at cell boundaries).
+    #[inline]
+    fn coord(&self, p: Vec2) -> (usize, usize) {
+        let to_cell = |v: f64, n: usize| {
+            // `as` truncates (= floor for v > 0); NaN and v ≤ 0 give 0.
+            if v > 0.0 {
+                (v as usize).min(n - 1)
+            } else {
+                0
+            }
+        };
+        (
+            to_cell((p.x - self.origin.x) * self.inv_cell, self.nx),
+            to_cell((p.y - self.origin.y) * self.inv_cell, self.ny),
+        )
     }
 
     /// Visit the edges in the cells the segment crosses, column by column
     /// from `a` towards `b` (an edge may be visited more than once); stop
     /// when `visit` returns `true`. Returns whether it stopped.
-    fn walk(&self, a: Vec2, b: Vec2, mut visit: impl FnMut(u32, u32) -> bool) -> bool {
+    fn walk(&self, a: Vec2, b: Vec2, mut visit: impl FnMut(&IndexedEdge) -> bool) -> bool {
         if self.nx == 0 {
             return false;
         }
         let (lo, hi) = (a.min(b), a.max(b));
-        let (x0, _) = Self::coord(self.origin, self.cell, self.nx, self.ny, lo);
-        let (x1, _) = Self::coord(self.origin, self.cell, self.nx, self.ny, hi);
+        let (x0, _) = self.coord(lo);
+        let (x1, _) = self.coord(hi);
         let d = b - a;
         let slack = 1e-9 * (1.0 + self.cell);
         let column = |x: usize| {
@@ -106,29 +145,19 @@ impl EdgeIndex {
                 let (p, q) = (a.y + d.y * ta, a.y + d.y * tb);
                 (p.min(q) - slack, p.max(q) + slack)
             };
-            let (_, y0) = Self::coord(
-                self.origin,
-                self.cell,
-                self.nx,
-                self.ny,
-                Vec2::new(lo.x, ya),
-            );
-            let (_, y1) = Self::coord(
-                self.origin,
-                self.cell,
-                self.nx,
-                self.ny,
-                Vec2::new(lo.x, yb),
-            );
+            let (_, y0) = self.coord(Vec2::new(lo.x, ya));
+            let (_, y1) = self.coord(Vec2::new(lo.x, yb));
             (y0, y1)
         };
         let forward = a.x <= b.x;
         for step in 0..=(x1 - x0) {
             let x = if forward { x0 + step } else { x1 - step };
             let (y0, y1) = column(x);
-            for y in y0..=y1 {
-                for &(i, k) in &self.cells[y * self.nx + x] {
-                    if visit(i, k) {
+            let (c0, c1) = (y0 * self.nx + x, y1 * self.nx + x);
+            for c in (c0..=c1).step_by(self.nx) {
+                let cell = &self.edges[self.start[c] as usize..self.start[c + 1] as usize];
+                for e in cell {
+                    if visit(e) {
                         return true;
                     }
                 }
@@ -326,14 +355,19 @@ impl PlanSpace {
         self.in_bounds(b) && self.blocking(a, b, true).is_none()
     }
 
+    /// [`PlanSpace::blocking_obstacle`] for a segment whose start `a` is
+    /// known to be free.
+    pub fn blocking_obstacle_from_free(&self, a: Vec2, b: Vec2) -> Option<usize> {
+        self.blocking(a, b, true)
+    }
+
     fn blocking(&self, a: Vec2, b: Vec2, a_free: bool) -> Option<usize> {
         let seg = Segment::new(a, b);
         let (lo, hi) = (a.min(b), a.max(b));
         let mut touched: Vec<usize> = Vec::new();
         let mut crossed = None;
-        self.index.walk(a, b, |i, k| {
-            let v = self.obstacles[i as usize].vertices();
-            let (p, q) = (v[k as usize], v[(k as usize + 1) % v.len()]);
+        self.index.walk(a, b, |e| {
+            let (p, q) = (e.p, e.q);
             if p.x.max(q.x) < lo.x
                 || p.x.min(q.x) > hi.x
                 || p.y.max(q.y) < lo.y
@@ -344,6 +378,7 @@ impl PlanSpace {
             if surely_apart(a, b, p, q) {
                 return false;
             }
+            let i = e.obstacle;
             let e = Segment::new(p, q);
             if seg.crosses_properly(&e) {
                 crossed = Some(i as usize);

@@ -46,7 +46,7 @@ pub trait VisibilityGraph {
     }
     /// Whether the segment between two vertices lies in free space; `a` is
     /// always a vertex the search has reached (so itself free).
-    fn visible(&mut self, a: usize, b: usize) -> bool;
+    fn visible(&self, a: usize, b: usize) -> bool;
     /// Index ranges of the vertices worth offering as successors of `u`
     /// reached from `from` (a superset of those passing
     /// [`VisibilityGraph::leaves`]`(from, u, ·)` when `reduced`, and of
@@ -101,7 +101,7 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 /// are never popped (longer than the optimum, or into vertices reached
 /// some other way first) are never tested.
 pub fn shortest_path<G: VisibilityGraph + ?Sized>(
-    graph: &mut G,
+    graph: &G,
     start: usize,
     goal: usize,
     reduced: bool,
@@ -111,7 +111,7 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     let slack = 1e-9 * (1.0 + upper_bound.abs());
     let limit = upper_bound + slack;
     let n = graph.positions().len();
-    let pos = graph.positions().to_vec();
+    let pos = graph.positions();
     let ties = reduced && graph.depends_on_parent();
     let mut g = vec![f64::INFINITY; n];
     let mut parent = vec![usize::MAX; n];

@@ -232,7 +232,7 @@ impl VisibilityGraph for Graph<'_> {
         }
     }
 
-    fn visible(&mut self, a: usize, b: usize) -> bool {
+    fn visible(&self, a: usize, b: usize) -> bool {
         // The search only asks from vertices it has reached along free
         // segments (or the checked start), so `a` is free.
         self.space
@@ -316,26 +316,37 @@ impl Open {
 
 impl VisibilityPlanner {
     fn graph<'s>(space: &'s PlanSpace, start: Vec2, goal: Vec2) -> Graph<'s> {
-        let mut positions = vec![[start.x, start.y], [goal.x, goal.y]];
-        let mut corner = vec![[f64::NAN; 6]; 2];
-        let mut inward = vec![Vec2::new(f64::NAN, f64::NAN); 2];
-        let mut chunks = Vec::new();
+        let total = 2 + space.obstacles().iter().map(|p| p.len()).sum::<usize>();
+        let mut positions = Vec::with_capacity(total);
+        positions.extend([[start.x, start.y], [goal.x, goal.y]]);
+        let mut corner = Vec::with_capacity(total);
+        corner.extend([[f64::NAN; 6]; 2]);
+        let mut inward = Vec::with_capacity(total);
+        inward.extend([Vec2::new(f64::NAN, f64::NAN); 2]);
+        let mut chunks = Vec::with_capacity(total / 4);
         let mut groups = Vec::with_capacity(space.obstacles().len());
+        // Unit direction of each edge of the outline at hand.
+        let mut dirs: Vec<Option<Vec2>> = Vec::new();
         for poly in space.obstacles() {
             let first_chunk = chunks.len();
             let v = poly.vertices();
             let n = v.len();
+            dirs.clear();
+            dirs.extend((0..n).map(|i| unit(v[if i + 1 == n { 0 } else { i + 1 }] - v[i])));
             let mut open: Option<Open> = None;
             for i in 0..n {
-                let (p, c, q) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
-                // Convex vertex of a CCW polygon: a left turn.
-                if orient(p, c, q) <= 0.0 {
-                    continue;
-                }
-                let (Some(d1), Some(d2)) = (unit(c - p), unit(q - c)) else {
+                let h = if i == 0 { n - 1 } else { i - 1 };
+                let (p, c, q) = (v[h], v[i], v[if i + 1 == n { 0 } else { i + 1 }]);
+                let (Some(d1), Some(d2)) = (dirs[h], dirs[i]) else {
                     continue;
                 };
-                // perp() of a CCW edge points inward (left); go the other way.
+                // Convex vertex of a CCW polygon: a left turn (the exact
+                // predicate only when the float turn is too small to trust).
+                let turn = d1.cross(d2);
+                if turn <= 1e-12 && (turn < -1e-12 || orient(p, c, q) <= 0.0) {
+                    continue;
+                }
+                // perp() of a CCW edge points inward (left).
                 let Some(inside) = unit(d1.perp() + d2.perp()) else {
                     continue;
                 };
@@ -415,9 +426,9 @@ impl Planner for VisibilityPlanner {
         goal: Vec2,
         budget: &Budget,
     ) -> Result<Vec<Vec2>, PlanError> {
-        let mut g = Self::graph(space, start, goal);
+        let g = Self::graph(space, start, goal);
         let n = g.positions.len();
-        match shortest_path(&mut g, 0, 1, !self.full_graph, f64::INFINITY, budget) {
+        match shortest_path(&g, 0, 1, !self.full_graph, f64::INFINITY, budget) {
             Ok(Some((idx, _))) => Ok(idx.iter().map(|&i| Vec2::from(g.positions[i])).collect()),
             Ok(None) => Err(PlanError::NoPath {
                 planner: self.name(),
