@@ -4,11 +4,14 @@
 //!
 //! Why lazy: a full visibility graph costs O(n²) segment tests before the
 //! first step, while A* with the Euclidean heuristic touches few vertices.
-//! Edges are offered in a cheap-to-expensive order: the *tangent* filter
-//! (reduced visibility graph: a shortest path only bends round an obstacle
-//! vertex along lines that touch the obstacle there without entering it), then
-//! a bound test against the best cost known, and only then the segment test.
-//! Exhausting the queue is a proof that no path exists in the graph.
+//! Edges are offered in a cheap-to-expensive order: the graph's own
+//! candidate ranges (whole groups of vertices ruled out at once), the
+//! *tangent* filter (reduced visibility graph: a shortest path only bends
+//! round an obstacle vertex along lines that touch the obstacle there
+//! without entering it), a bound test, and the segment test last — only
+//! when the edge is popped from the queue, so edges that never could
+//! settle a vertex are never tested. Exhausting the queue is a proof that
+//! no path exists in the graph.
 
 use crate::budget::{Budget, BudgetExceeded};
 use std::cmp::Ordering;
@@ -25,36 +28,62 @@ pub trait VisibilityGraph {
     /// `other` while bending at `at` (the tangent test; `true` for start and
     /// goal). Must be cheap.
     fn tangent_at(&self, at: usize, other: usize) -> bool;
+    /// Whether a shortest path that came to `at` from `from` (`None` at the
+    /// start) may go on to `to`. By default the tangent test; a graph may
+    /// also demand that the path stays *taut* — bends round the obstacle at
+    /// `at`, not away from it — and then must say so in
+    /// [`VisibilityGraph::depends_on_parent`].
+    fn leaves(&self, from: Option<usize>, at: usize, to: usize) -> bool {
+        let _ = from;
+        self.tangent_at(at, to)
+    }
+    /// Whether [`VisibilityGraph::leaves`] or the candidates depend on
+    /// `from`. The search then also follows every other parent that ties
+    /// for a vertex's shortest distance, so no optimum is lost to the
+    /// choice of one parent.
+    fn depends_on_parent(&self) -> bool {
+        false
+    }
     /// Whether the segment between two vertices lies in free space; `a` is
     /// always a vertex the search has reached (so itself free).
-    fn visible(&mut self, a: usize, b: usize) -> bool;
+    fn visible(&self, a: usize, b: usize) -> bool;
     /// Index ranges of the vertices worth offering as successors of `u`
-    /// (a superset of those passing [`VisibilityGraph::tangent_at`]`(u, ·)`
-    /// when `reduced`, and of those `v` with `|uv| + |v goal| < reach`);
-    /// by default all of them.
-    fn candidates(&self, _u: usize, _reduced: bool, _reach: f64, out: &mut Vec<(usize, usize)>) {
+    /// reached from `from` (a superset of those passing
+    /// [`VisibilityGraph::leaves`]`(from, u, ·)` when `reduced`, and of
+    /// those `v` with `|uv| + |v goal| < reach`); by default all of them.
+    fn candidates(
+        &self,
+        _u: usize,
+        _from: Option<usize>,
+        _reduced: bool,
+        _reach: f64,
+        out: &mut Vec<(usize, usize)>,
+    ) {
         out.push((0, self.positions().len()));
     }
 }
 
+/// A queued edge: reach `to` from the closed vertex `from` with cost `g`.
 #[derive(Clone, Copy, PartialEq)]
-struct Node {
+struct Entry {
     f: f64,
     g: f64,
-    idx: usize,
+    from: usize,
+    to: usize,
 }
-impl Eq for Node {}
-impl Ord for Node {
+impl Eq for Entry {}
+impl Ord for Entry {
     fn cmp(&self, o: &Self) -> Ordering {
         o.f.total_cmp(&self.f).then(self.g.total_cmp(&o.g))
     }
 }
-impl PartialOrd for Node {
+impl PartialOrd for Entry {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
     }
 }
 
+#[inline]
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
@@ -63,8 +92,16 @@ fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 /// whole reachable graph was searched and the goal is not in it.
 /// `reduced` applies the tangent filter; `upper_bound` is the length of
 /// some known path (or infinity) and prunes everything longer.
+///
+/// The queue holds *edges*, not vertices (lazy A*, as in LazySP / lazy
+/// weighted A*): an edge is tested for collision only when it is popped,
+/// i.e. when it would close its end vertex with the least `g + h` left.
+/// With a consistent heuristic the first free edge popped into a vertex
+/// gives its shortest distance, so the result is exact, while edges that
+/// are never popped (longer than the optimum, or into vertices reached
+/// some other way first) are never tested.
 pub fn shortest_path<G: VisibilityGraph + ?Sized>(
-    graph: &mut G,
+    graph: &G,
     start: usize,
     goal: usize,
     reduced: bool,
@@ -72,26 +109,49 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     budget: &Budget,
 ) -> Result<Option<VisPath>, BudgetExceeded> {
     let slack = 1e-9 * (1.0 + upper_bound.abs());
+    let limit = upper_bound + slack;
     let n = graph.positions().len();
-    let pos = graph.positions().to_vec();
+    let pos = graph.positions();
+    let ties = reduced && graph.depends_on_parent();
     let mut g = vec![f64::INFINITY; n];
     let mut parent = vec![usize::MAX; n];
     let mut closed = vec![false; n];
+    // (parent, vertex) pairs already expanded as tying parents.
+    let mut tied: Vec<(usize, usize)> = Vec::new();
     let mut heap = BinaryHeap::new();
-    let h = |i: usize| dist(pos[i], pos[goal]);
-    g[start] = 0.0;
-    heap.push(Node {
-        f: h(start),
+    let pg = pos[goal];
+    let h = |p: [f64; 2]| dist(p, pg);
+    let tie = |a: f64, b: f64| a <= b + 1e-9 * (1.0 + b);
+    heap.push(Entry {
+        f: h(pos[start]),
         g: 0.0,
-        idx: start,
+        from: usize::MAX,
+        to: start,
     });
     let mut iterations = 0usize;
     let mut ranges = Vec::new();
-    while let Some(Node { g: gu, idx: u, .. }) = heap.pop() {
-        if closed[u] || gu > g[u] {
+    while let Some(Entry {
+        g: gu, from, to: u, ..
+    }) = heap.pop()
+    {
+        if closed[u] {
+            // Only another parent as good as the one u has matters, and
+            // only where the successors depend on the parent.
+            if !(ties && from != parent[u] && tie(gu, g[u]) && !tied.contains(&(from, u))) {
+                continue;
+            }
+            tied.push((from, u));
+        }
+        // The one collision test an edge ever gets, and only if it would
+        // settle its end vertex now.
+        if from != usize::MAX && !graph.visible(from, u) {
             continue;
         }
-        closed[u] = true;
+        if !closed[u] {
+            closed[u] = true;
+            g[u] = gu;
+            parent[u] = from;
+        }
         if u == goal {
             let mut path = vec![goal];
             let mut v = goal;
@@ -104,41 +164,33 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
         }
         iterations += 1;
         budget.check(iterations)?;
-        let pu = pos[u];
+        let (gu, pu) = (g[u], pos[u]);
+        let came = (from != usize::MAX).then_some(from);
         ranges.clear();
-        graph.candidates(
-            u,
-            reduced,
-            g[goal].min(upper_bound + slack) - gu,
-            &mut ranges,
-        );
-        for v in ranges.iter().flat_map(|&(a, b)| a..b) {
-            if closed[v] {
-                continue;
+        graph.candidates(u, came, reduced, limit - gu, &mut ranges);
+        for &(a, b) in &ranges {
+            for v in a..b {
+                if closed[v] && !ties {
+                    continue;
+                }
+                // Arriving at v along a tangent, then leaving u as a
+                // shortest path may.
+                if reduced && !(graph.tangent_at(v, u) && graph.leaves(came, u, v)) {
+                    continue;
+                }
+                let pv = pos[v];
+                let gv = gu + dist(pu, pv);
+                let f = gv + h(pv);
+                if f > limit || (closed[v] && !tie(gv, g[v])) {
+                    continue;
+                }
+                heap.push(Entry {
+                    f,
+                    g: gv,
+                    from: u,
+                    to: v,
+                });
             }
-            // Most selective first: leaving u along a tangent.
-            if reduced && !graph.tangent_at(u, v) {
-                continue;
-            }
-            let step = dist(pu, pos[v]);
-            let gv = gu + step;
-            // Bound: no better than what v has, or than the goal already has.
-            if gv >= g[v] || gv + h(v) >= g[goal] || gv + h(v) > upper_bound + slack {
-                continue;
-            }
-            if reduced && !graph.tangent_at(v, u) {
-                continue;
-            }
-            if !graph.visible(u, v) {
-                continue;
-            }
-            g[v] = gv;
-            parent[v] = u;
-            heap.push(Node {
-                f: gv + h(v),
-                g: gv,
-                idx: v,
-            });
         }
     }
     Ok(None)
