@@ -30,7 +30,25 @@ pub(crate) struct Activated {
 pub(crate) struct Scratch {
     xs: Vec<f64>,
     lines: Vec<(f64, f64)>,
+    /// Vertices of the activated (clipped or scaled) sets, all sets flat.
+    verts: Vec<(f64, f64)>,
+    /// One per activated set: its vertex range, outer values and cursor.
+    polys: Vec<Poly>,
     grid: Option<Grid>,
+    /// Use the first, slower sweep (the reference the tests compare with).
+    pub(crate) reference: bool,
+}
+
+/// An activated piecewise-linear set during the sweep: `verts[v0..v1]`,
+/// constant `left` before and `right` after them; `cur` is the first
+/// vertex right of the sweep's position.
+#[derive(Debug, Clone, Copy)]
+struct Poly {
+    v0: usize,
+    v1: usize,
+    left: f64,
+    right: f64,
+    cur: usize,
 }
 
 /// The fixed sample grid of a sampled integral defuzzifier, with every
@@ -111,7 +129,10 @@ impl Scratch {
         Scratch {
             xs: Vec::with_capacity(activations * (2 * max_points + 2) + 4),
             lines: Vec::with_capacity(activations + 1),
+            verts: Vec::with_capacity(activations * (2 * max_points + 1)),
+            polys: Vec::with_capacity(activations),
             grid,
+            reference: false,
         }
     }
 }
@@ -438,7 +459,7 @@ pub(crate) fn defuzzify(
                             min,
                             max,
                             scratch,
-                            &mut |xa, xb, ya, yb| {
+                            |xa, xb, ya, yb| {
                                 let (ar, mo) = piece_integrals(xa, xb, ya, yb);
                                 area += ar;
                                 moment += mo;
@@ -623,10 +644,212 @@ fn line_at(t: &OTerm, a: &Activated, m: f64) -> (f64, f64) {
     }
 }
 
-/// Cuts `[min, max]` at every vertex and clip crossing of `act`, then calls
-/// `piece(xa, xb, ya, yb)` for each linear piece of the upper envelope (with
-/// the zero line) in increasing x. `piece` returns false to stop.
+/// Calls `piece(xa, xb, ya, yb)` for each linear piece of the upper
+/// envelope of `act` (with the zero line) over `[min, max]`, in increasing
+/// x. `piece` returns false to stop.
 fn sweep(
+    terms: &[OTerm],
+    act: &[Activated],
+    min: f64,
+    max: f64,
+    scratch: &mut Scratch,
+    mut piece: impl FnMut(f64, f64, f64, f64) -> bool,
+) {
+    if scratch.reference {
+        sweep_reference(terms, act, min, max, scratch, &mut piece)
+    } else {
+        sweep_merged(terms, act, min, max, scratch, &mut piece)
+    }
+}
+
+/// Builds every activated set's own polyline (a clipped set gains a vertex
+/// at each clip crossing; a scaled one has its vertices scaled), so that
+/// the sweep only interpolates.
+fn activated_polylines(terms: &[OTerm], act: &[Activated], scratch: &mut Scratch) {
+    let (verts, polys) = (&mut scratch.verts, &mut scratch.polys);
+    verts.clear();
+    polys.clear();
+    for a in act {
+        let (pts, left, right) = terms[a.term as usize]
+            .pl
+            .as_ref()
+            .expect("piecewise linear");
+        let d = a.degree;
+        let v0 = verts.len();
+        let (left, right) = if a.implication == Some(TNorm::AlgebraicProduct) {
+            verts.extend(pts.iter().map(|&(x, y)| (x, y * d)));
+            (left * d, right * d)
+        } else {
+            for (k, &(x, y)) in pts.iter().enumerate() {
+                if k > 0 {
+                    let (x0, y0) = pts[k - 1];
+                    // The crossing as the reference sweep computes it.
+                    if x > x0 && (y0 - d) * (y - d) < 0.0 {
+                        verts.push((x0 + (d - y0) * (x - x0) / (y - y0), d));
+                    }
+                }
+                verts.push((x, if y > d { d } else { y }));
+            }
+            (left.min(d), right.min(d))
+        };
+        polys.push(Poly {
+            v0,
+            v1: verts.len(),
+            left,
+            right,
+            cur: v0,
+        });
+    }
+}
+
+/// The sweep: one cursor per activated set walks its polyline, so the cuts
+/// come out already in order (a merge, no sort), and on each cut every set
+/// is one segment, evaluated by interpolating its two vertices.
+fn sweep_merged(
+    terms: &[OTerm],
+    act: &[Activated],
+    min: f64,
+    max: f64,
+    scratch: &mut Scratch,
+    piece: &mut impl FnMut(f64, f64, f64, f64) -> bool,
+) {
+    activated_polylines(terms, act, scratch);
+    let Scratch {
+        verts,
+        polys,
+        lines,
+        ..
+    } = scratch;
+    for p in polys.iter_mut() {
+        p.cur = p.v0 + verts[p.v0..p.v1].partition_point(|v| v.0 <= min);
+    }
+    let mut x = min;
+    loop {
+        let mut x1 = max;
+        for p in polys.iter() {
+            if p.cur < p.v1 {
+                x1 = x1.min(verts[p.cur].0);
+            }
+        }
+        if x1 > x {
+            // Each set's segment on (x, x1): values at both ends.
+            lines.clear();
+            let mut negative = false;
+            for p in polys.iter() {
+                let (ya, yb) = if p.cur == p.v0 {
+                    (p.left, p.left)
+                } else if p.cur == p.v1 {
+                    (p.right, p.right)
+                } else {
+                    let (xa, ya) = verts[p.cur - 1];
+                    let (xb, yb) = verts[p.cur];
+                    let at = |t: f64| {
+                        if t == xa {
+                            ya
+                        } else if t == xb {
+                            yb
+                        } else {
+                            ya + (yb - ya) * ((t - xa) / (xb - xa))
+                        }
+                    };
+                    (at(x), at(x1))
+                };
+                if ya != 0.0 || yb != 0.0 {
+                    negative |= ya < 0.0 || yb < 0.0;
+                    lines.push((ya, yb));
+                }
+            }
+            if negative || lines.is_empty() {
+                lines.push((0.0, 0.0));
+            }
+            let go_on = match **lines {
+                [(ya, yb)] => piece(x, x1, ya, yb),
+                _ => envelope(lines, x, x1, piece),
+            };
+            if !go_on {
+                return;
+            }
+        }
+        if x1 >= max {
+            return;
+        }
+        for p in polys.iter_mut() {
+            while p.cur < p.v1 && verts[p.cur].0 <= x1 {
+                p.cur += 1;
+            }
+        }
+        x = x1;
+    }
+}
+
+/// Upper envelope of the segments `lines[i] = (value at x0, value at x1)`
+/// on `[x0, x1]`, given to `piece` in increasing x; false if `piece` stopped.
+#[inline(never)]
+fn envelope(
+    lines: &[(f64, f64)],
+    x0: f64,
+    x1: f64,
+    piece: &mut impl FnMut(f64, f64, f64, f64) -> bool,
+) -> bool {
+    let w = x1 - x0;
+    let slope = |l: (f64, f64)| (l.1 - l.0) / w;
+    let at = |l: (f64, f64), t: f64| {
+        if t == x0 {
+            l.0
+        } else if t == x1 {
+            l.1
+        } else {
+            l.0 + (l.1 - l.0) * ((t - x0) / w)
+        }
+    };
+    // As in the reference: the top line is chosen a hair (δ) right of the
+    // current point, so lines meeting there are ordered by what follows.
+    let delta = 1e-10 * w;
+    let pick = |t: f64| {
+        let probe = t + delta;
+        let mut best = 0;
+        for (j, &l) in lines.iter().enumerate() {
+            let (vj, vb) = (at(l, probe), at(lines[best], probe));
+            if vj > vb || (vj == vb && slope(l) > slope(lines[best])) {
+                best = j;
+            }
+        }
+        best
+    };
+    let mut cur = pick(x0);
+    let mut t = x0;
+    loop {
+        let c = lines[cur];
+        let sc = slope(c);
+        let mut next: Option<f64> = None;
+        for &l in lines {
+            let sl = slope(l);
+            if sl > sc {
+                // Where l overtakes c.
+                let xc = x0 + (c.0 - l.0) / (sl - sc);
+                if xc > t + delta && xc < x1 - delta && next.is_none_or(|b| xc < b) {
+                    next = Some(xc);
+                }
+            }
+        }
+        match next {
+            Some(xc) => {
+                if !piece(t, xc, at(c, t), at(c, xc)) {
+                    return false;
+                }
+                t = xc;
+                cur = pick(xc);
+            }
+            None => return piece(t, x1, at(c, t), c.1),
+        }
+    }
+}
+
+/// The first sweep, kept as the reference the tests compare the merged
+/// sweep with: cuts `[min, max]` at every vertex and clip crossing of
+/// `act` (collected, then sorted) and finds each cut's line per set by
+/// search.
+fn sweep_reference(
     terms: &[OTerm],
     act: &[Activated],
     min: f64,
@@ -738,7 +961,7 @@ fn exact_envelope(
     match d {
         Defuzzifier::Centroid(_) => {
             let (mut area, mut moment) = (0.0, 0.0);
-            sweep(terms, act, min, max, scratch, &mut |xa, xb, ya, yb| {
+            sweep(terms, act, min, max, scratch, |xa, xb, ya, yb| {
                 let (a, m) = piece_integrals(xa, xb, ya, yb);
                 area += a;
                 moment += m;
@@ -748,7 +971,7 @@ fn exact_envelope(
         }
         Defuzzifier::Bisector(_) => {
             let mut total = 0.0;
-            sweep(terms, act, min, max, scratch, &mut |xa, xb, ya, yb| {
+            sweep(terms, act, min, max, scratch, |xa, xb, ya, yb| {
                 total += piece_integrals(xa, xb, ya, yb).0;
                 true
             });
@@ -757,7 +980,7 @@ fn exact_envelope(
             }
             let mut remaining = 0.5 * total;
             let mut result = f64::NAN;
-            sweep(terms, act, min, max, scratch, &mut |xa, xb, ya, yb| {
+            sweep(terms, act, min, max, scratch, |xa, xb, ya, yb| {
                 let a = piece_integrals(xa, xb, ya, yb).0;
                 if a < remaining {
                     remaining -= a;
@@ -781,7 +1004,7 @@ fn exact_envelope(
         | Defuzzifier::LargestOfMaximum(_)
         | Defuzzifier::MeanOfMaximum(_) => {
             let mut ymax = f64::NEG_INFINITY;
-            sweep(terms, act, min, max, scratch, &mut |_, _, ya, yb| {
+            sweep(terms, act, min, max, scratch, |_, _, ya, yb| {
                 ymax = ymax.max(ya).max(yb);
                 true
             });
@@ -789,7 +1012,7 @@ fn exact_envelope(
             let (mut first, mut last, mut plateau_end) = (f64::NAN, f64::NAN, f64::NAN);
             let mut on_plateau = false;
             let mut plateau_done = false;
-            sweep(terms, act, min, max, scratch, &mut |xa, xb, ya, yb| {
+            sweep(terms, act, min, max, scratch, |xa, xb, ya, yb| {
                 let (ha, hb) = (ya >= ymax - tol, yb >= ymax - tol);
                 if first.is_nan() && (ha || hb) {
                     first = if ha { xa } else { xb };

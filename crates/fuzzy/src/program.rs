@@ -49,12 +49,32 @@ struct InTerm {
     formula: Option<Vec<FOp>>,
 }
 
+/// One input proposition of a flat rule: hedged membership `mu[mu]`,
+/// complemented if `not` (the rule's `NOT (A is x)`).
+#[derive(Debug, Clone, Copy)]
+struct Lit {
+    mu: u32,
+    h0: u32,
+    h1: u32,
+    not: bool,
+}
+
+/// A rule whose antecedent is one operator over input propositions:
+/// `and` under Minimum or `or` under Maximum (exact in any order), so it
+/// is a fold over `lits[l0..l1]` with no stack.
+#[derive(Debug, Clone, Copy)]
+struct Flat {
+    or: bool,
+    l0: u32,
+    l1: u32,
+}
+
 #[derive(Debug, Clone)]
 struct CRule {
     op0: u32,
     op1: u32,
-    /// Pure `and`-of-inputs rules under Minimum: range into `fast_mu`.
-    fast: Option<(u32, u32)>,
+    /// The flat form, when the antecedent has one.
+    fast: Option<Flat>,
     c0: u32,
     c1: u32,
     weight: f64,
@@ -67,6 +87,8 @@ struct CConc {
     term: u32,
     h0: u32,
     h1: u32,
+    /// Merge with an earlier activation of the same term (see `merges`).
+    merge: bool,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -104,6 +126,8 @@ struct COut {
     previous: f64,
     terms: Vec<OTerm>,
     act: Vec<Activated>,
+    /// Per term: where in `act` its activation was last put.
+    slot: Vec<u32>,
     scratch: Scratch,
 }
 
@@ -122,7 +146,8 @@ pub(crate) struct Program {
     rules: Vec<CRule>,
     blocks: Vec<CBlock>,
     outs: Vec<COut>,
-    fast_mu: Vec<u32>,
+    lits: Vec<Lit>,
+    stack: Vec<f64>,
     degrees: Vec<f64>,
     chosen: Vec<bool>,
 }
@@ -282,6 +307,7 @@ impl Program {
                 previous: f64::NAN,
                 terms,
                 act: Vec::new(),
+                slot: Vec::new(),
                 scratch: Scratch::default(),
             });
         }
@@ -292,7 +318,7 @@ impl Program {
         let mut rules = Vec::new();
         let mut blocks = Vec::new();
         let mut max_depth = 1;
-        let mut fast_mu: Vec<u32> = Vec::new();
+        let mut lits: Vec<Lit> = Vec::new();
         let mut max_rules = 0;
         for b in e.rule_blocks() {
             let r0 = rules.len();
@@ -353,23 +379,12 @@ impl Program {
                     &mut needs_or,
                 );
                 let op1 = ops.len() as u32;
-                let body = &ops[op0 as usize..op1 as usize];
-                let has_and = body.iter().any(|o| matches!(o, ROp::And));
-                let pure = body.iter().all(|o| match o {
-                    ROp::Input { h0, h1, .. } => h0 == h1,
-                    ROp::And => true,
-                    _ => false,
-                });
-                let fast =
-                    (pure && (!has_and || b.conjunction == Some(TNorm::Minimum))).then(|| {
-                        let f0 = fast_mu.len() as u32;
-                        for o in body {
-                            if let ROp::Input { mu, .. } = o {
-                                fast_mu.push(*mu);
-                            }
-                        }
-                        (f0, fast_mu.len() as u32)
-                    });
+                let fast = flatten(
+                    &ops[op0 as usize..op1 as usize],
+                    b.conjunction,
+                    b.disjunction,
+                    &mut lits,
+                );
                 let c0 = concl.len() as u32;
                 for c in &rule.conclusions {
                     let Some(oi) = e.output_index(&c.variable) else {
@@ -410,6 +425,11 @@ impl Program {
                         term: ti as u32,
                         h0,
                         h1: hedges.len() as u32,
+                        merge: merges(
+                            outputs[oi].aggregation,
+                            outputs[oi].defuzzifier,
+                            b.implication,
+                        ),
                     });
                 }
                 rules.push(CRule {
@@ -451,6 +471,7 @@ impl Program {
         }
         for (o, &n) in outs.iter_mut().zip(&per_out) {
             o.act = Vec::with_capacity(n);
+            o.slot = vec![u32::MAX; o.terms.len()];
             let points: usize = o
                 .terms
                 .iter()
@@ -483,10 +504,28 @@ impl Program {
             rules,
             blocks,
             outs,
-            fast_mu,
+            lits,
+            stack: vec![0.0; max_depth],
             degrees: vec![0.0; max_rules],
             chosen: vec![false; max_rules],
         })
+    }
+
+    /// Turns every shortcut off: rules run on the stack, activations are
+    /// not merged and the envelope uses the reference sweep. What the
+    /// tests compare the fast paths with.
+    #[cfg(test)]
+    pub(crate) fn reference(mut self) -> Program {
+        for r in &mut self.rules {
+            r.fast = None;
+        }
+        for c in &mut self.concl {
+            c.merge = false;
+        }
+        for o in &mut self.outs {
+            o.scratch.reference = true;
+        }
+        self
     }
 
     pub(crate) fn output_value(&self, i: usize) -> f64 {
@@ -563,20 +602,54 @@ impl Program {
         v
     }
 
-    fn antecedent(&self, r: usize, conj: TNorm, disj: SNorm) -> f64 {
-        let rule = &self.rules[r];
-        if let Some((f0, f1)) = rule.fast {
-            // min is associative and (NaN-ignoring) order-free: same value
-            // as the tree of pairwise conjunctions.
-            let mut v = f64::NAN;
-            for &m in &self.fast_mu[f0 as usize..f1 as usize] {
-                v = crate::op::min(v, self.mu[m as usize]);
+    /// A flat rule's antecedent. min and max are associative and
+    /// (NaN-ignoring) order-free: the same value as the tree of pairwise
+    /// operations the stack would compute. `f64::min`/`max` ignore a NaN
+    /// operand as fuzzylite's `Op::min`/`max` do and differ from them only
+    /// in the sign of a zero result, which no activation method can see
+    /// (a zero degree never fires; thresholds compare −0 equal to 0); they
+    /// compile without branches.
+    #[inline(always)]
+    fn flat(&self, f: Flat) -> f64 {
+        let mut v = f64::NAN;
+        for l in &self.lits[f.l0 as usize..f.l1 as usize] {
+            let mut m = self.mu[l.mu as usize];
+            if l.h0 != l.h1 {
+                m = self.hedge(m, l.h0, l.h1);
             }
-            return v;
+            if l.not {
+                m = 1.0 - m;
+            }
+            v = if f.or { v.max(m) } else { v.min(m) };
         }
-        let mut stack = [0.0f64; STACK];
+        v
+    }
+
+    #[inline(never)]
+    fn antecedent(&mut self, r: usize, conj: TNorm, disj: SNorm) -> f64 {
+        let rule = &self.rules[r];
+        if let Some(f) = rule.fast {
+            return self.flat(f);
+        }
+        let (op0, op1) = (rule.op0 as usize, rule.op1 as usize);
+        // Sized to the deepest rule at build time; taken out and put back
+        // so the loop can read `self` (no allocation).
+        let mut stack = std::mem::take(&mut self.stack);
+        let v = self.run_stack(op0, op1, conj, disj, &mut stack);
+        self.stack = stack;
+        v
+    }
+
+    fn run_stack(
+        &self,
+        op0: usize,
+        op1: usize,
+        conj: TNorm,
+        disj: SNorm,
+        stack: &mut [f64],
+    ) -> f64 {
         let mut sp = 0usize;
-        for k in rule.op0 as usize..rule.op1 as usize {
+        for k in op0..op1 {
             let v = match self.ops[k] {
                 ROp::Input { mu, h0, h1 } => self.hedge(self.mu[mu as usize], h0, h1),
                 ROp::Output { out, term, h0, h1 } => {
@@ -612,9 +685,14 @@ impl Program {
         }
     }
 
+    #[inline]
     fn degree(&mut self, r: usize, conj: TNorm, disj: SNorm) -> f64 {
-        let w = self.rules[r].weight;
-        w * self.antecedent(r, conj, disj)
+        let rule = &self.rules[r];
+        let w = rule.weight;
+        match rule.fast {
+            Some(f) => w * self.flat(f),
+            None => w * self.antecedent(r, conj, disj),
+        }
     }
 
     fn trigger(&mut self, r: usize, mut degree: f64, imp: Option<TNorm>) {
@@ -629,7 +707,20 @@ impl Program {
             }
             // fuzzylite applies a conclusion's hedges to the running degree.
             degree = self.hedge(degree, c.h0, c.h1);
-            self.outs[c.out as usize].act.push(Activated {
+            let o = &mut self.outs[c.out as usize];
+            if c.merge {
+                let s = o.slot[c.term as usize] as usize;
+                if let Some(a) = o.act.get_mut(s) {
+                    if a.term == c.term && a.implication == imp {
+                        if degree > a.degree {
+                            a.degree = degree;
+                        }
+                        continue;
+                    }
+                }
+                o.slot[c.term as usize] = o.act.len() as u32;
+            }
+            o.act.push(Activated {
                 term: c.term,
                 degree,
                 implication: imp,
@@ -645,7 +736,11 @@ impl Program {
                 for r in b.r0..b.r1 {
                     if self.rules[r].enabled {
                         let d = self.degree(r, conj, disj);
-                        self.trigger(r, d, imp);
+                        // `d ≥ ε` is `is_gt(d, 0)` (NaN fails both): most
+                        // rules do not fire, so test before the call.
+                        if d >= op::MACHEPS {
+                            self.trigger(r, d, imp);
+                        }
                     }
                 }
             }
@@ -785,6 +880,25 @@ impl Program {
         o.value = result;
         self.env[n_in + oi] = result;
     }
+}
+
+/// Whether an output may merge repeated activations of a term into one at
+/// the highest degree without changing any result. With Maximum
+/// aggregation, `max(imp(μ, d₁), imp(μ, d₂)) = imp(μ, max(d₁, d₂))` for
+/// Minimum and AlgebraicProduct implication, bit for bit (both are
+/// monotone in `d` in floating point), and a term's activation degree and
+/// the weighted defuzzifiers' grouped weights are that same maximum.
+/// Every other case keeps each activation: centre of sums adds them up,
+/// other S-norms are not idempotent, and no aggregation means sums.
+/// Other implications are not merged for integral defuzzifiers: their
+/// floating-point forms need not be monotone.
+fn merges(agg: Option<SNorm>, d: Option<Defuzzifier>, imp: Option<TNorm>) -> bool {
+    agg == Some(SNorm::Maximum)
+        && match d {
+            None | Some(Defuzzifier::WeightedAverage(_) | Defuzzifier::WeightedSum(_)) => true,
+            Some(Defuzzifier::CenterOfSums(_)) => false,
+            Some(_) => matches!(imp, Some(TNorm::Minimum | TNorm::AlgebraicProduct)),
+        }
 }
 
 /// Degree of `term` in an output's fuzzy result so far (fuzzylite
@@ -997,6 +1111,297 @@ fn emit(
                 a, engine, in_offset, ops, hedges, depth, max_depth, needs_and, needs_or,
             );
             ops.push(ROp::Not);
+        }
+    }
+}
+
+/// The flat form of a rule's postfix `body`, with its propositions appended
+/// to `lits`: only input propositions (any hedges, at most one `NOT` each)
+/// joined by one operator that is exact in any order — `and` under
+/// Minimum or `or` under Maximum. `None` otherwise (the stack runs it).
+fn flatten(
+    body: &[ROp],
+    conj: Option<TNorm>,
+    disj: Option<SNorm>,
+    lits: &mut Vec<Lit>,
+) -> Option<Flat> {
+    let l0 = lits.len();
+    let mut or = None;
+    let mut ok = true;
+    let mut last_input = false;
+    for o in body {
+        match *o {
+            ROp::Input { mu, h0, h1 } => {
+                lits.push(Lit {
+                    mu,
+                    h0,
+                    h1,
+                    not: false,
+                });
+                last_input = true;
+                continue;
+            }
+            ROp::Not if last_input => {
+                let l = lits.last_mut().expect("an input was pushed");
+                if l.not {
+                    ok = false;
+                }
+                l.not = true;
+                continue;
+            }
+            ROp::And if conj == Some(TNorm::Minimum) && or != Some(true) => or = Some(false),
+            ROp::Or if disj == Some(SNorm::Maximum) && or != Some(false) => or = Some(true),
+            _ => ok = false,
+        }
+        last_input = false;
+    }
+    if !ok {
+        lits.truncate(l0);
+        return None;
+    }
+    Some(Flat {
+        or: or == Some(true),
+        l0: l0 as u32,
+        l1: lits.len() as u32,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    //! The fast paths (flat rules, merged activations, the merged sweep)
+    //! against the reference paths, on the pilot's rule bases, every
+    //! fuzzylite conformance engine and random rule bases.
+    use super::Program;
+    use crate::{Defuzzifier, Engine, Resolution};
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+    use std::path::{Path, PathBuf};
+
+    /// Same value: equal, both NaN, or (for exact integration) within
+    /// `tol` of each other.
+    fn same(a: f64, b: f64, tol: f64) -> bool {
+        a == b || (a.is_nan() && b.is_nan()) || (a - b).abs() <= tol
+    }
+
+    /// Evaluates `e` fast and by the reference paths on `n` random inputs
+    /// (a tenth of them outside the ranges) and asserts the same outputs:
+    /// bit for bit where `exact_tol` is 0.
+    fn compare(name: &str, e: &Engine, n: usize, seed: u64, tol_of: &dyn Fn(usize) -> f64) {
+        let mut fast = Program::compile(e).unwrap();
+        let mut reference = Program::compile(e).unwrap().reference();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let n_in = e.inputs().len();
+        let mut x = vec![0.0; n_in];
+        let (mut a, mut b) = (vec![0.0; e.outputs().len()], vec![0.0; e.outputs().len()]);
+        for row in 0..n {
+            for (xi, v) in x.iter_mut().zip(e.inputs()) {
+                let (lo, hi) = (v.minimum, v.maximum);
+                let w = if row % 10 == 9 { 0.2 * (hi - lo) } else { 0.0 };
+                *xi = rng.gen_range(lo - w..=hi + w);
+            }
+            fast.run(&x, &mut a);
+            reference.run(&x, &mut b);
+            for (k, (&fa, &rb)) in a.iter().zip(&b).enumerate() {
+                assert!(
+                    same(fa, rb, tol_of(k)),
+                    "{name}: output {} at {x:?}: fast {fa}, reference {rb}",
+                    e.outputs()[k].name
+                );
+            }
+        }
+    }
+
+    /// Exact integration: rounding differs between the two sweeps, by
+    /// far less than 1e-9 of the output's range.
+    fn exact_tol(e: &Engine) -> impl Fn(usize) -> f64 + '_ {
+        |k| {
+            let o = &e.outputs()[k];
+            1e-9 * (o.maximum - o.minimum).abs().max(1.0)
+        }
+    }
+
+    fn with_resolution(mut e: Engine, r: Resolution) -> Engine {
+        for o in e.outputs_mut() {
+            if let Some(d) = o.defuzzifier {
+                if d.resolution().is_some() {
+                    o.defuzzifier = Defuzzifier::integral(d.kind(), r);
+                }
+            }
+        }
+        e
+    }
+
+    #[test]
+    fn pilot_rule_bases_fast_equals_reference() {
+        for (name, text) in [
+            ("tracing", include_str!("../../../controllers/tracing.fcl")),
+            (
+                "avoidance",
+                include_str!("../../../controllers/avoidance.fcl"),
+            ),
+            ("weight", include_str!("../../../controllers/weight.fcl")),
+        ] {
+            // FCL's COG is the exact centroid.
+            let e = crate::fcl::parse(text).unwrap();
+            compare(name, &e, 3000, 7, &exact_tol(&e));
+            // Sampled as fuzzylite would: bit for bit.
+            let e = with_resolution(e, Resolution::Samples(100));
+            compare(name, &e, 500, 8, &|_| 0.0);
+        }
+    }
+
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        let mut entries: Vec<_> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        entries.sort();
+        for p in entries {
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|e| e == "fll") {
+                out.push(p);
+            }
+        }
+    }
+
+    #[test]
+    fn conformance_engines_fast_equals_reference() {
+        let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| {
+                PathBuf::from(concat!(
+                    env!("CARGO_MANIFEST_DIR"),
+                    "/../../../shared/conformance"
+                ))
+            });
+        let dir = root.join("fuzzylite");
+        assert!(
+            dir.is_dir(),
+            "conformance data missing: {} (set FUZZYNAV_CONFORMANCE)",
+            dir.display()
+        );
+        let mut files = Vec::new();
+        walk(&dir, &mut files);
+        assert!(files.len() > 20, "too few engines in {}", dir.display());
+        for (i, path) in files.iter().enumerate() {
+            let e = crate::fll::read_file(path).unwrap();
+            let name = path.display().to_string();
+            // fuzzylite sampling: merging and flat rules change no bit.
+            compare(&name, &e, 200, i as u64, &|_| 0.0);
+            let all_pl = e.outputs().iter().all(|o| {
+                o.defuzzifier.is_none_or(|d| d.resolution().is_none())
+                    || o.terms.iter().all(|t| t.term.is_piecewise_linear())
+            });
+            if all_pl {
+                let e = with_resolution(e, Resolution::Exact);
+                compare(&name, &e, 200, 100 + i as u64, &exact_tol(&e));
+            }
+        }
+    }
+
+    /// A random rule base: piecewise-linear terms of every kind, rules with
+    /// `and`, `or`, `not`, hedges and repeated conclusions, Mamdani or
+    /// Larsen, under each exact integral defuzzifier.
+    fn random_engine(rng: &mut ChaCha8Rng, defuzz: Defuzzifier) -> Engine {
+        let term = |rng: &mut ChaCha8Rng, lo: f64, hi: f64| -> String {
+            let mut p: Vec<f64> = (0..4).map(|_| rng.gen_range(lo..hi)).collect();
+            p.sort_by(f64::total_cmp);
+            match rng.gen_range(0..5) {
+                0 => format!("Triangle {} {} {}", p[0], p[1], p[3]),
+                1 => format!("Trapezoid {} {} {} {}", p[0], p[1], p[2], p[3]),
+                2 => format!("Rectangle {} {}", p[0], p[2]),
+                3 => format!("Ramp {} {}", p[1], p[3]),
+                _ => format!(
+                    "Discrete {} 0 {} {} {} {} {} 0",
+                    p[0],
+                    p[1],
+                    rng.gen_range(0.0..1.0),
+                    p[2],
+                    rng.gen_range(0.0..1.0),
+                    p[3]
+                ),
+            }
+        };
+        let n_in = rng.gen_range(1..4);
+        let n_terms = rng.gen_range(2..6);
+        let mut fll = String::from("Engine: random\n");
+        for i in 0..n_in {
+            fll += &format!("InputVariable: in{i}\n  range: 0 10\n");
+            for t in 0..n_terms {
+                fll += &format!("  term: t{t} {}\n", term(rng, -1.0, 11.0));
+            }
+        }
+        let n_out_terms = rng.gen_range(2..7);
+        fll += "OutputVariable: out\n  range: 0 10\n  aggregation: Maximum\n";
+        fll += "  defuzzifier: Centroid 100\n  default: nan\n";
+        for t in 0..n_out_terms {
+            fll += &format!("  term: o{t} {}\n", term(rng, -1.0, 11.0));
+        }
+        let larsen = rng.gen_bool(0.5);
+        fll += &format!(
+            "RuleBlock: rules\n  conjunction: Minimum\n  disjunction: Maximum\n  implication: {}\n  activation: General\n",
+            if larsen { "AlgebraicProduct" } else { "Minimum" }
+        );
+        for _ in 0..rng.gen_range(3..20) {
+            let prop = |rng: &mut ChaCha8Rng| {
+                let hedge = ["", "not ", "very ", "somewhat "][rng.gen_range(0..4)];
+                format!(
+                    "in{} is {hedge}t{}",
+                    rng.gen_range(0..n_in),
+                    rng.gen_range(0..n_terms)
+                )
+            };
+            let mut ante = prop(rng);
+            for _ in 0..rng.gen_range(0..3) {
+                let op = ["and", "or"][rng.gen_range(0..2)];
+                ante = format!("{ante} {op} {}", prop(rng));
+            }
+            if rng.gen_bool(0.2) {
+                ante = format!("not ({ante})");
+            }
+            fll += &format!(
+                "  rule: if {ante} then out is o{}\n",
+                rng.gen_range(0..n_out_terms)
+            );
+        }
+        let mut e = crate::fll::parse(&fll).unwrap_or_else(|err| panic!("{err}\n{fll}"));
+        e.outputs_mut()[0].defuzzifier = Some(defuzz);
+        e
+    }
+
+    #[test]
+    fn random_rule_bases_fast_equals_reference() {
+        use crate::DefuzzifierKind as K;
+        let mut rng = ChaCha8Rng::seed_from_u64(2);
+        for case in 0..120 {
+            let kind = [
+                K::Centroid,
+                K::Bisector,
+                K::MeanOfMaximum,
+                K::SmallestOfMaximum,
+                K::LargestOfMaximum,
+                K::CenterOfSums,
+            ][case % 6];
+            let d = Defuzzifier::integral(kind, Resolution::Exact).unwrap();
+            let e = random_engine(&mut rng, d);
+            compare(
+                &format!("random {case} ({kind:?})"),
+                &e,
+                100,
+                case as u64,
+                &|_| 1e-8,
+            );
+            let d = Defuzzifier::integral(kind, Resolution::Samples(200)).unwrap();
+            let mut e = e;
+            e.outputs_mut()[0].defuzzifier = Some(d);
+            compare(
+                &format!("random {case} ({kind:?}, sampled)"),
+                &e,
+                50,
+                case as u64,
+                &|_| 0.0,
+            );
         }
     }
 }
