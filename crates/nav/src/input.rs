@@ -263,6 +263,27 @@ mod tests {
     }
 
     #[test]
+    fn an_infrared_contact_is_held_like_an_echo() {
+        // Read raw, a lost infrared contact dropped the reading from 255 to
+        // the far floor in one cycle and handed the robot back to the path
+        // follower while it was pivoting next to the obstacle.
+        let mut hold = EchoHold::new(25.0);
+        let mut read = [PodReading {
+            sonar: 6,
+            infrared: true,
+            tactile: false,
+        }];
+        hold.apply(&mut read);
+        assert_eq!(fused_reading(&read[0]), 255);
+        let mut read = [PodReading {
+            sonar: 6,
+            ..Default::default()
+        }];
+        hold.apply(&mut read);
+        assert_eq!(fused_reading(&read[0]), 230);
+    }
+
+    #[test]
     fn tag_pods_map_to_df_dl_dr_and_df2_is_the_front_reading() {
         let mount = |dir: f64| PodMount {
             x: 0.1,
@@ -311,8 +332,9 @@ pub fn fused_reading(r: &PodReading) -> u8 {
 /// sets' "Near" (120) in about a second.
 pub const DEFAULT_ECHO_HOLD_FALL: f64 = 25.0;
 
-/// Echo hold: each pod's reading is the larger of what it hears now and
-/// what it held last cycle less a fixed fall.
+/// Echo hold: each pod's reading (sonar fused with infrared, see
+/// [`fused_reading`]) is the larger of what it hears now and what it held
+/// last cycle less a fixed fall.
 ///
 /// Not in the thesis, which feeds the raw readings straight in. In
 /// simulation (and on any real sonar) an obstacle does not vanish when one
@@ -349,7 +371,9 @@ impl EchoHold {
             self.held = vec![0.0; readings.len()];
         }
         for (h, r) in self.held.iter_mut().zip(readings.iter_mut()) {
-            let now = f64::from(r.sonar);
+            // The fused reading is held, so an infrared contact (255) fades
+            // like a sonar echo instead of vanishing the cycle it is lost.
+            let now = f64::from(fused_reading(r));
             *h = now.max(*h - self.fall);
             r.sonar = h.round().clamp(0.0, 255.0) as u8;
         }
