@@ -202,7 +202,10 @@ fn engine_files_missing_binary_empty_or_folders_give_one_reason() {
         "{e}"
     );
     let e = fails(&d, &["fuzzy", "check", &f, "empty.fld"]);
-    assert!(e.contains("empty.fld"), "{e}");
+    assert!(e.contains("empty.fld:1:1: expected a header line"), "{e}");
+    std::fs::write(d.join("short.fld"), "A D St\n1 2\n").unwrap();
+    let e = fails(&d, &["fuzzy", "check", &f, "short.fld"]);
+    assert!(e.contains("short.fld:2:1: expected 3 values"), "{e}");
 }
 
 #[test]

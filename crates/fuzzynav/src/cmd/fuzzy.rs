@@ -198,8 +198,16 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
     }
     let mut engine = load(&args.engine)?;
     let text = crate::files::read_text(&args.data, "dataset")?;
-    let data = fuzzynav_fuzzy::fld::parse(&text)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", args.data.display()))?;
+    // `file:line:column:` as every other message that points into a file.
+    let data = fuzzynav_fuzzy::fld::parse(&text).map_err(|e| {
+        anyhow::anyhow!(
+            "{}:{}:{}: {}",
+            args.data.display(),
+            e.line,
+            e.column,
+            e.message
+        )
+    })?;
     let column = |name: &str| data.names.iter().position(|n| n == name);
     // Columns by name: every input must be there; outputs that are present are compared.
     let mut input_columns = Vec::new();
