@@ -8,25 +8,12 @@
 
 use futures_util::{SinkExt, StreamExt};
 use std::io::{BufRead, BufReader, Read, Write};
-use std::process::{Child, ChildStdout, Command, Stdio};
+use std::process::{ChildStdout, Command, Stdio};
 use std::time::Duration;
 use tokio_tungstenite::tungstenite::Message;
 
-const BIN: &str = env!("CARGO_BIN_EXE_fuzzynav");
-const SCENARIO: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../scenarios/fig24_unmapped_box.toml"
-);
-
-/// A child process killed when dropped (a failed test leaves nothing behind).
-struct Proc(Child);
-
-impl Drop for Proc {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
+mod common;
+use common::{Proc, BIN, SCENARIO};
 
 /// Start `fuzzynav ARGS` and read its stdout up to a line containing
 /// `marker`; return the process, that line and the rest of stdout.
