@@ -246,6 +246,28 @@ fn absurd_numbers_are_refused_by_the_subcommand_not_a_panic() {
 }
 
 #[test]
+fn huge_numbers_in_a_valid_scenario_are_written_compactly() {
+    let d = workdir("huge");
+    let base = std::fs::read_to_string(scenario()).unwrap();
+    std::fs::write(
+        d.join("huge.toml"),
+        base.replace("width = 9.0", "width = 1e300"),
+    )
+    .unwrap();
+    let out = Command::new(BIN)
+        .args(["check", "huge.toml"])
+        .current_dir(&d)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}");
+    assert!(stdout.contains("arena     1e300 × 6 m"), "{stdout}");
+    let e = fails(&d, &["draw", "huge.toml", "--out", "h.svg", "--scale", "1"]);
+    assert!(e.contains("the 1e300 × 6 m arena 1e300 px wide"), "{e}");
+    assert!(e.len() < 200, "{e}");
+}
+
+#[test]
 fn check_refuses_planner_options_that_run_would_refuse() {
     let d = workdir("options");
     let base = std::fs::read_to_string(scenario()).unwrap();

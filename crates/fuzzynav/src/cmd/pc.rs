@@ -67,7 +67,10 @@ pub struct PcArgs {
 pub(crate) fn to_dm(v: f64, what: &str) -> anyhow::Result<i16> {
     let d = (v * 10.0).round();
     if !(d.is_finite() && d >= f64::from(i16::MIN) && d <= f64::from(i16::MAX)) {
-        bail!("{what} = {v} m does not fit the link's 16-bit decimetres");
+        bail!(
+            "{what} = {} m does not fit the link's 16-bit decimetres (±3276.7 m)",
+            fuzzynav_world::number::num(v)
+        );
     }
     Ok(d as i16)
 }

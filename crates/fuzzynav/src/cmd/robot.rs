@@ -185,7 +185,10 @@ impl Robot {
         {
             return Err(refuse(format!(
                 "way-point {i} ({:.1}, {:.1}) is outside the {} × {} m arena",
-                p.x, p.y, self.scenario.arena.width, self.scenario.arena.height
+                p.x,
+                p.y,
+                fuzzynav_world::number::num(self.scenario.arena.width),
+                fuzzynav_world::number::num(self.scenario.arena.height)
             )));
         }
         let here = self.pose.position();

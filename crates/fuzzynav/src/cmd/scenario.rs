@@ -7,6 +7,7 @@
 use crate::scene_figure::SceneFigure;
 use anyhow::{bail, Context};
 use fuzzynav_plan::cspace::{ConfigSpace, Nearby};
+use fuzzynav_world::number::num;
 use fuzzynav_world::Scenario;
 use std::path::PathBuf;
 
@@ -82,8 +83,8 @@ pub fn check(args: CheckArgs) -> anyhow::Result<()> {
     }
     println!(
         "arena     {} × {} m, {}",
-        s.arena.width,
-        s.arena.height,
+        num(s.arena.width),
+        num(s.arena.height),
         if s.arena.walls {
             "walled"
         } else {
@@ -173,7 +174,10 @@ pub fn draw(args: DrawArgs) -> anyhow::Result<()> {
     crate::figure::check_figure(&args.out, "--out")?;
     if let Some(k) = args.scale {
         if !(k.is_finite() && k > 0.0) {
-            bail!("--scale must be a positive number of pixels per metre, got {k}");
+            bail!(
+                "--scale must be a positive number of pixels per metre, got {}",
+                num(k)
+            );
         }
     }
     let (s, cs) = load(&args.scenario)?;
@@ -182,10 +186,12 @@ pub fn draw(args: DrawArgs) -> anyhow::Result<()> {
         let side = s.arena.width.max(s.arena.height) * k;
         if side > MAX_SCALED_PX {
             bail!(
-                "--scale {k} px/m would draw the {} × {} m arena {side:.0} px wide; at most {MAX_SCALED_PX} px (hint: use --scale {:.3} or less)",
-                s.arena.width,
-                s.arena.height,
-                MAX_SCALED_PX / s.arena.width.max(s.arena.height)
+                "--scale {} px/m would draw the {} × {} m arena {:.0} px wide; at most {MAX_SCALED_PX} px (hint: use --scale {:.3} or less)",
+                num(k),
+                num(s.arena.width),
+                num(s.arena.height),
+                num(side),
+                num(MAX_SCALED_PX / s.arena.width.max(s.arena.height))
             );
         }
         fig = fig.with_scale(k);
