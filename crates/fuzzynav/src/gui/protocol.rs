@@ -7,6 +7,7 @@
 //! finite numbers, sane counts and sizes. A message that fails either step
 //! gets an [`ServerMsg::Error`] reply and changes nothing.
 
+use fuzzynav_world::number::num;
 use serde::{Deserialize, Serialize};
 
 /// Largest text message the server accepts, in bytes. Larger messages get
@@ -182,8 +183,10 @@ impl ClientMsg {
                 scene.validate()?;
                 if !(SPEED_RANGE.0..=SPEED_RANGE.1).contains(speed) {
                     return Err(format!(
-                        "speed {speed} is outside {}..={}",
-                        SPEED_RANGE.0, SPEED_RANGE.1
+                        "speed {} is outside {}..={}",
+                        num(*speed),
+                        SPEED_RANGE.0,
+                        SPEED_RANGE.1
                     ));
                 }
                 Ok(())
@@ -221,7 +224,8 @@ fn check_point(what: &str, p: Point) -> Result<(), String> {
     } else {
         Err(format!(
             "{what} ({}, {}) is not a finite point within ±{MAX_COORD} m",
-            p[0], p[1]
+            num(p[0]),
+            num(p[1])
         ))
     }
 }
@@ -269,7 +273,10 @@ impl Scene {
                 ShapeMsg::Circle { center, radius } => {
                     check_point(&what, *center)?;
                     if !(radius.is_finite() && *radius > 0.0 && *radius <= MAX_COORD) {
-                        return Err(format!("{what}: radius {radius} must be positive"));
+                        return Err(format!(
+                            "{what}: radius {} must be positive and at most {MAX_COORD} m",
+                            num(*radius)
+                        ));
                     }
                 }
             }
@@ -596,9 +603,17 @@ mod tests {
         )
         .unwrap_err()
         .contains("radius"));
-        assert!(run("1", scene_json().replace("[9,4]", "[1e300,4]"))
-            .unwrap_err()
-            .contains("goal"));
+        // Absurd numbers come back as typed, not as 301 digits.
+        let e = run("1", scene_json().replace("[9,4]", "[1e300,4]")).unwrap_err();
+        assert!(e.contains("goal (1e300, 4)"), "{e}");
+        let e = run("1e300", scene_json()).unwrap_err();
+        assert!(e.contains("speed 1e300 is outside"), "{e}");
+        let e = run(
+            "1",
+            scene_json().replace(r#""radius":0.3"#, r#""radius":1e300"#),
+        )
+        .unwrap_err();
+        assert!(e.contains("radius 1e300 must be positive"), "{e}");
         assert!(run(
             "1",
             scene_json().replace(r#""max":[10,8]"#, r#""max":[-1,8]"#)
