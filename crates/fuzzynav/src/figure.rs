@@ -1,6 +1,3 @@
-// Until every subcommand that draws has landed, some helpers are unused.
-#![allow(dead_code)]
-
 //! Saving figures: every figure is built as SVG text, then written as SVG or
 //! rendered to PNG, chosen by the file extension.
 //!
