@@ -290,7 +290,7 @@ impl Graph<'_> {
 }
 
 /// Longest run of vertices one [`Chunk`] holds.
-const CHUNK_LEN: usize = 16;
+const CHUNK_LEN: usize = 8;
 
 /// A chunk being gathered.
 struct Open {
