@@ -205,6 +205,11 @@ impl VisibilityGraph for Query<'_, '_> {
         self.map.grid.segment_clear_half(self.half[a], self.half[b])
     }
 
+    /// Exact integer segment walks are cheap next to queueing every edge.
+    fn lazy(&self) -> bool {
+        false
+    }
+
     fn candidates(
         &self,
         u: usize,

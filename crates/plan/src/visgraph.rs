@@ -44,6 +44,14 @@ pub trait VisibilityGraph {
     fn depends_on_parent(&self) -> bool {
         false
     }
+    /// Whether edges are tested when popped (lazy, the default) rather
+    /// than when found. Lazy tests fewer edges but queues more; eager pays
+    /// where segment tests are cheaper than queue traffic (exact integer
+    /// walks on a grid). Parent-dependent graphs are always searched
+    /// lazily.
+    fn lazy(&self) -> bool {
+        true
+    }
     /// Whether the segment between two vertices lies in free space; `a` is
     /// always a vertex the search has reached (so itself free).
     fn visible(&self, a: usize, b: usize) -> bool;
@@ -113,7 +121,14 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     let n = graph.positions().len();
     let pos = graph.positions();
     let ties = reduced && graph.depends_on_parent();
+    let lazy = ties || graph.lazy();
     let mut g = vec![f64::INFINITY; n];
+    // Eager search: the best verified distance pushed per vertex.
+    let mut best = if lazy {
+        Vec::new()
+    } else {
+        vec![f64::INFINITY; n]
+    };
     let mut parent = vec![usize::MAX; n];
     let mut closed = vec![false; n];
     // (parent, vertex) pairs already expanded as tying parents.
@@ -143,8 +158,12 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
             tied.push((from, u));
         }
         // The one collision test an edge ever gets, and only if it would
-        // settle its end vertex now.
-        if from != usize::MAX && !graph.visible(from, u) {
+        // settle its end vertex now (eager: tested when pushed).
+        if lazy {
+            if from != usize::MAX && !graph.visible(from, u) {
+                continue;
+            }
+        } else if gu > best[u] {
             continue;
         }
         if !closed[u] {
@@ -183,6 +202,12 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
                 let f = gv + h(pv);
                 if f > limit || (closed[v] && !tie(gv, g[v])) {
                     continue;
+                }
+                if !lazy {
+                    if gv >= best[v] || f >= best[goal] || !graph.visible(u, v) {
+                        continue;
+                    }
+                    best[v] = gv;
                 }
                 heap.push(Entry {
                     f,
