@@ -4,7 +4,12 @@
 //!   the same 512×512 Moving AI map and problems, in the same run. Both
 //!   must match every optimal length; that is checked before timing.
 //! * `visibility/50_obstacles`: the visibility planner on random scenes of
-//!   50 obstacles (target: median ≤ 1 ms).
+//!   50 obstacles (target: median ≤ 1 ms). Timed: one whole `plan_in` —
+//!   endpoint checks, the search from scratch (vertex list, lazy A*,
+//!   segment tests) and the final path check — on a `PlanSpace` built
+//!   beforehand (grown, merged outlines and their segment index, built once
+//!   per map). Each iteration plans the next of 16 scenes in turn, so no
+//!   scene's data is kept warm in the caches.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fuzzynav_geom::{Polygon, Rect, Vec2};

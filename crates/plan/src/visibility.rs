@@ -6,8 +6,19 @@
 //! runs just outside the grown obstacles rather than along their boundary:
 //! any collision checker, however it treats touching, accepts it, and the
 //! length differs from the true optimum by less than a micrometre per bend.
-//! The reduced graph keeps only edges tangent at both ends (the default,
-//! and much faster); `reduced = false` searches the full graph.
+//! The reduced graph (the default, and much faster) offers only edges a
+//! shortest path can use: tangent at both ends and taut — bending round
+//! the obstacle at a vertex, never away from it. `full_graph` searches the
+//! full graph.
+//!
+//! Grown outlines are mostly arcs of many nearly collinear convex vertices
+//! (a 50-obstacle scene has ~1,800), so vertices are grouped in short runs
+//! along each outline and one cone test per run decides whether
+//! any vertex of it can be tangent towards the vertex being expanded; whole
+//! obstacles outside its tangent rays are skipped before that. Edges are
+//! tested for collision only when the search pops them ([`crate::visgraph`]).
+//! Nothing is kept between calls: each plan builds its vertex list from
+//! the [`PlanSpace`]'s outlines.
 
 use crate::budget::Budget;
 use crate::error::PlanError;
