@@ -71,36 +71,47 @@ impl EdgeIndex {
             start: Vec::new(),
             edges: Vec::new(),
         };
-        let mut pairs: Vec<(u32, IndexedEdge)> = Vec::new();
-        for (i, poly) in obstacles.iter().enumerate() {
-            let v = poly.vertices();
-            for k in 0..v.len() {
-                let (p, q) = (v[k], v[(k + 1) % v.len()]);
-                let (x0, y0) = index.coord(p.min(q));
-                let (x1, y1) = index.coord(p.max(q));
-                for y in y0..=y1 {
-                    for x in x0..=x1 {
-                        let e = IndexedEdge {
-                            p,
-                            q,
-                            obstacle: i as u32,
-                        };
-                        pairs.push(((y * nx + x) as u32, e));
-                    }
-                }
-            }
-        }
-        // Stable: each cell keeps the outlines' order.
-        pairs.sort_by_key(|e| e.0);
+        // Counting sort into cells: count, offsets, fill (each cell keeps
+        // the outlines' order).
+        let cells_of = |index: &EdgeIndex, p: Vec2, q: Vec2| {
+            let (x0, y0) = index.coord(p.min(q));
+            let (x1, y1) = index.coord(p.max(q));
+            (y0..=y1).flat_map(move |y| (x0..=x1).map(move |x| y * nx + x))
+        };
+        let edges_of = || {
+            obstacles.iter().enumerate().flat_map(|(i, poly)| {
+                let v = poly.vertices();
+                (0..v.len()).map(move |k| (i, v[k], v[if k + 1 == v.len() { 0 } else { k + 1 }]))
+            })
+        };
         let mut start = vec![0u32; nx * ny + 1];
-        for (c, _) in &pairs {
-            start[*c as usize + 1] += 1;
+        for (_, p, q) in edges_of() {
+            for c in cells_of(&index, p, q) {
+                start[c + 1] += 1;
+            }
         }
         for c in 0..nx * ny {
             start[c + 1] += start[c];
         }
+        let mut fill = start.clone();
+        let blank = IndexedEdge {
+            p: Vec2::ZERO,
+            q: Vec2::ZERO,
+            obstacle: 0,
+        };
+        let mut cells = vec![blank; start[nx * ny] as usize];
+        for (i, p, q) in edges_of() {
+            for c in cells_of(&index, p, q) {
+                cells[fill[c] as usize] = IndexedEdge {
+                    p,
+                    q,
+                    obstacle: i as u32,
+                };
+                fill[c] += 1;
+            }
+        }
         index.start = start;
-        index.edges = pairs.into_iter().map(|e| e.1).collect();
+        index.edges = cells;
         index
     }
 
