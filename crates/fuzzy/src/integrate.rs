@@ -34,6 +34,8 @@ pub(crate) struct Scratch {
     verts: Vec<(f64, f64)>,
     /// One per activated set: its vertex range, outer values and cursor.
     polys: Vec<Poly>,
+    /// The live sets' segments on one cut: value at each end, slope.
+    segs: Vec<Seg>,
     grid: Option<Grid>,
     /// Use the first, slower sweep (the reference the tests compare with).
     pub(crate) reference: bool,
@@ -41,7 +43,9 @@ pub(crate) struct Scratch {
 
 /// An activated piecewise-linear set during the sweep: `verts[v0..v1]`,
 /// constant `left` before and `right` after them; `cur` is the first
-/// vertex right of the sweep's position.
+/// vertex right of the sweep's position, and the segment it ends is
+/// cached: from `(xa, ya)` to `(xb, yb)` (`xb` = +∞ past the last vertex)
+/// with `slope`; `live` unless the segment is the zero line.
 #[derive(Debug, Clone, Copy)]
 struct Poly {
     v0: usize,
@@ -49,6 +53,50 @@ struct Poly {
     left: f64,
     right: f64,
     cur: usize,
+    xa: f64,
+    ya: f64,
+    xb: f64,
+    yb: f64,
+    slope: f64,
+    live: bool,
+}
+
+impl Poly {
+    /// Caches the segment that vertex `cur` ends.
+    #[inline]
+    fn enter(&mut self, verts: &[(f64, f64)]) {
+        let c = self.cur;
+        if c == self.v0 || c == self.v1 {
+            let y = if c == self.v0 { self.left } else { self.right };
+            self.xa = f64::NEG_INFINITY;
+            self.ya = y;
+            self.yb = y;
+            self.slope = 0.0;
+            self.xb = if c == self.v0 {
+                verts[c].0
+            } else {
+                f64::INFINITY
+            };
+        } else {
+            let ((xa, ya), (xb, yb)) = (verts[c - 1], verts[c]);
+            (self.xa, self.ya, self.xb, self.yb) = (xa, ya, xb, yb);
+            // xb > xa: the sweep never stops inside a jump.
+            self.slope = (yb - ya) / (xb - xa);
+        }
+        self.live = self.ya != 0.0 || self.yb != 0.0;
+    }
+
+    /// The segment's value at `t` (its vertices' values exactly there).
+    #[inline]
+    fn at(&self, t: f64) -> f64 {
+        if t == self.xb {
+            self.yb
+        } else if t <= self.xa || self.slope == 0.0 {
+            self.ya
+        } else {
+            self.ya + self.slope * (t - self.xa)
+        }
+    }
 }
 
 /// The fixed sample grid of a sampled integral defuzzifier, with every
@@ -131,6 +179,7 @@ impl Scratch {
             lines: Vec::with_capacity(activations + 1),
             verts: Vec::with_capacity(activations * (2 * max_points + 1)),
             polys: Vec::with_capacity(activations),
+            segs: Vec::with_capacity(activations + 1),
             grid,
             reference: false,
         }
@@ -698,13 +747,19 @@ fn activated_polylines(terms: &[OTerm], act: &[Activated], scratch: &mut Scratch
             left,
             right,
             cur: v0,
+            xa: 0.0,
+            ya: 0.0,
+            xb: 0.0,
+            yb: 0.0,
+            slope: 0.0,
+            live: false,
         });
     }
 }
 
 /// The sweep: one cursor per activated set walks its polyline, so the cuts
-/// come out already in order (a merge, no sort), and on each cut every set
-/// is one segment, evaluated by interpolating its two vertices.
+/// come out already in order (a merge, no sort); each set caches the one
+/// segment it is on, and only sets off the zero line are looked at.
 fn sweep_merged(
     terms: &[OTerm],
     act: &[Activated],
@@ -715,56 +770,57 @@ fn sweep_merged(
 ) {
     activated_polylines(terms, act, scratch);
     let Scratch {
-        verts,
-        polys,
-        lines,
-        ..
+        verts, polys, segs, ..
     } = scratch;
     for p in polys.iter_mut() {
         p.cur = p.v0 + verts[p.v0..p.v1].partition_point(|v| v.0 <= min);
+        p.enter(verts);
     }
     let mut x = min;
     loop {
         let mut x1 = max;
         for p in polys.iter() {
-            if p.cur < p.v1 {
-                x1 = x1.min(verts[p.cur].0);
-            }
+            x1 = x1.min(p.xb);
         }
         if x1 > x {
-            // Each set's segment on (x, x1): values at both ends.
-            lines.clear();
-            let mut negative = false;
+            // Each live set's segment on (x, x1): values at both ends.
+            // Usually one or two sets are live: those stay in registers.
+            let (mut n, mut negative) = (0, false);
+            let (mut s0, mut s1) = (Seg::ZERO, Seg::ZERO);
             for p in polys.iter() {
-                let (ya, yb) = if p.cur == p.v0 {
-                    (p.left, p.left)
-                } else if p.cur == p.v1 {
-                    (p.right, p.right)
-                } else {
-                    let (xa, ya) = verts[p.cur - 1];
-                    let (xb, yb) = verts[p.cur];
-                    let at = |t: f64| {
-                        if t == xa {
-                            ya
-                        } else if t == xb {
-                            yb
-                        } else {
-                            ya + (yb - ya) * ((t - xa) / (xb - xa))
-                        }
+                if p.live {
+                    let l = Seg {
+                        ya: p.at(x),
+                        yb: p.at(x1),
+                        slope: p.slope,
                     };
-                    (at(x), at(x1))
-                };
-                if ya != 0.0 || yb != 0.0 {
-                    negative |= ya < 0.0 || yb < 0.0;
-                    lines.push((ya, yb));
+                    negative |= l.ya < 0.0 || l.yb < 0.0;
+                    if n == 0 {
+                        s0 = l;
+                    } else {
+                        s1 = l;
+                    }
+                    n += 1;
                 }
             }
-            if negative || lines.is_empty() {
-                lines.push((0.0, 0.0));
-            }
-            let go_on = match **lines {
-                [(ya, yb)] => piece(x, x1, ya, yb),
-                _ => envelope(lines, x, x1, piece),
+            let go_on = match (n, negative) {
+                (0, _) => piece(x, x1, 0.0, 0.0),
+                (1, false) => piece(x, x1, s0.ya, s0.yb),
+                (2, false) => envelope2(s0, s1, x, x1, piece),
+                _ => {
+                    segs.clear();
+                    for p in polys.iter().filter(|p| p.live) {
+                        segs.push(Seg {
+                            ya: p.at(x),
+                            yb: p.at(x1),
+                            slope: p.slope,
+                        });
+                    }
+                    if negative {
+                        segs.push(Seg::ZERO);
+                    }
+                    envelope(segs, x, x1, piece)
+                }
             };
             if !go_on {
                 return;
@@ -774,44 +830,90 @@ fn sweep_merged(
             return;
         }
         for p in polys.iter_mut() {
-            while p.cur < p.v1 && verts[p.cur].0 <= x1 {
-                p.cur += 1;
+            if p.xb <= x1 {
+                while p.cur < p.v1 && verts[p.cur].0 <= x1 {
+                    p.cur += 1;
+                }
+                p.enter(verts);
             }
         }
         x = x1;
     }
 }
 
-/// Upper envelope of the segments `lines[i] = (value at x0, value at x1)`
-/// on `[x0, x1]`, given to `piece` in increasing x; false if `piece` stopped.
-#[inline(never)]
-fn envelope(
-    lines: &[(f64, f64)],
+/// A set's segment on one cut `[x0, x1]`.
+#[derive(Debug, Clone, Copy)]
+struct Seg {
+    ya: f64,
+    yb: f64,
+    slope: f64,
+}
+
+impl Seg {
+    const ZERO: Seg = Seg {
+        ya: 0.0,
+        yb: 0.0,
+        slope: 0.0,
+    };
+
+    #[inline]
+    fn at(&self, x0: f64, x1: f64, t: f64) -> f64 {
+        if t == x1 {
+            self.yb
+        } else if t == x0 {
+            self.ya
+        } else {
+            self.ya + self.slope * (t - x0)
+        }
+    }
+}
+
+/// Upper envelope of two segments on `[x0, x1]`: one of them, or both
+/// split where they cross (strictly inside, since the differences at the
+/// ends have opposite signs).
+#[inline]
+fn envelope2(
+    a: Seg,
+    b: Seg,
     x0: f64,
     x1: f64,
     piece: &mut impl FnMut(f64, f64, f64, f64) -> bool,
 ) -> bool {
-    let w = x1 - x0;
-    let slope = |l: (f64, f64)| (l.1 - l.0) / w;
-    let at = |l: (f64, f64), t: f64| {
-        if t == x0 {
-            l.0
-        } else if t == x1 {
-            l.1
-        } else {
-            l.0 + (l.1 - l.0) * ((t - x0) / w)
-        }
-    };
+    let (da, db) = (a.ya - b.ya, a.yb - b.yb);
+    if da >= 0.0 && db >= 0.0 {
+        piece(x0, x1, a.ya, a.yb)
+    } else if da <= 0.0 && db <= 0.0 {
+        piece(x0, x1, b.ya, b.yb)
+    } else {
+        let xc = (x0 + (x1 - x0) * (da / (da - db))).clamp(x0, x1);
+        let (first, second) = if da > 0.0 { (a, b) } else { (b, a) };
+        piece(x0, xc, first.ya, first.at(x0, x1, xc))
+            && piece(xc, x1, second.at(x0, x1, xc), second.yb)
+    }
+}
+
+/// Upper envelope of the segments on `[x0, x1]`, given to `piece` in
+/// increasing x; false if `piece` stopped.
+#[inline(never)]
+fn envelope(
+    lines: &[Seg],
+    x0: f64,
+    x1: f64,
+    piece: &mut impl FnMut(f64, f64, f64, f64) -> bool,
+) -> bool {
+    let at = |l: &Seg, t: f64| l.at(x0, x1, t);
     // As in the reference: the top line is chosen a hair (δ) right of the
     // current point, so lines meeting there are ordered by what follows.
-    let delta = 1e-10 * w;
+    let delta = 1e-10 * (x1 - x0);
     let pick = |t: f64| {
         let probe = t + delta;
         let mut best = 0;
-        for (j, &l) in lines.iter().enumerate() {
-            let (vj, vb) = (at(l, probe), at(lines[best], probe));
-            if vj > vb || (vj == vb && slope(l) > slope(lines[best])) {
+        let mut vb = at(&lines[0], probe);
+        for (j, l) in lines.iter().enumerate().skip(1) {
+            let vj = at(l, probe);
+            if vj > vb || (vj == vb && l.slope > lines[best].slope) {
                 best = j;
+                vb = vj;
             }
         }
         best
@@ -819,14 +921,12 @@ fn envelope(
     let mut cur = pick(x0);
     let mut t = x0;
     loop {
-        let c = lines[cur];
-        let sc = slope(c);
+        let c = &lines[cur];
         let mut next: Option<f64> = None;
-        for &l in lines {
-            let sl = slope(l);
-            if sl > sc {
+        for l in lines {
+            if l.slope > c.slope {
                 // Where l overtakes c.
-                let xc = x0 + (c.0 - l.0) / (sl - sc);
+                let xc = x0 + (c.ya - l.ya) / (l.slope - c.slope);
                 if xc > t + delta && xc < x1 - delta && next.is_none_or(|b| xc < b) {
                     next = Some(xc);
                 }
@@ -840,7 +940,7 @@ fn envelope(
                 t = xc;
                 cur = pick(xc);
             }
-            None => return piece(t, x1, at(c, t), c.1),
+            None => return piece(t, x1, at(c, t), c.yb),
         }
     }
 }
@@ -1081,4 +1181,144 @@ fn simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> f64 {
         total += rec(f, pa, pb, fa, fm, fb, whole, 1e-10 * (b - a), 24);
     }
     total
+}
+
+#[cfg(test)]
+mod tests {
+    //! The merged sweep against the reference sweep and against dense
+    //! midpoint sampling, on random piecewise-linear sets and degrees.
+    use super::*;
+    use crate::term::Term;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn random_term(rng: &mut ChaCha8Rng) -> OTerm {
+        let mut p: Vec<f64> = (0..4).map(|_| rng.gen_range(-12.0..12.0)).collect();
+        p.sort_by(f64::total_cmp);
+        // Shared vertices and jumps happen in real rule bases: snap some.
+        if rng.gen_bool(0.3) {
+            p[1] = p[0];
+        }
+        let term = match rng.gen_range(0..6) {
+            0 => Term::Triangle {
+                a: p[0],
+                b: p[1],
+                c: p[3],
+            },
+            1 => Term::Trapezoid {
+                a: p[0],
+                b: p[1],
+                c: p[2],
+                d: p[3],
+            },
+            2 => Term::Rectangle {
+                start: p[0],
+                end: p[2],
+            },
+            3 => Term::Ramp {
+                start: p[1],
+                end: p[3],
+            },
+            4 => Term::Ramp {
+                start: p[3],
+                end: p[1],
+            },
+            _ => Term::Discrete {
+                points: vec![
+                    (p[0], rng.gen_range(0.0..1.0)),
+                    (p[1], rng.gen_range(0.0..1.0)),
+                    (p[2], rng.gen_range(0.0..1.0)),
+                    (p[3], rng.gen_range(0.0..1.0)),
+                ],
+            },
+        };
+        let height = if rng.gen_bool(0.8) {
+            1.0
+        } else {
+            rng.gen_range(0.2..1.0)
+        };
+        OTerm {
+            pl: term.breakpoints(height),
+            term,
+            height,
+            formula: None,
+        }
+    }
+
+    fn case(rng: &mut ChaCha8Rng) -> (Vec<OTerm>, Vec<Activated>) {
+        let terms: Vec<OTerm> = (0..rng.gen_range(1..7)).map(|_| random_term(rng)).collect();
+        let imp = if rng.gen_bool(0.5) {
+            TNorm::Minimum
+        } else {
+            TNorm::AlgebraicProduct
+        };
+        let act = (0..rng.gen_range(1..6))
+            .map(|_| Activated {
+                term: rng.gen_range(0..terms.len()) as u32,
+                degree: if rng.gen_bool(0.1) {
+                    1.0
+                } else {
+                    rng.gen_range(0.01..1.0)
+                },
+                implication: Some(imp),
+            })
+            .collect();
+        (terms, act)
+    }
+
+    fn scratch(terms: &[OTerm], act: &[Activated], reference: bool) -> Scratch {
+        let points = terms
+            .iter()
+            .map(|t| t.pl.as_ref().map_or(0, |p| p.0.len()))
+            .max()
+            .unwrap_or(0);
+        let mut s = Scratch::new(act.len(), points, terms, None, -10.0, 10.0);
+        s.reference = reference;
+        s
+    }
+
+    #[test]
+    fn merged_sweep_equals_reference_and_sampling() {
+        use crate::DefuzzifierKind as K;
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let (min, max) = (-10.0, 10.0);
+        for _ in 0..400 {
+            let (terms, act) = case(&mut rng);
+            let mut fast = scratch(&terms, &act, false);
+            let mut reference = scratch(&terms, &act, true);
+            for kind in [
+                K::Centroid,
+                K::Bisector,
+                K::SmallestOfMaximum,
+                K::LargestOfMaximum,
+                K::MeanOfMaximum,
+                K::CenterOfSums,
+            ] {
+                let d = Defuzzifier::integral(kind, Resolution::Exact).unwrap();
+                let agg = Some(SNorm::Maximum);
+                let a = defuzzify(d, &terms, &act, agg, min, max, &mut fast);
+                let b = defuzzify(d, &terms, &act, agg, min, max, &mut reference);
+                assert!(
+                    a == b || (a.is_nan() && b.is_nan()) || (a - b).abs() < 1e-9,
+                    "{kind:?}: merged {a}, reference {b}\n{terms:?}\n{act:?}"
+                );
+                if kind == K::Centroid && a.is_finite() {
+                    // Independent check: 50 000 midpoint samples.
+                    let n = 50_000;
+                    let h = (max - min) / n as f64;
+                    let (mut area, mut moment) = (0.0, 0.0);
+                    for i in 0..n {
+                        let x = min + (i as f64 + 0.5) * h;
+                        let y = aggregated(&terms, &act, SNorm::Maximum, x);
+                        area += y;
+                        moment += x * y;
+                    }
+                    if area * h > 0.5 {
+                        let c = moment / area;
+                        assert!((a - c).abs() < 5e-3, "centroid {a}, sampled {c}");
+                    }
+                }
+            }
+        }
+    }
 }

@@ -61,7 +61,7 @@ struct Lit {
 
 /// A rule whose antecedent is one operator over input propositions:
 /// `and` under Minimum or `or` under Maximum (exact in any order), so it
-/// is a fold over `lits[l0..l1]` with no stack.
+/// is a fold over `mu[lit_ix[l0..l1]]` with no stack.
 #[derive(Debug, Clone, Copy)]
 struct Flat {
     or: bool,
@@ -146,7 +146,12 @@ pub(crate) struct Program {
     rules: Vec<CRule>,
     blocks: Vec<CBlock>,
     outs: Vec<COut>,
-    lits: Vec<Lit>,
+    /// Per flat-rule proposition: where its value is in `mu` (plain ones
+    /// are term memberships; hedged or negated ones follow them).
+    lit_ix: Vec<u32>,
+    /// The distinct hedged or negated propositions, valued once per
+    /// evaluation into `mu[in_terms.len()..]`.
+    derived: Vec<Lit>,
     stack: Vec<f64>,
     degrees: Vec<f64>,
     chosen: Vec<bool>,
@@ -486,7 +491,31 @@ impl Program {
                 message: format!("a rule is nested too deeply ({max_depth} > {STACK} levels)"),
             });
         }
-        let mu = vec![0.0; in_terms.len()];
+        // Each distinct hedged or negated proposition gets one slot after
+        // the memberships, so rules sharing it (`DF is not VeryClose`)
+        // read one value.
+        let mut derived: Vec<Lit> = Vec::new();
+        let lit_ix = lits
+            .iter()
+            .map(|l| {
+                if l.h0 == l.h1 && !l.not {
+                    return l.mu;
+                }
+                let hs = |l: &Lit| &hedges[l.h0 as usize..l.h1 as usize];
+                let j = match derived
+                    .iter()
+                    .position(|d| d.mu == l.mu && d.not == l.not && hs(d) == hs(l))
+                {
+                    Some(j) => j,
+                    None => {
+                        derived.push(*l);
+                        derived.len() - 1
+                    }
+                };
+                (in_terms.len() + j) as u32
+            })
+            .collect();
+        let mu = vec![0.0; in_terms.len() + derived.len()];
         Ok(Program {
             n_in,
             env: vec![f64::NAN; n_in + n_out + 1],
@@ -504,7 +533,8 @@ impl Program {
             rules,
             blocks,
             outs,
-            lits,
+            lit_ix,
+            derived,
             stack: vec![0.0; max_depth],
             degrees: vec![0.0; max_rules],
             chosen: vec![false; max_rules],
@@ -581,6 +611,12 @@ impl Program {
                 }
             };
         }
+        let n = self.in_terms.len();
+        for j in 0..self.derived.len() {
+            let l = self.derived[j];
+            let m = self.hedge(self.mu[l.mu as usize], l.h0, l.h1);
+            self.mu[n + j] = if l.not { 1.0 - m } else { m };
+        }
         for o in &mut self.outs {
             o.act.clear();
         }
@@ -612,14 +648,8 @@ impl Program {
     #[inline(always)]
     fn flat(&self, f: Flat) -> f64 {
         let mut v = f64::NAN;
-        for l in &self.lits[f.l0 as usize..f.l1 as usize] {
-            let mut m = self.mu[l.mu as usize];
-            if l.h0 != l.h1 {
-                m = self.hedge(m, l.h0, l.h1);
-            }
-            if l.not {
-                m = 1.0 - m;
-            }
+        for &i in &self.lit_ix[f.l0 as usize..f.l1 as usize] {
+            let m = self.mu[i as usize];
             v = if f.or { v.max(m) } else { v.min(m) };
         }
         v
@@ -685,7 +715,7 @@ impl Program {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn degree(&mut self, r: usize, conj: TNorm, disj: SNorm) -> f64 {
         let rule = &self.rules[r];
         let w = rule.weight;
