@@ -36,6 +36,8 @@ pub(crate) struct Scratch {
     polys: Vec<Poly>,
     /// The live sets' segments on one cut: value at each end, slope.
     segs: Vec<Seg>,
+    /// The activated sets in order of where their supports start.
+    order: Vec<usize>,
     grid: Option<Grid>,
     /// Use the first, slower sweep (the reference the tests compare with).
     pub(crate) reference: bool,
@@ -180,6 +182,7 @@ impl Scratch {
             verts: Vec::with_capacity(activations * (2 * max_points + 1)),
             polys: Vec::with_capacity(activations),
             segs: Vec::with_capacity(activations + 1),
+            order: Vec::with_capacity(activations),
             grid,
             reference: false,
         }
@@ -841,6 +844,121 @@ fn sweep_merged(
     }
 }
 
+/// The centroid of the union (Maximum) of the activated sets in
+/// `scratch.polys` without a sweep over all of them, where their supports
+/// overlap at most two at a time: `max(f, g) = f + g − min(f, g)`, so the
+/// area and moment are each set's own (its segments, in closed form) less,
+/// for each overlapping pair, those of `min(f, g)` over the overlap alone.
+/// Sets that do not touch cost no envelope at all. `None` (use the sweep)
+/// if a set is not zero outside a support inside `[min, max]`, or three
+/// supports share a point.
+fn centroid_by_overlaps(scratch: &mut Scratch, min: f64, max: f64) -> Option<f64> {
+    let Scratch {
+        verts,
+        polys,
+        order,
+        ..
+    } = scratch;
+    let (mut area, mut moment) = (0.0, 0.0);
+    order.clear();
+    for (i, p) in polys.iter().enumerate() {
+        if p.left != 0.0 || p.right != 0.0 || p.v1 == p.v0 {
+            return None;
+        }
+        let v = &verts[p.v0..p.v1];
+        if !(v[0].0 >= min && v[v.len() - 1].0 <= max) {
+            return None;
+        }
+        for w in v.windows(2) {
+            let ((xa, ya), (xb, yb)) = (w[0], w[1]);
+            if xb > xa {
+                let (a, m) = piece_integrals(xa, xb, ya, yb);
+                area += a;
+                moment += m;
+            }
+        }
+        // Insertion by support start (a handful of sets).
+        let s = v[0].0;
+        let at = order.partition_point(|&j| verts[polys[j].v0].0 <= s);
+        order.insert(at, i);
+    }
+    let start = |i: usize| verts[polys[i].v0].0;
+    let end = |i: usize| verts[polys[i].v1 - 1].0;
+    for (k, &j) in order.iter().enumerate() {
+        // The earlier-starting sets still open where j starts.
+        let mut open = None;
+        for &i in &order[..k] {
+            if end(i) > start(j) {
+                if open.is_some() {
+                    return None;
+                }
+                open = Some(i);
+            }
+        }
+        if let Some(i) = open {
+            let (lo, hi) = (start(j), end(i).min(end(j)));
+            let (a, m) = min_integrals(polys[i], polys[j], verts, lo, hi);
+            area -= a;
+            moment -= m;
+        }
+    }
+    Some(moment / area)
+}
+
+/// Area and moment of `min(p, q)` over `[lo, hi]`: both polylines walked
+/// together, as in the sweep.
+fn min_integrals(mut p: Poly, mut q: Poly, verts: &[(f64, f64)], lo: f64, hi: f64) -> (f64, f64) {
+    for s in [&mut p, &mut q] {
+        s.cur = s.v0 + verts[s.v0..s.v1].partition_point(|v| v.0 <= lo);
+        s.enter(verts);
+    }
+    let (mut area, mut moment) = (0.0, 0.0);
+    let mut add = |xa: f64, xb: f64, ya: f64, yb: f64| {
+        let (a, m) = piece_integrals(xa, xb, ya, yb);
+        area += a;
+        moment += m;
+    };
+    let mut x = lo;
+    loop {
+        let x1 = hi.min(p.xb).min(q.xb);
+        if x1 > x {
+            let a = Seg {
+                ya: p.at(x),
+                yb: p.at(x1),
+                slope: p.slope,
+            };
+            let b = Seg {
+                ya: q.at(x),
+                yb: q.at(x1),
+                slope: q.slope,
+            };
+            let (da, db) = (a.ya - b.ya, a.yb - b.yb);
+            if da <= 0.0 && db <= 0.0 {
+                add(x, x1, a.ya, a.yb);
+            } else if da >= 0.0 && db >= 0.0 {
+                add(x, x1, b.ya, b.yb);
+            } else {
+                let xc = (x + (x1 - x) * (da / (da - db))).clamp(x, x1);
+                let (first, second) = if da < 0.0 { (a, b) } else { (b, a) };
+                add(x, xc, first.ya, first.at(x, x1, xc));
+                add(xc, x1, second.at(x, x1, xc), second.yb);
+            }
+        }
+        if x1 >= hi {
+            return (area, moment);
+        }
+        for s in [&mut p, &mut q] {
+            if s.xb <= x1 {
+                while s.cur < s.v1 && verts[s.cur].0 <= x1 {
+                    s.cur += 1;
+                }
+                s.enter(verts);
+            }
+        }
+        x = x1;
+    }
+}
+
 /// A set's segment on one cut `[x0, x1]`.
 #[derive(Debug, Clone, Copy)]
 struct Seg {
@@ -1060,6 +1178,12 @@ fn exact_envelope(
 ) -> f64 {
     match d {
         Defuzzifier::Centroid(_) => {
+            if !scratch.reference {
+                activated_polylines(terms, act, scratch);
+                if let Some(c) = centroid_by_overlaps(scratch, min, max) {
+                    return c;
+                }
+            }
             let (mut area, mut moment) = (0.0, 0.0);
             sweep(terms, act, min, max, scratch, |xa, xb, ya, yb| {
                 let (a, m) = piece_integrals(xa, xb, ya, yb);
