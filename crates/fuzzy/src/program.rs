@@ -49,6 +49,83 @@ struct InTerm {
     formula: Option<Vec<FOp>>,
 }
 
+/// The input term shapes with a membership cheaper than the general
+/// `Term::membership` (see [`Shape::membership`]).
+#[derive(Debug, Clone, Copy)]
+enum Shape {
+    Triangle { a: f64, b: f64, c: f64 },
+    Trapezoid { a: f64, b: f64, c: f64, d: f64 },
+    Other,
+}
+
+impl Shape {
+    fn of(t: &Term) -> Shape {
+        match *t {
+            Term::Triangle { a, b, c } => Shape::Triangle { a, b, c },
+            Term::Trapezoid { a, b, c, d } => Shape::Trapezoid { a, b, c, d },
+            _ => Shape::Other,
+        }
+    }
+
+    /// `Term::membership`, bit for bit, for finite `x`, with fuzzylite's
+    /// tolerant comparisons as single comparisons of differences: for
+    /// finite `x`, `is_lt(x, a)` ⟺ `x − a ≤ −ε`, `is_gt(x, c)` ⟺
+    /// `x − c ≥ ε`, `is_eq(x, b)` ⟺ `|x − b| < ε` and `is_le(x, c)` ⟺
+    /// `x − c < ε` (the rounded difference has the sign of the exact one
+    /// and is 0 only when `x` is the vertex). `None` for other terms and
+    /// non-finite `x`.
+    #[inline(always)]
+    fn membership(self, x: f64) -> Option<f64> {
+        const EPS: f64 = op::MACHEPS;
+        if !x.is_finite() {
+            return None;
+        }
+        Some(match self {
+            Shape::Triangle { a, b, c } => {
+                if x - a <= -EPS || x - c >= EPS {
+                    0.0
+                } else if (x - b).abs() < EPS {
+                    1.0
+                } else if x - b <= -EPS {
+                    if a == f64::NEG_INFINITY {
+                        1.0
+                    } else {
+                        (x - a) / (b - a)
+                    }
+                } else if c == f64::INFINITY {
+                    1.0
+                } else {
+                    (c - x) / (c - b)
+                }
+            }
+            Shape::Trapezoid { a, b, c, d } => {
+                if x - a <= -EPS || x - d >= EPS {
+                    0.0
+                } else if x - b <= -EPS {
+                    if a == f64::NEG_INFINITY {
+                        1.0
+                    } else {
+                        ((x - a) / (b - a)).min(1.0)
+                    }
+                } else if x - c < EPS {
+                    1.0
+                } else if x - d <= -EPS {
+                    if d == f64::INFINITY {
+                        1.0
+                    } else {
+                        (d - x) / (d - c)
+                    }
+                } else if d == f64::INFINITY {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+            Shape::Other => return None,
+        })
+    }
+}
+
 /// One input proposition of a flat rule: hedged membership `mu[mu]`,
 /// complemented if `not` (the rule's `NOT (A is x)`).
 #[derive(Debug, Clone, Copy)]
@@ -139,6 +216,8 @@ pub(crate) struct Program {
     in_enabled: Vec<bool>,
     in_lock: Vec<Option<(f64, f64)>>,
     in_terms: Vec<InTerm>,
+    /// Per input term: its cheaper form, if any (same order as `in_terms`).
+    shapes: Vec<Shape>,
     mu: Vec<f64>,
     ops: Vec<ROp>,
     hedges: Vec<Hedge>,
@@ -525,6 +604,16 @@ impl Program {
                 .iter()
                 .map(|v| v.lock_range.then_some((v.minimum, v.maximum)))
                 .collect(),
+            shapes: in_terms
+                .iter()
+                .map(|t| {
+                    if t.formula.is_none() && inputs[t.input].enabled {
+                        Shape::of(&t.term)
+                    } else {
+                        Shape::Other
+                    }
+                })
+                .collect(),
             in_terms,
             mu,
             ops,
@@ -598,10 +687,14 @@ impl Program {
             };
         }
         for (k, t) in self.in_terms.iter().enumerate() {
+            let x = self.env[t.input];
+            if let Some(m) = self.shapes[k].membership(x) {
+                self.mu[k] = t.height * m;
+                continue;
+            }
             self.mu[k] = if !self.in_enabled[t.input] {
                 0.0
             } else {
-                let x = self.env[t.input];
                 match &t.formula {
                     Some(f) => {
                         self.env[self.x_slot] = x;
@@ -1398,6 +1491,59 @@ mod tests {
         let mut e = crate::fll::parse(&fll).unwrap_or_else(|err| panic!("{err}\n{fll}"));
         e.outputs_mut()[0].defuzzifier = Some(defuzz);
         e
+    }
+
+    #[test]
+    fn shapes_equal_term_membership_bit_for_bit() {
+        use super::Shape;
+        use crate::Term;
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let eps = crate::op::MACHEPS;
+        for case in 0..2000 {
+            let mut p: Vec<f64> = (0..4).map(|_| rng.gen_range(-50.0..50.0)).collect();
+            p.sort_by(f64::total_cmp);
+            if case % 5 == 0 {
+                p[1] = p[0]; // shoulders and degenerate sides
+            }
+            if case % 7 == 0 {
+                p[3] = p[2];
+            }
+            if case % 11 == 0 {
+                p[0] = f64::NEG_INFINITY;
+            }
+            if case % 13 == 0 {
+                p[3] = f64::INFINITY;
+            }
+            for term in [
+                Term::Triangle {
+                    a: p[0],
+                    b: p[1],
+                    c: p[3],
+                },
+                Term::Trapezoid {
+                    a: p[0],
+                    b: p[1],
+                    c: p[2],
+                    d: p[3],
+                },
+            ] {
+                let shape = Shape::of(&term);
+                // Random points, every vertex, and points within and just
+                // outside the tolerance around it.
+                let mut xs: Vec<f64> = (0..20).map(|_| rng.gen_range(-60.0..60.0)).collect();
+                for &v in p.iter().filter(|v| v.is_finite()) {
+                    for off in [0.0, 0.5 * eps, -0.5 * eps, eps, -eps, 2.0 * eps, -2.0 * eps] {
+                        xs.push(v + off);
+                    }
+                }
+                for x in xs {
+                    let want = term.membership(x);
+                    let got = shape.membership(x).unwrap();
+                    assert_eq!(got.to_bits(), want.to_bits(), "{term:?} at {x}");
+                }
+                assert!(shape.membership(f64::INFINITY).is_none());
+            }
+        }
     }
 
     #[test]
