@@ -856,14 +856,33 @@ impl Program {
         let (conj, disj, imp) = (b.conj, b.disj, b.imp);
         match b.activation {
             Activation::General => {
-                for r in b.r0..b.r1 {
-                    if self.rules[r].enabled {
-                        let d = self.degree(r, conj, disj);
-                        // `d ≥ ε` is `is_gt(d, 0)` (NaN fails both): most
-                        // rules do not fire, so test before the call.
-                        if d >= op::MACHEPS {
-                            self.trigger(r, d, imp);
+                'rules: for r in b.r0..b.r1 {
+                    let rule = &self.rules[r];
+                    if !rule.enabled {
+                        continue;
+                    }
+                    let d = match rule.fast {
+                        // Only whether it fires matters here, and an `and`
+                        // with a proposition of degree 0 has degree 0 (or
+                        // NaN, for a NaN weight): neither fires. Most rules
+                        // of a grid rule base stop at their first input.
+                        Some(f) if !f.or => {
+                            let mut v = f64::NAN;
+                            for &i in &self.lit_ix[f.l0 as usize..f.l1 as usize] {
+                                let m = self.mu[i as usize];
+                                if m == 0.0 {
+                                    continue 'rules;
+                                }
+                                v = v.min(m);
+                            }
+                            rule.weight * v
                         }
+                        _ => self.degree(r, conj, disj),
+                    };
+                    // `d ≥ ε` is `is_gt(d, 0)` (NaN fails both): most
+                    // rules do not fire, so test before the call.
+                    if d >= op::MACHEPS {
+                        self.trigger(r, d, imp);
                     }
                 }
             }
