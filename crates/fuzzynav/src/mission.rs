@@ -37,6 +37,10 @@ pub struct MissionOptions {
     pub stuck_after_s: f64,
     /// Keep every cycle's row (figures and CSV need it; campaigns do not).
     pub record: bool,
+    /// The footprint guard and the remembered infrared contacts
+    /// (`fuzzynav_nav::guard`; beyond the thesis). `false` runs the
+    /// thesis's pilot alone (`--no-guard`).
+    pub guard: bool,
 }
 
 impl Default for MissionOptions {
@@ -46,6 +50,7 @@ impl Default for MissionOptions {
             max_time_s: None,
             stuck_after_s: 40.0,
             record: true,
+            guard: true,
         }
     }
 }
@@ -248,8 +253,13 @@ impl Mission {
             }
         }
         let start = scenario.start();
-        let navigator = Navigator::new(pilot, &path, start, navigator_config(scenario))
-            .with_context(|| format!("cannot start the navigator on {name}"))?;
+        let mut config = navigator_config(scenario);
+        if !options.guard {
+            config.guard = None;
+        }
+        let navigator = Navigator::new(pilot, &path, start, config)
+            .with_context(|| format!("cannot start the navigator on {name}"))?
+            .with_known_map(known_map(scenario));
         let time_limit = options
             .max_time_s
             .unwrap_or_else(|| default_time_limit(path_length));
@@ -753,9 +763,21 @@ fn obstacle_name(scenario: &Scenario, id: &fuzzynav_sim::ObstacleId) -> String {
 
 /// CSV header of the trajectory file; units in the names.
 pub const TRAJECTORY_HEADER: &str = "cycle,t_s,true_x_m,true_y_m,true_theta_rad,est_x_m,est_y_m,est_theta_rad,\
-segment,a_deg,d_cm,df,dl,dr,df2,k,st,vt,sa,va,s,v,left_dac,right_dac,mode,deviation_m,est_deviation_m,clearance_m,collisions";
+segment,a_deg,d_cm,df,dl,dr,df2,k,st,vt,sa,va,s,v,left_dac,right_dac,mode,deviation_m,est_deviation_m,clearance_m,collisions,guarded";
 
-/// Write the trajectory as CSV (one row per cycle).
+/// A track's DAC count for the trajectory: the forward channel's, or the
+/// reverse channel's negated while that one drives (the footprint guard
+/// backs off that way).
+fn dac(forward: u8, reverse: u8) -> i32 {
+    if reverse > forward {
+        -i32::from(reverse)
+    } else {
+        i32::from(forward)
+    }
+}
+
+/// Write the trajectory as CSV (one row per cycle; `guarded` is 1 where the
+/// footprint guard replaced the pilot's command).
 pub fn write_trajectory(rows: &[TrajectoryRow], path: &Path) -> std::io::Result<()> {
     use std::io::Write;
     let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
@@ -765,7 +787,7 @@ pub fn write_trajectory(rows: &[TrajectoryRow], path: &Path) -> std::io::Result<
         let p = &c.pilot;
         writeln!(
             out,
-            "{},{:.1},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{:.2},{:.2},{},{},{},{},{:.4},{:.3},{:.3},{:.3},{:.3},{:.3},{:.3},{},{},{},{:.4},{:.4},{:.4},{}",
+            "{},{:.1},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{:.2},{:.2},{},{},{},{},{:.4},{:.3},{:.3},{:.3},{:.3},{:.3},{:.3},{},{},{},{:.4},{:.4},{:.4},{},{}",
             c.cycle,
             c.time.as_secs_f64(),
             r.truth.x,
@@ -788,13 +810,14 @@ pub fn write_trajectory(rows: &[TrajectoryRow], path: &Path) -> std::io::Result<
             p.va,
             p.s,
             p.v,
-            c.motors.left_forward,
-            c.motors.right_forward,
+            dac(c.motors.left_forward, c.motors.left_reverse),
+            dac(c.motors.right_forward, c.motors.right_reverse),
             c.mode,
             r.deviation,
             r.estimated_deviation,
             r.clearance,
-            r.collisions
+            r.collisions,
+            u8::from(c.guarded)
         )?;
     }
     out.flush()
@@ -939,12 +962,32 @@ pub fn direction_at(path: &[Vec2], s: f64) -> Vec2 {
         .unwrap_or(Vec2::new(1.0, 0.0))
 }
 
+/// What the robot is given of the world: the known obstacles and, if the
+/// arena is walled, its walls (the thesis downloads the map with the path).
+pub fn known_map(scenario: &Scenario) -> fuzzynav_nav::guard::KnownMap {
+    let walls = scenario.arena.walls.then(|| scenario.arena.bounds());
+    fuzzynav_nav::guard::KnownMap::new(scenario.known.iter().map(|o| &o.shape), walls)
+}
+
 /// The navigator's settings for this scenario's robot: the Tag robot's
 /// defaults, with dead reckoning using the robot's own track width (a
 /// robot knows its build; the simulator drives with the same width).
 pub fn navigator_config(scenario: &Scenario) -> NavigatorConfig {
     let mut config = NavigatorConfig::default();
     config.odometry.track_separation = scenario.robot.track_width;
+    if let Some(g) = &mut config.guard {
+        g.footprint = scenario.robot.footprint.bounding_box();
+        if let Some(ir) = scenario
+            .robot
+            .pods
+            .iter()
+            .map(|p| p.infrared_range)
+            .filter(|&r| r > 0.0)
+            .reduce(f64::min)
+        {
+            g.infrared_range = ir;
+        }
+    }
     config
 }
 

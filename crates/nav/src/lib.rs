@@ -67,6 +67,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod guard;
 pub mod input;
 pub mod local_map;
 pub mod motor;

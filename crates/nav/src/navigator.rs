@@ -33,6 +33,7 @@ use std::time::Duration;
 use fuzzynav_geom::{Pose, Vec2};
 use fuzzynav_hal::{constants, HalError, MotorCommand, PodReading, RobotIo};
 
+use crate::guard::{Guard, GuardConfig, KnownMap};
 use crate::input::{
     path_inputs, EchoHold, PathInputs, SonarInputs, SonarLayout, DEFAULT_ECHO_HOLD_FALL,
 };
@@ -60,6 +61,9 @@ pub struct NavigatorConfig {
     /// [`EchoHold`]; `f64::INFINITY` feeds the raw readings as the thesis
     /// did).
     pub echo_hold_fall: f64,
+    /// The footprint guard (see [`crate::guard`]); `None` writes the
+    /// pilot's commands unchecked, as the thesis did.
+    pub guard: Option<GuardConfig>,
 }
 
 impl Default for NavigatorConfig {
@@ -72,6 +76,7 @@ impl Default for NavigatorConfig {
             cycle: Duration::from_secs_f64(constants::CONTROL_PERIOD),
             odometry: OdometryConfig::default(),
             echo_hold_fall: DEFAULT_ECHO_HOLD_FALL,
+            guard: Some(GuardConfig::default()),
         }
     }
 }
@@ -145,6 +150,8 @@ pub struct CycleReport {
     pub pilot: PilotOutputs,
     /// The DAC values written this cycle.
     pub motors: MotorCommand,
+    /// The footprint guard replaced the pilot's command this cycle.
+    pub guarded: bool,
     /// Mode after this cycle.
     pub mode: Mode,
     /// The goal has been reached (the motors are stopped).
@@ -163,7 +170,9 @@ pub struct Navigator {
     k: f64,
     command: MotorCommand,
     layout: Option<SonarLayout>,
+    mounts: Vec<fuzzynav_hal::PodMount>,
     readings: Vec<PodReading>,
+    guard: Option<Guard>,
     hold: EchoHold,
     homing: bool,
     cycle: u64,
@@ -200,11 +209,28 @@ impl Navigator {
             k: 0.0,
             command: MotorCommand::STOP,
             layout: None,
+            mounts: Vec::new(),
             readings: Vec::new(),
+            guard: config.guard.map(|g| Guard::new(KnownMap::default(), g)),
             hold: EchoHold::new(config.echo_hold_fall),
             homing: false,
             cycle: 0,
         })
+    }
+
+    /// Give the guard the downloaded map (known obstacles and walls), so
+    /// the robot never sweeps its footprint into what it knows is there.
+    /// Does nothing when the guard is off.
+    pub fn with_known_map(mut self, map: KnownMap) -> Navigator {
+        if let Some(g) = &mut self.guard {
+            *g = Guard::new(map, *g.config());
+        }
+        self
+    }
+
+    /// The footprint guard, when on.
+    pub fn guard(&self) -> Option<&Guard> {
+        self.guard.as_ref()
     }
 
     /// The path being followed.
@@ -256,6 +282,7 @@ impl Navigator {
                 return Err(NavError::SensorLayout(layout.len()));
             }
             self.readings = vec![PodReading::default(); layout.len()];
+            self.mounts = io.pod_mounts().to_vec();
             self.layout = Some(layout);
         }
 
@@ -277,6 +304,15 @@ impl Navigator {
             touching |= slot.tactile;
             infrared |= slot.infrared;
         }
+        if let Some(g) = &mut self.guard {
+            g.observe(pose, time.as_secs_f64(), &self.mounts, &self.readings);
+            let c = g.config();
+            if c.contact_readings || c.map_readings {
+                for (m, r) in self.mounts.iter().zip(self.readings.iter_mut()) {
+                    r.sonar = r.sonar.max(g.virtual_reading(pose, m));
+                }
+            }
+        }
         self.hold.apply(&mut self.readings);
         let sonar = layout.inputs(&self.readings);
 
@@ -295,6 +331,7 @@ impl Navigator {
                 infrared,
                 pilot: PilotOutputs::default(),
                 motors: self.command,
+                guarded: false,
                 mode: Mode::Arrived,
                 arrived: true,
             }
@@ -321,7 +358,15 @@ impl Navigator {
                 sonar,
             });
             self.k = outputs.k;
-            self.command = calc_motor_value(outputs.s, outputs.v);
+            let mut guarded = false;
+            self.command = match &self.guard {
+                Some(g) => {
+                    let verdict = g.check(pose, outputs.s, outputs.v);
+                    guarded = verdict.overridden;
+                    verdict.command
+                }
+                None => calc_motor_value(outputs.s, outputs.v),
+            };
             io.write_motors(self.command)?;
             CycleReport {
                 cycle: self.cycle,
@@ -334,6 +379,7 @@ impl Navigator {
                 infrared,
                 pilot: outputs,
                 motors: self.command,
+                guarded,
                 mode: self.mode,
                 arrived: false,
             }

@@ -33,6 +33,10 @@ pub struct CampaignArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// The thesis's pilot alone: no footprint guard and no remembered
+    /// infrared contacts (as `run --no-guard`).
+    #[arg(long)]
+    pub no_guard: bool,
 }
 
 /// The result of one scene.
@@ -117,7 +121,7 @@ pub struct Report {
 }
 
 /// Run one scene of a campaign (also what `run --campaign-seed` replays).
-pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot) -> SceneResult {
+pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot, guard: bool) -> SceneResult {
     let failed = |outcome: &str, cause: String| SceneResult {
         seed,
         reached: false,
@@ -136,6 +140,7 @@ pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot) -> SceneResult {
     let name = format!("campaign-{seed}");
     let options = MissionOptions {
         record: false,
+        guard,
         ..MissionOptions::default()
     };
     let mut m = match Mission::new(&scenario, &name, pilot.clone(), options) {
@@ -191,7 +196,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
         (0..args.n)
             .into_par_iter()
             .map(|i| {
-                let r = run_scene(args.seed.wrapping_add(i), &pilot);
+                let r = run_scene(args.seed.wrapping_add(i), &pilot, !args.no_guard);
                 if !r.reached {
                     let f = failures.fetch_add(1, Ordering::Relaxed) + 1;
                     bar.set_message(f.to_string());

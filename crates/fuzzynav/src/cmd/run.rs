@@ -37,6 +37,10 @@ pub struct RunArgs {
     /// is blocked (docs/replanning.md).
     #[arg(long)]
     pub replan: bool,
+    /// The thesis's pilot alone: no footprint guard and no remembered
+    /// infrared contacts (docs/pilot.md).
+    #[arg(long)]
+    pub no_guard: bool,
 }
 
 /// Run the subcommand.
@@ -46,6 +50,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     let options = MissionOptions {
         seed: args.seed,
         max_time_s: args.max_time,
+        guard: !args.no_guard,
         ..MissionOptions::default()
     };
     // Everything that can be wrong with the input fails here, before any

@@ -1,0 +1,76 @@
+//! The footprint guard and the remembered infrared contacts
+//! (`fuzzynav_nav::guard`), end to end: campaign scenes in which the
+//! thesis's pilot alone (`--no-guard`) collides with an unmapped obstacle
+//! are reached, collision-free, with the default robot.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+struct Outcome {
+    reached: bool,
+    collisions: u64,
+    guarded_cycles: usize,
+}
+
+fn replay(seed: u64, no_guard: bool) -> Outcome {
+    let out: PathBuf = std::env::temp_dir().join(format!(
+        "fuzzynav-guard-{seed}-{no_guard}-{}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&out);
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_fuzzynav"));
+    cmd.args([
+        "run",
+        "--campaign-seed",
+        &seed.to_string(),
+        "--quiet",
+        "--out",
+    ])
+    .arg(&out);
+    if no_guard {
+        cmd.arg("--no-guard");
+    }
+    let status = cmd.output().expect("fuzzynav runs");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| *h == "guarded")
+        .expect("guarded column");
+    let guarded_cycles = lines.filter(|l| l.split(',').nth(col) == Some("1")).count();
+    std::fs::remove_dir_all(&out).ok();
+    let reached = summary["reached"].as_bool().unwrap();
+    assert_eq!(reached, status.status.success());
+    Outcome {
+        reached,
+        collisions: summary["collisions"].as_u64().unwrap(),
+        guarded_cycles,
+    }
+}
+
+#[test]
+fn the_guard_turns_collisions_of_the_thesis_pilot_into_arrivals() {
+    // 97 and 391: the swept-footprint check replaces commands that would
+    // have put the robot into an unmapped box; 172: a cylinder felt once
+    // stays in the pilot's readings (contact readings) while it is passed.
+    for (seed, overrides) in [(97, true), (391, true), (172, false)] {
+        let alone = replay(seed, true);
+        assert!(
+            !alone.reached && alone.collisions > 0,
+            "scene {seed} without the guard no longer collides: pick another"
+        );
+        assert_eq!(alone.guarded_cycles, 0, "scene {seed}: --no-guard guarded");
+        let guarded = replay(seed, false);
+        assert!(guarded.reached, "scene {seed} not reached with the guard");
+        assert_eq!(guarded.collisions, 0);
+        if overrides {
+            assert!(
+                guarded.guarded_cycles > 0,
+                "scene {seed}: guard never acted"
+            );
+        }
+    }
+}

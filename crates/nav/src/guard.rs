@@ -1,0 +1,599 @@
+//! The footprint guard (beyond the thesis): before a motor command is
+//! written, the robot's footprint is swept along the motion that command
+//! would make over the next few cycles and checked against what the robot
+//! *knows* is there — the downloaded map (thesis: the path **and the map**
+//! are downloaded to the robot) and the points where its infrared
+//! detectors have touched something. A command that would sweep the
+//! footprint into either is replaced by the nearest command that does not.
+//!
+//! Why: the pilot sees the world through three pods looking ahead and 45°
+//! to each side, with 30° beams. Nothing looks at the robot's flanks or
+//! rear corners, and a face struck more than 30° off its normal returns no
+//! echo (specular reflection), so a small box turned 45° is often felt
+//! only by an infrared detector (0.35 m) when the robot is nearly on it.
+//! The turn the pilot then makes — with these forward-only tracks a pivot
+//! about one track — swings the rear corner through the place the box
+//! was felt, or the path follower, once the box has left every beam, steers
+//! the flank back into it. Nav2's collision monitor and a DWA's
+//! admissibility test do the same job for today's robots; here it is the
+//! smallest such layer that keeps the thesis's pilot in charge: the guard
+//! changes nothing while the pilot's command is safe.
+//!
+//! The guard works only from the estimated pose, the robot's own
+//! calibration and what it has sensed or been given; it never sees the
+//! true world.
+
+use std::collections::VecDeque;
+
+use fuzzynav_geom::{Circle, Polygon, Pose, Ray, RayCast, Rect, Segment, Shape, ShapeQuery, Vec2};
+use fuzzynav_hal::{constants, MotorCommand, PodMount, PodReading};
+
+use crate::motor::{calc_motor_value, track_counts};
+
+/// Tunable constants of the guard; the defaults suit the Tag robot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GuardConfig {
+    /// The robot's footprint in its own frame (x forward, y left), metres.
+    pub footprint: Rect,
+    /// Extra clearance the swept footprint must keep, metres (covers a few
+    /// centimetres of odometry drift and of motor lag).
+    pub margin: f64,
+    /// How far ahead a command is followed, seconds.
+    pub horizon: f64,
+    /// Range of the infrared detectors, metres (Tag robot: 0.35 m).
+    pub infrared_range: f64,
+    /// Where along the infrared beam a contact is remembered, as a fraction
+    /// of its range. The detector says only "something within range"; a
+    /// robot driving on meets a surface at the edge of that range, so 1.0
+    /// (closer guesses, 0.7–0.9, left phantoms that stopped the robot in
+    /// front of boxes it could have passed: 84–92 % against 93 % of the
+    /// campaign's scenes).
+    pub infrared_point: f64,
+    /// Fuse each pod's sonar reading with the reading the remembered
+    /// contacts in its cone would give (the nearer of the two), so a box
+    /// felt once stays "seen" while the robot goes round it, even where its
+    /// faces return no echo.
+    pub contact_readings: bool,
+    /// Fuse the readings with the downloaded map too (ray-cast in each
+    /// pod's cone). Off by default: known obstacles are mostly heard
+    /// anyway, and hearing them without specular loss made the pilot react
+    /// to more of the obstacles the path passes (92.3 % against 93.5 % of
+    /// the campaign's scenes).
+    pub map_readings: bool,
+    /// Contacts older than this are forgotten, seconds.
+    pub memory: f64,
+}
+
+impl Default for GuardConfig {
+    fn default() -> Self {
+        GuardConfig {
+            footprint: Rect {
+                min: Vec2::new(-0.15, -0.13),
+                max: Vec2::new(0.15, 0.13),
+            },
+            margin: 0.03,
+            horizon: 0.6,
+            infrared_range: 0.35,
+            infrared_point: 1.0,
+            contact_readings: true,
+            map_readings: false,
+            memory: 60.0,
+        }
+    }
+}
+
+/// What the guard knows of the world: the downloaded map.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct KnownMap {
+    polygons: Vec<Polygon>,
+    circles: Vec<Circle>,
+    /// The arena, when it is walled.
+    walls: Option<Rect>,
+}
+
+impl KnownMap {
+    /// The map of these obstacle outlines, inside `walls` if the arena is
+    /// walled.
+    pub fn new<'a>(shapes: impl IntoIterator<Item = &'a Shape>, walls: Option<Rect>) -> KnownMap {
+        let mut map = KnownMap {
+            walls,
+            ..KnownMap::default()
+        };
+        for s in shapes {
+            match s {
+                Shape::Circle(c) => map.circles.push(*c),
+                other => map.polygons.push(other.to_polygon(1e-3)),
+            }
+        }
+        map
+    }
+
+    /// Whether the map holds nothing at all.
+    pub fn is_empty(&self) -> bool {
+        self.polygons.is_empty() && self.circles.is_empty() && self.walls.is_none()
+    }
+}
+
+/// The guard: the known map, remembered infrared contacts, and the check.
+#[derive(Debug, Clone)]
+pub struct Guard {
+    config: GuardConfig,
+    map: KnownMap,
+    contacts: VecDeque<(f64, Vec2)>,
+}
+
+/// Speed of one track (m/s) for a forward DAC count: thesis table 2
+/// (0 m/s up to 2 V, then 3 … 10 V and 12 V) through DESIGN.md's linear map
+/// 0x20 → 2 V, 0x55 → 12 V — the robot's own motor calibration.
+pub fn track_speed(count: u8) -> f64 {
+    const TABLE_2: [(f64, f64); 10] = [
+        (2.0, 0.0),
+        (3.0, 0.0466),
+        (4.0, 0.0781),
+        (5.0, 0.1111),
+        (6.0, 0.15),
+        (7.0, 0.1851),
+        (8.0, 0.2174),
+        (9.0, 0.25),
+        (10.0, 0.2654),
+        (12.0, 0.2778),
+    ];
+    let lo = f64::from(constants::DAC_STOP);
+    let hi = f64::from(constants::DAC_FULL);
+    let volts = 2.0 + 10.0 * ((f64::from(count) - lo) / (hi - lo)).clamp(0.0, 1.0);
+    for w in TABLE_2.windows(2) {
+        let ((v0, s0), (v1, s1)) = (w[0], w[1]);
+        if volts <= v1 {
+            return s0 + (volts - v0) / (v1 - v0) * (s1 - s0);
+        }
+    }
+    TABLE_2[TABLE_2.len() - 1].1
+}
+
+/// Speed (V, 0…30) of the guard's backing-off commands: slow, as the robot
+/// has no sensor looking back.
+const BACK_OFF_V: f64 = 10.0;
+/// Added to a backing-off command's cost, so that any clear forward
+/// command is preferred.
+const BACK_OFF_PENALTY: f64 = 10.0;
+
+/// Forward speed (m/s) and turn rate (rad/s, + = CCW) a command gives.
+fn motion(command: MotorCommand) -> (f64, f64) {
+    let vl = track_speed(command.left_forward) - track_speed(command.left_reverse);
+    let vr = track_speed(command.right_forward) - track_speed(command.right_reverse);
+    ((vl + vr) / 2.0, (vr - vl) / constants::TRACK_SEPARATION)
+}
+
+/// Steering values the guard tries when the pilot's command is unsafe.
+const STEER_CHOICES: [f64; 9] = [-85.0, -60.0, -40.0, -20.0, 0.0, 20.0, 40.0, 60.0, 85.0];
+
+/// What the guard did with one command.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Verdict {
+    /// The command to write.
+    pub command: MotorCommand,
+    /// The pilot's own command was replaced.
+    pub overridden: bool,
+}
+
+impl Guard {
+    /// A guard that knows `map`.
+    pub fn new(map: KnownMap, config: GuardConfig) -> Guard {
+        Guard {
+            config,
+            map,
+            contacts: VecDeque::new(),
+        }
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &GuardConfig {
+        &self.config
+    }
+
+    /// The remembered infrared contacts (world frame, estimated).
+    pub fn contacts(&self) -> impl Iterator<Item = Vec2> + '_ {
+        self.contacts.iter().map(|&(_, p)| p)
+    }
+
+    /// Remember where the pods' infrared detectors touch something, seen
+    /// from the estimated `pose` at time `t` (seconds); forget old contacts.
+    pub fn observe(&mut self, pose: Pose, t: f64, mounts: &[PodMount], readings: &[PodReading]) {
+        while self
+            .contacts
+            .front()
+            .is_some_and(|&(at, _)| t - at > self.config.memory)
+        {
+            self.contacts.pop_front();
+        }
+        let range = self.config.infrared_range;
+        let at = range * self.config.infrared_point;
+        for (m, r) in mounts.iter().zip(readings) {
+            if !r.infrared {
+                continue;
+            }
+            let origin = to_world(pose, Vec2::new(m.x, m.y));
+            let axis = Vec2::from_angle(pose.theta + m.direction);
+            let p = origin + axis * at;
+            // One point per 2 cm is enough to outline a face.
+            if self.contacts.iter().any(|&(_, q)| q.distance(p) < 0.02) {
+                continue;
+            }
+            self.contacts.push_back((t, p));
+            if self.contacts.len() > 2000 {
+                self.contacts.pop_front();
+            }
+        }
+    }
+
+    /// What pod `mount`'s sonar would read at the estimated `pose` if it
+    /// heard every surface the robot knows of in its cone — the remembered
+    /// contacts ([`GuardConfig::contact_readings`]) and the downloaded map
+    /// ([`GuardConfig::map_readings`]) — with no specular loss: table 1's
+    /// mid-band reading for the nearest, or 0 when there is none.
+    pub fn virtual_reading(&self, pose: Pose, mount: &PodMount) -> u8 {
+        let map = self.config.map_readings;
+        let origin = to_world(pose, Vec2::new(mount.x, mount.y));
+        let heading = pose.theta + mount.direction;
+        let axis = Vec2::from_angle(heading);
+        let half = 0.5 * mount.beam_width;
+        let cos_half = half.cos();
+        let mut nearest = f64::INFINITY;
+        let contacts = if self.config.contact_readings {
+            self.contacts.as_slices()
+        } else {
+            (&[][..], &[][..])
+        };
+        for &(_, q) in contacts.0.iter().chain(contacts.1) {
+            let to = q - origin;
+            let d = to.length();
+            if d < nearest && d <= mount.max_range && to.dot(axis) >= d * cos_half {
+                nearest = d;
+            }
+        }
+        if map {
+            let n = VIRTUAL_RAYS;
+            for k in 0..n {
+                let a = heading - half + mount.beam_width * k as f64 / (n - 1) as f64;
+                let ray = Ray::from_angle(origin, a);
+                let limit = nearest.min(mount.max_range);
+                for poly in &self.map.polygons {
+                    if let Some(h) = poly.cast_ray(&ray, limit) {
+                        nearest = nearest.min(h.distance);
+                    }
+                }
+                for c in &self.map.circles {
+                    if let Some(h) = c.cast_ray(&ray, limit) {
+                        nearest = nearest.min(h.distance);
+                    }
+                }
+            }
+        }
+        if nearest.is_finite() {
+            let (lo, hi) = crate::local_map::reading_band(nearest);
+            (0.5 * (lo + hi)).round().clamp(0.0, 255.0) as u8
+        } else {
+            0
+        }
+    }
+
+    /// Forget every contact.
+    pub fn forget(&mut self) {
+        self.contacts.clear();
+    }
+
+    /// The command to write for the pilot's steering `s` and speed `v` at
+    /// the estimated `pose`: the pilot's own when its swept footprint stays
+    /// clear; otherwise the clear forward command whose motion is nearest
+    /// to it; if no forward command is clear, the nearest clear one backing
+    /// off slowly (the tracks have reverse channels; the thesis's code never
+    /// used them); if nothing is clear, stop.
+    pub fn check(&self, pose: Pose, s: f64, v: f64) -> Verdict {
+        let wanted = calc_motor_value(s, v);
+        let scene = self.near(pose);
+        if scene.is_clear(&self.config, pose, wanted) {
+            return Verdict {
+                command: wanted,
+                overridden: false,
+            };
+        }
+        let (want_v, want_w) = motion(wanted);
+        let full_v = track_speed(constants::DAC_FULL);
+        let full_w = 2.0 * full_v / constants::TRACK_SEPARATION;
+        let cost = |cmd: MotorCommand| {
+            let (cv, cw) = motion(cmd);
+            (cw - want_w).abs() / full_w + 0.5 * (cv - want_v).abs() / full_v
+        };
+        let mut best: Option<(f64, MotorCommand)> = None;
+        let mut consider = |cmd: MotorCommand, penalty: f64| {
+            let c = cost(cmd) + penalty;
+            if best.is_some_and(|(b, _)| b <= c) || cmd == MotorCommand::STOP {
+                return;
+            }
+            if scene.is_clear(&self.config, pose, cmd) {
+                best = Some((c, cmd));
+            }
+        };
+        for &vc in &[v, 0.5 * v, 0.0] {
+            for &sc in &STEER_CHOICES {
+                consider(calc_motor_value(sc, vc), 0.0);
+            }
+        }
+        for &sc in &STEER_CHOICES {
+            let (l, r) = track_counts(sc, BACK_OFF_V);
+            let back = MotorCommand {
+                left_reverse: l,
+                right_reverse: r,
+                ..MotorCommand::STOP
+            };
+            consider(back, BACK_OFF_PENALTY);
+        }
+        Verdict {
+            command: best.map_or(MotorCommand::STOP, |(_, c)| c),
+            overridden: true,
+        }
+    }
+
+    /// Whether `command` keeps the footprint clear over the horizon.
+    pub fn is_clear(&self, pose: Pose, command: MotorCommand) -> bool {
+        self.near(pose).is_clear(&self.config, pose, command)
+    }
+
+    /// What lies within reach of the robot over the horizon.
+    fn near(&self, pose: Pose) -> Nearby<'_> {
+        let f = &self.config.footprint;
+        let body = [
+            f.min,
+            f.max,
+            Vec2::new(f.min.x, f.max.y),
+            Vec2::new(f.max.x, f.min.y),
+        ]
+        .iter()
+        .map(|c| c.length())
+        .fold(0.0, f64::max);
+        let reach = body + self.config.margin + self.config.horizon * constants::MAX_SPEED + 0.05;
+        let c = pose.position();
+        let close = |bb: Rect| bb.distance_to_point(c) <= reach;
+        Nearby {
+            polygons: self
+                .map
+                .polygons
+                .iter()
+                .filter(|p| close(p.bounding_box()))
+                .collect(),
+            circles: self
+                .map
+                .circles
+                .iter()
+                .filter(|k| k.center.distance(c) - k.radius <= reach)
+                .collect(),
+            walls: self.map.walls.filter(|w| {
+                c.x - w.min.x < reach
+                    || w.max.x - c.x < reach
+                    || c.y - w.min.y < reach
+                    || w.max.y - c.y < reach
+            }),
+            points: self
+                .contacts
+                .iter()
+                .map(|&(_, p)| p)
+                .filter(|p| p.distance(c) <= reach)
+                .collect(),
+        }
+    }
+}
+
+fn to_world(pose: Pose, local: Vec2) -> Vec2 {
+    pose.position() + local.rotated(pose.theta)
+}
+
+fn to_local(pose: Pose, world: Vec2) -> Vec2 {
+    (world - pose.position()).rotated(-pose.theta)
+}
+
+struct Nearby<'a> {
+    polygons: Vec<&'a Polygon>,
+    circles: Vec<&'a Circle>,
+    walls: Option<Rect>,
+    points: Vec<Vec2>,
+}
+
+/// Rays cast across a sonar cone for a virtual reading (as many as the
+/// simulator's default sonar).
+const VIRTUAL_RAYS: usize = 5;
+
+/// Time step of the swept-footprint check, seconds.
+const SWEEP_STEP: f64 = 0.05;
+
+impl Nearby<'_> {
+    fn is_empty(&self) -> bool {
+        self.polygons.is_empty()
+            && self.circles.is_empty()
+            && self.walls.is_none()
+            && self.points.is_empty()
+    }
+
+    fn is_clear(&self, config: &GuardConfig, pose: Pose, command: MotorCommand) -> bool {
+        if self.is_empty() {
+            return true;
+        }
+        let (v, omega) = motion(command);
+        let steps = (config.horizon / SWEEP_STEP).ceil().max(1.0) as usize;
+        let mut p = pose;
+        for _ in 0..steps {
+            let half = 0.5 * omega * SWEEP_STEP;
+            p = Pose::new(
+                p.x + v * SWEEP_STEP * (p.theta + half).cos(),
+                p.y + v * SWEEP_STEP * (p.theta + half).sin(),
+                p.theta + 2.0 * half,
+            );
+            if self.hits(config, p) {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Whether the footprint at `pose`, grown by the margin, touches
+    /// anything known.
+    fn hits(&self, config: &GuardConfig, pose: Pose) -> bool {
+        let m = config.margin;
+        let body = Rect {
+            min: config.footprint.min - Vec2::new(m, m),
+            max: config.footprint.max + Vec2::new(m, m),
+        };
+        if self
+            .points
+            .iter()
+            .any(|&q| body.contains(to_local(pose, q)))
+        {
+            return true;
+        }
+        for k in &self.circles {
+            if body.distance_to_point(to_local(pose, k.center)) < k.radius {
+                return true;
+            }
+        }
+        let corners = [
+            body.min,
+            Vec2::new(body.max.x, body.min.y),
+            body.max,
+            Vec2::new(body.min.x, body.max.y),
+        ];
+        if let Some(w) = self.walls {
+            if corners.iter().any(|&c| !w.contains(to_world(pose, c))) {
+                return true;
+            }
+        }
+        for poly in &self.polygons {
+            if poly.contains(pose.position()) {
+                return true;
+            }
+            let n = poly.len();
+            let v = poly.vertices();
+            for i in 0..n {
+                let e = Segment::new(to_local(pose, v[i]), to_local(pose, v[(i + 1) % n]));
+                if body.intersects_segment(&e) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn v(x: f64, y: f64) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    fn ir(on: bool) -> PodReading {
+        PodReading {
+            sonar: 6,
+            infrared: on,
+            tactile: false,
+        }
+    }
+
+    #[test]
+    fn track_speed_follows_table_2() {
+        assert_eq!(track_speed(constants::DAC_STOP), 0.0);
+        assert!((track_speed(constants::DAC_FULL) - 0.2778).abs() < 1e-9);
+        // Monotonic.
+        let mut last = -1.0;
+        for c in constants::DAC_STOP..=constants::DAC_FULL {
+            assert!(track_speed(c) >= last);
+            last = track_speed(c);
+        }
+    }
+
+    #[test]
+    fn a_clear_command_passes_unchanged() {
+        let g = Guard::new(KnownMap::default(), GuardConfig::default());
+        let out = g.check(Pose::new(0.0, 0.0, 0.0), 10.0, 30.0);
+        assert!(!out.overridden);
+        assert_eq!(out.command, calc_motor_value(10.0, 30.0));
+    }
+
+    #[test]
+    fn driving_into_a_known_box_is_refused() {
+        let wall = Shape::Rect(Rect::new(v(0.3, -1.0), v(0.5, 1.0)).unwrap());
+        let g = Guard::new(KnownMap::new([&wall], None), GuardConfig::default());
+        let pose = Pose::new(0.0, 0.0, 0.0);
+        // Full speed ahead would put the nose into the box within 0.6 s.
+        assert!(!g.is_clear(pose, calc_motor_value(0.0, 30.0)));
+        let out = g.check(pose, 0.0, 30.0);
+        assert!(out.overridden);
+        assert!(g.is_clear(pose, out.command));
+    }
+
+    #[test]
+    fn a_pivot_that_sweeps_the_flank_into_a_felt_box_is_replaced() {
+        // A detector on the left flank felt something 4 cm from the side.
+        // These tracks only drive forward, so a hard right turn pivots
+        // about the right track and swings the left flank outwards, into
+        // the contact; the hard left turn moves it away.
+        let config = GuardConfig {
+            infrared_range: 0.1,
+            infrared_point: 0.4,
+            ..GuardConfig::default()
+        };
+        let mut g = Guard::new(KnownMap::default(), config);
+        let flank = PodMount {
+            x: -0.1,
+            y: 0.13,
+            direction: std::f64::consts::FRAC_PI_2,
+            beam_width: 0.5,
+            max_range: 2.0,
+        };
+        let pose = Pose::new(1.0, 1.0, 0.0);
+        g.observe(pose, 0.0, &[flank], &[ir(true)]);
+        let felt: Vec<Vec2> = g.contacts().collect();
+        assert_eq!(felt.len(), 1);
+        assert!(felt[0].distance(v(0.9, 1.17)) < 1e-9);
+        let pivot_right = calc_motor_value(-85.0, 0.0);
+        assert!(!g.is_clear(pose, pivot_right));
+        assert!(g.is_clear(pose, calc_motor_value(85.0, 0.0)));
+        let out = g.check(pose, -85.0, 0.0);
+        assert!(out.overridden);
+        assert!(g.is_clear(pose, out.command));
+        // Without the contact the pilot's pivot stands.
+        g.forget();
+        assert!(!g.check(pose, -85.0, 0.0).overridden);
+    }
+
+    #[test]
+    fn old_contacts_are_forgotten_and_near_ones_merged() {
+        let mut g = Guard::new(
+            KnownMap::default(),
+            GuardConfig {
+                memory: 5.0,
+                ..GuardConfig::default()
+            },
+        );
+        let mount = PodMount {
+            x: 0.15,
+            y: 0.0,
+            direction: 0.0,
+            beam_width: 0.5,
+            max_range: 2.0,
+        };
+        let pose = Pose::new(0.0, 0.0, 0.0);
+        g.observe(pose, 0.0, &[mount], &[ir(true)]);
+        g.observe(Pose::new(0.005, 0.0, 0.0), 0.2, &[mount], &[ir(true)]);
+        assert_eq!(g.contacts().count(), 1);
+        g.observe(pose, 10.0, &[mount], &[ir(false)]);
+        assert_eq!(g.contacts().count(), 0);
+    }
+
+    #[test]
+    fn walls_are_known() {
+        let arena = Rect::new(v(0.0, 0.0), v(5.0, 5.0)).unwrap();
+        let g = Guard::new(KnownMap::new([], Some(arena)), GuardConfig::default());
+        assert!(!g.is_clear(Pose::new(4.7, 2.5, 0.0), calc_motor_value(0.0, 30.0)));
+        assert!(g.is_clear(Pose::new(2.5, 2.5, 0.0), calc_motor_value(0.0, 30.0)));
+    }
+}
