@@ -32,6 +32,10 @@
 //! * [`pilot`] — the three rule bases (FCL files in `controllers/`) and the
 //!   blend `S = Sa·K + St·(1−K)`, `V = Va·K + Vt·(1−K)`.
 //! * [`motor`] — S and V to the four DAC values.
+//! * [`guard`] — beyond the thesis: remembered infrared contacts fused into
+//!   the pod readings, and a swept-footprint check of every command against
+//!   the downloaded map and those contacts (on by default;
+//!   [`NavigatorConfig::guard`]).
 //!
 //! **Key design decision: the robot side sees the world only through
 //! [`fuzzynav_hal::RobotIo`]**, never through the simulator. The navigator
