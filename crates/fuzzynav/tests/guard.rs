@@ -53,10 +53,10 @@ fn replay(seed: u64, no_guard: bool) -> Outcome {
 
 #[test]
 fn the_guard_turns_collisions_of_the_thesis_pilot_into_arrivals() {
-    // 97 and 391: the swept-footprint check replaces commands that would
+    // 435 and 563: the swept-footprint check replaces commands that would
     // have put the robot into an unmapped box; 172: a cylinder felt once
     // stays in the pilot's readings (contact readings) while it is passed.
-    for (seed, overrides) in [(97, true), (391, true), (172, false)] {
+    for (seed, overrides) in [(435, true), (563, true), (172, false)] {
         let alone = replay(seed, true);
         assert!(
             !alone.reached && alone.collisions > 0,

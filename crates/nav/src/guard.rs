@@ -38,7 +38,9 @@ pub struct GuardConfig {
     /// Extra clearance the swept footprint must keep, metres (covers a few
     /// centimetres of odometry drift and of motor lag).
     pub margin: f64,
-    /// How far ahead a command is followed, seconds.
+    /// How far ahead a command is followed, seconds (four control cycles:
+    /// 0.6 s and 1.0 s did slightly worse in the campaign, a 5 cm margin
+    /// much worse — the robot stopped short of gaps it could pass).
     pub horizon: f64,
     /// Range of the infrared detectors, metres (Tag robot: 0.35 m).
     pub infrared_range: f64,
@@ -72,7 +74,7 @@ impl Default for GuardConfig {
                 max: Vec2::new(0.15, 0.13),
             },
             margin: 0.03,
-            horizon: 0.6,
+            horizon: 0.8,
             infrared_range: 0.35,
             infrared_point: 1.0,
             contact_readings: true,
