@@ -120,7 +120,8 @@ fn k_rises_as_the_obstacle_ahead_gets_nearer() {
 #[test]
 fn an_obstacle_beside_the_robot_hands_control_to_avoidance_but_a_corridor_does_not() {
     // IF (DF is FarAway) AND (DR is Near) THEN (K is Near) / (Sa is WeakTurnLeft)
-    let out = eval(0.0, 0.0, sonar(NOTHING, NOTHING, 180.0));
+    // (reading 240, about 0.8 m; weight.fcl's side Near starts at ~1 m).
+    let out = eval(0.0, 0.0, sonar(NOTHING, NOTHING, 240.0));
     assert!(out.k > 0.6 && out.k < 0.95, "K = {}", out.k);
     assert!(out.sa > 10.0, "Sa = {}", out.sa);
     assert!(out.s > 0.0, "S = {}", out.s);
@@ -131,7 +132,7 @@ fn an_obstacle_beside_the_robot_hands_control_to_avoidance_but_a_corridor_does_n
     assert!(rounding.s > -10.0, "S = {}", rounding.s);
     // In a corridor (both sides near, IF ... AND (DL is Near) AND (DR is
     // Near) THEN (K is ZZ)) the robot keeps tracing.
-    let corridor = eval(0.0, 0.0, sonar(NOTHING, 180.0, 180.0));
+    let corridor = eval(0.0, 0.0, sonar(NOTHING, 240.0, 240.0));
     assert!(
         corridor.k < 0.6 && corridor.k < out.k - 0.2,
         "K = {}",
