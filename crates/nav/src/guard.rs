@@ -592,6 +592,63 @@ mod tests {
     }
 
     #[test]
+    fn a_felt_contact_reads_on_the_sonars_whose_cone_holds_it() {
+        let front = PodMount {
+            x: 0.15,
+            y: 0.0,
+            direction: 0.0,
+            beam_width: 30f64.to_radians(),
+            max_range: 2.0,
+        };
+        let left = PodMount {
+            direction: std::f64::consts::FRAC_PI_4,
+            ..front
+        };
+        let mut g = Guard::new(KnownMap::default(), GuardConfig::default());
+        let pose = Pose::new(0.0, 0.0, 0.0);
+        assert_eq!(g.virtual_reading(pose, &front), 0);
+        g.observe(pose, 0.0, &[front], &[ir(true)]);
+        // 0.35 m ahead of the front pod: table 1's saturated region.
+        assert_eq!(g.virtual_reading(pose, &front), 255);
+        // Outside the left pod's 30° cone.
+        assert_eq!(g.virtual_reading(pose, &left), 0);
+        // 0.75 m back along the path it is 1.1 m from the pod: mid-band.
+        let back = Pose::new(-0.75, 0.0, 0.0);
+        let r = g.virtual_reading(back, &front);
+        assert!((120..=150).contains(&r), "{r}");
+        // Turned away, the contact leaves the cone.
+        assert_eq!(g.virtual_reading(Pose::new(0.0, 0.0, 1.0), &front), 0);
+    }
+
+    #[test]
+    fn map_readings_hear_a_known_box_with_no_specular_loss() {
+        let front = PodMount {
+            x: 0.0,
+            y: 0.0,
+            direction: 0.0,
+            beam_width: 30f64.to_radians(),
+            max_range: 2.0,
+        };
+        // A box turned 45° (a diamond) whose corner is 1.0 m ahead: a real
+        // sonar hears nothing from its faces; the map reading does.
+        let diamond = Shape::Polygon(
+            Polygon::new(vec![v(1.0, 0.0), v(1.3, 0.3), v(1.6, 0.0), v(1.3, -0.3)]).unwrap(),
+        );
+        let map = KnownMap::new([&diamond], None);
+        let off = Guard::new(map.clone(), GuardConfig::default());
+        assert_eq!(off.virtual_reading(Pose::new(0.0, 0.0, 0.0), &front), 0);
+        let on = Guard::new(
+            map,
+            GuardConfig {
+                map_readings: true,
+                ..GuardConfig::default()
+            },
+        );
+        let r = on.virtual_reading(Pose::new(0.0, 0.0, 0.0), &front);
+        assert!((160..=180).contains(&r), "{r}");
+    }
+
+    #[test]
     fn walls_are_known() {
         let arena = Rect::new(v(0.0, 0.0), v(5.0, 5.0)).unwrap();
         let g = Guard::new(KnownMap::new([], Some(arena)), GuardConfig::default());
