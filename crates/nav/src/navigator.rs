@@ -228,6 +228,16 @@ impl Navigator {
         self
     }
 
+    /// Carry `old`'s footprint guard — its map and the contacts it has
+    /// felt — over to this navigator (a re-planned path does not make the
+    /// robot forget what it knows). Does nothing when either has none.
+    pub fn keeping_guard_of(mut self, old: &Navigator) -> Navigator {
+        if let (Some(mine), Some(theirs)) = (&mut self.guard, &old.guard) {
+            *mine = theirs.clone();
+        }
+        self
+    }
+
     /// The footprint guard, when on.
     pub fn guard(&self) -> Option<&Guard> {
         self.guard.as_ref()
@@ -655,6 +665,27 @@ mod tests {
         .unwrap();
         assert_eq!(nav.nearest_segment(Pose::new(2.6, 0.7, 0.0)), 2);
         assert_eq!(nav.nearest_segment(Pose::new(-1.0, 0.7, 0.0)), 0);
+    }
+
+    #[test]
+    fn a_fresh_navigator_for_a_new_path_keeps_what_the_guard_knew() {
+        use crate::guard::KnownMap;
+        use fuzzynav_geom::{Rect, Shape};
+        let box_ahead = Shape::Rect(Rect::new(v(0.3, -0.5), v(0.6, 0.5)).unwrap());
+        let start = Pose::new(0.0, 0.0, 0.0);
+        let cfg = NavigatorConfig::default();
+        let old = Navigator::new(Pilot::thesis(), &[v(0.0, 0.0), v(3.0, 0.0)], start, cfg)
+            .unwrap()
+            .with_known_map(KnownMap::new([&box_ahead], None));
+        let full_ahead = calc_motor_value(0.0, 30.0);
+        assert!(!old.guard().unwrap().is_clear(start, full_ahead));
+        let path = [v(0.0, 0.0), v(0.0, 3.0)];
+        let forgetful = Navigator::new(Pilot::thesis(), &path, start, cfg).unwrap();
+        assert!(forgetful.guard().unwrap().is_clear(start, full_ahead));
+        let fresh = Navigator::new(Pilot::thesis(), &path, start, cfg)
+            .unwrap()
+            .keeping_guard_of(&old);
+        assert!(!fresh.guard().unwrap().is_clear(start, full_ahead));
     }
 
     #[test]

@@ -371,7 +371,8 @@ impl Replanning {
             path.dedup();
             io.write_motors(MotorCommand::STOP)?;
             if path.len() >= 2 {
-                *nav = Navigator::new(nav.pilot().clone(), &path, pose, self.config)?;
+                *nav = Navigator::new(nav.pilot().clone(), &path, pose, self.config)?
+                    .keeping_guard_of(nav);
             }
             self.monitor.reset(t);
             return Ok(None);
@@ -468,7 +469,8 @@ impl Replanning {
             .replanner
             .replan(&self.map, here, &self.trail)
             .and_then(|path| {
-                let fresh = Navigator::new(nav.pilot().clone(), &path, report.pose, self.config)?;
+                let fresh = Navigator::new(nav.pilot().clone(), &path, report.pose, self.config)?
+                    .keeping_guard_of(nav);
                 Ok((fresh, path))
             });
         let result = match result {
