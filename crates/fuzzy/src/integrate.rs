@@ -652,6 +652,17 @@ fn sampled(
     }
 }
 
+/// [`piece_integrals`] times 2 and 6: the constant factors applied once,
+/// at the end, instead of at every piece.
+#[inline]
+fn piece_integrals_scaled(xa: f64, xb: f64, ya: f64, yb: f64) -> (f64, f64) {
+    let h = xb - xa;
+    (
+        h * (ya + yb),
+        h * (ya * (2.0 * xa + xb) + yb * (xa + 2.0 * xb)),
+    )
+}
+
 /// Area and first moment of the linear piece through `(xa, ya)`, `(xb, yb)`.
 #[inline]
 fn piece_integrals(xa: f64, xb: f64, ya: f64, yb: f64) -> (f64, f64) {
@@ -872,7 +883,7 @@ fn centroid_by_overlaps(scratch: &mut Scratch, min: f64, max: f64) -> Option<f64
         for w in v.windows(2) {
             let ((xa, ya), (xb, yb)) = (w[0], w[1]);
             if xb > xa {
-                let (a, m) = piece_integrals(xa, xb, ya, yb);
+                let (a, m) = piece_integrals_scaled(xa, xb, ya, yb);
                 area += a;
                 moment += m;
             }
@@ -902,11 +913,12 @@ fn centroid_by_overlaps(scratch: &mut Scratch, min: f64, max: f64) -> Option<f64
             moment -= m;
         }
     }
-    Some(moment / area)
+    // Twice the area and six times the moment (see piece_integrals_scaled).
+    Some(moment / (3.0 * area))
 }
 
-/// Area and moment of `min(p, q)` over `[lo, hi]`: both polylines walked
-/// together, as in the sweep.
+/// Twice the area and six times the moment of `min(p, q)` over
+/// `[lo, hi]`: both polylines walked together, as in the sweep.
 fn min_integrals(mut p: Poly, mut q: Poly, verts: &[(f64, f64)], lo: f64, hi: f64) -> (f64, f64) {
     for s in [&mut p, &mut q] {
         s.cur = s.v0 + verts[s.v0..s.v1].partition_point(|v| v.0 <= lo);
@@ -914,7 +926,7 @@ fn min_integrals(mut p: Poly, mut q: Poly, verts: &[(f64, f64)], lo: f64, hi: f6
     }
     let (mut area, mut moment) = (0.0, 0.0);
     let mut add = |xa: f64, xb: f64, ya: f64, yb: f64| {
-        let (a, m) = piece_integrals(xa, xb, ya, yb);
+        let (a, m) = piece_integrals_scaled(xa, xb, ya, yb);
         area += a;
         moment += m;
     };

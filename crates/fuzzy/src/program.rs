@@ -177,6 +177,11 @@ struct CBlock {
     activation: Activation,
     r0: usize,
     r1: usize,
+    /// Rule bitsets of this block, `words` u64 per set: the enabled rules
+    /// at `masks[m0..]`, then per `mu` slot the flat `and` rules reading
+    /// it (any of them is dead when that slot is 0).
+    m0: usize,
+    words: usize,
 }
 
 /// A term of an output, ready for evaluation.
@@ -231,6 +236,10 @@ pub(crate) struct Program {
     /// The distinct hedged or negated propositions, valued once per
     /// evaluation into `mu[in_terms.len()..]`.
     derived: Vec<Lit>,
+    /// The blocks' rule bitsets (see `CBlock::m0`).
+    masks: Vec<u64>,
+    /// The rules of the block being run that may fire.
+    alive: Vec<u64>,
     stack: Vec<f64>,
     degrees: Vec<f64>,
     chosen: Vec<bool>,
@@ -547,6 +556,8 @@ impl Program {
                 activation: b.activation,
                 r0,
                 r1: rules.len(),
+                m0: 0,
+                words: 0,
             });
         }
         let mut per_out = vec![0usize; n_out];
@@ -574,7 +585,7 @@ impl Program {
         // the memberships, so rules sharing it (`DF is not VeryClose`)
         // read one value.
         let mut derived: Vec<Lit> = Vec::new();
-        let lit_ix = lits
+        let lit_ix: Vec<u32> = lits
             .iter()
             .map(|l| {
                 if l.h0 == l.h1 && !l.not {
@@ -595,6 +606,26 @@ impl Program {
             })
             .collect();
         let mu = vec![0.0; in_terms.len() + derived.len()];
+        let mut masks: Vec<u64> = Vec::new();
+        let mut max_words = 0;
+        for b in &mut blocks {
+            let n = b.r1 - b.r0;
+            b.words = n.div_ceil(64);
+            b.m0 = masks.len();
+            max_words = max_words.max(b.words);
+            masks.resize(masks.len() + b.words * (1 + mu.len()), 0);
+            for (k, rule) in rules[b.r0..b.r1].iter().enumerate() {
+                let bit = 1u64 << (k % 64);
+                if rule.enabled {
+                    masks[b.m0 + k / 64] |= bit;
+                }
+                if let Some(f) = rule.fast.filter(|f| !f.or) {
+                    for &slot in &lit_ix[f.l0 as usize..f.l1 as usize] {
+                        masks[b.m0 + b.words * (1 + slot as usize) + k / 64] |= bit;
+                    }
+                }
+            }
+        }
         Ok(Program {
             n_in,
             env: vec![f64::NAN; n_in + n_out + 1],
@@ -624,6 +655,8 @@ impl Program {
             outs,
             lit_ix,
             derived,
+            masks,
+            alive: vec![0; max_words],
             stack: vec![0.0; max_depth],
             degrees: vec![0.0; max_rules],
             chosen: vec![false; max_rules],
@@ -637,6 +670,10 @@ impl Program {
     pub(crate) fn reference(mut self) -> Program {
         for r in &mut self.rules {
             r.fast = None;
+        }
+        for b in &self.blocks {
+            let slots = b.m0 + b.words..b.m0 + b.words * (1 + self.mu.len());
+            self.masks[slots].fill(0);
         }
         for c in &mut self.concl {
             c.merge = false;
@@ -856,33 +893,32 @@ impl Program {
         let (conj, disj, imp) = (b.conj, b.disj, b.imp);
         match b.activation {
             Activation::General => {
-                'rules: for r in b.r0..b.r1 {
-                    let rule = &self.rules[r];
-                    if !rule.enabled {
-                        continue;
-                    }
-                    let d = match rule.fast {
-                        // Only whether it fires matters here, and an `and`
-                        // with a proposition of degree 0 has degree 0 (or
-                        // NaN, for a NaN weight): neither fires. Most rules
-                        // of a grid rule base stop at their first input.
-                        Some(f) if !f.or => {
-                            let mut v = f64::NAN;
-                            for &i in &self.lit_ix[f.l0 as usize..f.l1 as usize] {
-                                let m = self.mu[i as usize];
-                                if m == 0.0 {
-                                    continue 'rules;
-                                }
-                                v = v.min(m);
-                            }
-                            rule.weight * v
+                // Only whether a rule fires matters here, and a flat `and`
+                // with a proposition of degree 0 has degree 0 (or NaN, for
+                // a NaN weight): neither fires. So the rules left are the
+                // enabled ones less those reading a zero slot, found with
+                // a few bitset operations per slot instead of a visit per
+                // rule; they run in order, as the loop over all would.
+                let (m0, words) = (b.m0, b.words);
+                self.alive[..words].copy_from_slice(&self.masks[m0..m0 + words]);
+                for (slot, &m) in self.mu.iter().enumerate() {
+                    if m == 0.0 {
+                        let dead = &self.masks[m0 + words * (1 + slot)..][..words];
+                        for (a, &d) in self.alive[..words].iter_mut().zip(dead) {
+                            *a &= !d;
                         }
-                        _ => self.degree(r, conj, disj),
-                    };
-                    // `d ≥ ε` is `is_gt(d, 0)` (NaN fails both): most
-                    // rules do not fire, so test before the call.
-                    if d >= op::MACHEPS {
-                        self.trigger(r, d, imp);
+                    }
+                }
+                for w in 0..words {
+                    let mut bits = self.alive[w];
+                    while bits != 0 {
+                        let r = b.r0 + 64 * w + bits.trailing_zeros() as usize;
+                        bits &= bits - 1;
+                        let d = self.degree(r, conj, disj);
+                        // `d ≥ ε` is `is_gt(d, 0)` (NaN fails both).
+                        if d >= op::MACHEPS {
+                            self.trigger(r, d, imp);
+                        }
                     }
                 }
             }
