@@ -589,28 +589,7 @@ pub fn plan_space(scenario: &Scenario) -> anyhow::Result<PlanSpace> {
 
 /// Plan start → way-points → goal with the scenario's planner.
 pub fn plan_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<(String, Vec<Vec2>)> {
-    let settings = &scenario.planner;
-    let kind: fuzzynav_plan::planner::PlannerKind =
-        settings.name.name().parse().context("unknown planner")?;
-    let mut params: Vec<(String, f64)> = settings
-        .options
-        .iter()
-        .map(|(k, v)| (k.clone(), *v))
-        .collect();
-    let has = |k: &str, params: &Vec<(String, f64)>| params.iter().any(|(n, _)| n == k);
-    match kind {
-        fuzzynav_plan::planner::PlannerKind::Warren if !has("epsilon", &params) => {
-            params.push(("epsilon".into(), settings.epsilon));
-        }
-        fuzzynav_plan::planner::PlannerKind::Grid | fuzzynav_plan::planner::PlannerKind::Theta
-            if !has("resolution", &params) =>
-        {
-            params.push(("resolution".into(), settings.resolution));
-        }
-        _ => {}
-    }
-    let planner = fuzzynav_plan::planner::build_planner(kind, &params)
-        .with_context(|| format!("cannot build the {} planner", kind.name()))?;
+    let planner = scenario_planner(scenario)?;
     let mut points = vec![scenario.start().position()];
     for (i, &goal) in scenario.waypoints.iter().enumerate() {
         let from = *points.last().expect("never empty");
@@ -642,7 +621,7 @@ pub fn plan_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<(Stri
 pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_plan::Planner>> {
     use fuzzynav_plan::planner::PlannerKind;
     let settings = &scenario.planner;
-    let kind: PlannerKind = settings.name.name().parse().context("unknown planner")?;
+    let kind = settings.name;
     let mut params: Vec<(String, f64)> = settings
         .options
         .iter()

@@ -243,6 +243,12 @@ fn absurd_numbers_are_refused_by_the_subcommand_not_a_panic() {
     assert!(e.contains("the parameter name is missing"), "{e}");
     let e = fails(&d, &["plan", &s, "--planner", "astar"]);
     assert!(e.contains("unknown planner `astar`"), "{e}");
+    // 100,000 threads never finished starting.
+    let e = fails(&d, &["campaign", "--n", "1", "--jobs", "100000", "--quiet"]);
+    assert!(
+        e.contains("--jobs must be between 1 and 1024 (got 100000)"),
+        "{e}"
+    );
 }
 
 #[test]

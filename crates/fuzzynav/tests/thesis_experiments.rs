@@ -272,7 +272,10 @@ fn bad_input_stops_before_anything_is_written() {
         .output()
         .unwrap();
     assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("tracing.fcl"));
+    let err = String::from_utf8_lossy(&o.stderr);
+    // The file is named once, with the reason.
+    assert_eq!(err.matches("tracing.fcl").count(), 1, "{err}");
+    assert!(err.contains("cannot load the tracing rule base"), "{err}");
     assert!(!out.exists());
     // No path: the goal walled off by a known obstacle across the room.
     let file = std::env::temp_dir().join(format!("fuzzynav-nopath-{}.toml", std::process::id()));

@@ -28,6 +28,7 @@
 use std::time::Duration;
 
 pub mod constants;
+pub mod motor;
 
 /// What one sensor pod reports in one read.
 ///

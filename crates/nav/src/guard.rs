@@ -26,6 +26,7 @@
 use std::collections::VecDeque;
 
 use fuzzynav_geom::{Circle, Polygon, Pose, Ray, RayCast, Rect, Segment, Shape, ShapeQuery, Vec2};
+use fuzzynav_hal::motor::DacCalibration;
 use fuzzynav_hal::{constants, MotorCommand, PodMount, PodReading};
 
 use crate::motor::{calc_motor_value, track_counts};
@@ -124,32 +125,11 @@ pub struct Guard {
     contacts: VecDeque<(f64, Vec2)>,
 }
 
-/// Speed of one track (m/s) for a forward DAC count: thesis table 2
-/// (0 m/s up to 2 V, then 3 … 10 V and 12 V) through DESIGN.md's linear map
-/// 0x20 → 2 V, 0x55 → 12 V — the robot's own motor calibration.
-pub fn track_speed(count: u8) -> f64 {
-    const TABLE_2: [(f64, f64); 10] = [
-        (2.0, 0.0),
-        (3.0, 0.0466),
-        (4.0, 0.0781),
-        (5.0, 0.1111),
-        (6.0, 0.15),
-        (7.0, 0.1851),
-        (8.0, 0.2174),
-        (9.0, 0.25),
-        (10.0, 0.2654),
-        (12.0, 0.2778),
-    ];
-    let lo = f64::from(constants::DAC_STOP);
-    let hi = f64::from(constants::DAC_FULL);
-    let volts = 2.0 + 10.0 * ((f64::from(count) - lo) / (hi - lo)).clamp(0.0, 1.0);
-    for w in TABLE_2.windows(2) {
-        let ((v0, s0), (v1, s1)) = (w[0], w[1]);
-        if volts <= v1 {
-            return s0 + (volts - v0) / (v1 - v0) * (s1 - s0);
-        }
-    }
-    TABLE_2[TABLE_2.len() - 1].1
+/// Speed of one track (m/s, signed) for a forward and a reverse DAC count:
+/// the robot's own motor calibration (thesis table 2 through DESIGN.md's
+/// DAC map), the same numbers the simulator drives by.
+pub fn track_speed(forward: u8, reverse: u8) -> f64 {
+    DacCalibration::TAG.track_speed(forward, reverse)
 }
 
 /// Speed (V, 0…30) of the guard's backing-off commands: slow, as the robot
@@ -161,8 +141,8 @@ const BACK_OFF_PENALTY: f64 = 10.0;
 
 /// Forward speed (m/s) and turn rate (rad/s, + = CCW) a command gives.
 fn motion(command: MotorCommand) -> (f64, f64) {
-    let vl = track_speed(command.left_forward) - track_speed(command.left_reverse);
-    let vr = track_speed(command.right_forward) - track_speed(command.right_reverse);
+    let vl = track_speed(command.left_forward, command.left_reverse);
+    let vr = track_speed(command.right_forward, command.right_reverse);
     ((vl + vr) / 2.0, (vr - vl) / constants::TRACK_SEPARATION)
 }
 
@@ -300,7 +280,7 @@ impl Guard {
             };
         }
         let (want_v, want_w) = motion(wanted);
-        let full_v = track_speed(constants::DAC_FULL);
+        let full_v = track_speed(constants::DAC_FULL, 0);
         let full_w = 2.0 * full_v / constants::TRACK_SEPARATION;
         let cost = |cmd: MotorCommand| {
             let (cv, cw) = motion(cmd);
@@ -502,13 +482,14 @@ mod tests {
 
     #[test]
     fn track_speed_follows_table_2() {
-        assert_eq!(track_speed(constants::DAC_STOP), 0.0);
-        assert!((track_speed(constants::DAC_FULL) - 0.2778).abs() < 1e-9);
+        assert_eq!(track_speed(constants::DAC_STOP, 0), 0.0);
+        assert!((track_speed(constants::DAC_FULL, 0) - 0.2778).abs() < 1e-9);
+        assert!((track_speed(0, constants::DAC_FULL) + 0.2778).abs() < 1e-9);
         // Monotonic.
         let mut last = -1.0;
         for c in constants::DAC_STOP..=constants::DAC_FULL {
-            assert!(track_speed(c) >= last);
-            last = track_speed(c);
+            assert!(track_speed(c, 0) >= last);
+            last = track_speed(c, 0);
         }
     }
 

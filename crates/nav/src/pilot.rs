@@ -37,13 +37,14 @@ pub const FILE_NAMES: [&str; 3] = ["tracing.fcl", "avoidance.fcl", "weight.fcl"]
 #[derive(Debug, thiserror::Error)]
 pub enum PilotError {
     /// A rule-base file could not be read or parsed.
-    #[error("cannot load the {role} rule base from {path}: {message}")]
+    #[error("cannot load the {role} rule base: {message}")]
     Load {
         /// tracing, avoidance or weight.
         role: &'static str,
         /// Where it was looked for.
         path: PathBuf,
-        /// What went wrong (the reader's message, with line and column).
+        /// What went wrong: the reader's message, which starts with the
+        /// file and the line and column (written once, not twice).
         message: String,
     },
     /// A rule base loaded but cannot be evaluated (unknown term in a rule,
@@ -206,10 +207,13 @@ impl Pilot {
         source: &str,
     ) -> Result<Pilot, PilotError> {
         let parse = |role: &'static str, name: &str, text: &str| {
-            fuzzynav_fuzzy::fcl::parse(text).map_err(|e| PilotError::Load {
-                role,
-                path: PathBuf::from(format!("{source}/{name}")),
-                message: e.to_string(),
+            fuzzynav_fuzzy::fcl::parse(text).map_err(|e| {
+                let path = PathBuf::from(format!("{source}/{name}"));
+                PilotError::Load {
+                    role,
+                    message: format!("{}:{e}", path.display()),
+                    path,
+                }
             })
         };
         Pilot::from_engines(

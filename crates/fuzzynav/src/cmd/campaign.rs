@@ -166,6 +166,9 @@ pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot, guard: bool) -> SceneRe
     }
 }
 
+/// Most worker threads `--jobs` may ask for (each is a whole simulation).
+const MAX_JOBS: usize = 1024;
+
 /// Run the subcommand.
 pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
     anyhow::ensure!(args.n > 0, "--n must be at least 1");
@@ -173,8 +176,12 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
     let pool = {
         let mut b = rayon::ThreadPoolBuilder::new();
         if let Some(j) = args.jobs {
-            anyhow::ensure!(j > 0, "--jobs must be at least 1");
-            b = b.num_threads(j);
+            anyhow::ensure!(
+                (1..=MAX_JOBS).contains(&j),
+                "--jobs must be between 1 and {MAX_JOBS} (got {j})"
+            );
+            // More threads than scenes would only start idle threads.
+            b = b.num_threads(j.min(usize::try_from(args.n).unwrap_or(usize::MAX)));
         }
         b.build().context("cannot start the worker threads")?
     };
@@ -389,10 +396,13 @@ fn scene_text(
     known: &[Piece],
     unmapped: &[Piece],
 ) -> String {
+    // TOML integers are i64: the simulator's seed is the campaign seed's
+    // low 63 bits (every u64 campaign seed still names one scene).
+    let sim_seed = seed & i64::MAX as u64;
     let mut t = format!(
         "name = \"campaign-{seed}\"\n\
          description = \"Random room of campaign seed {seed} (fuzzynav run --campaign-seed {seed})\"\n\
-         seed = {seed}\n\
+         seed = {sim_seed}\n\
          goal = [{:.3}, {:.3}]\n\n\
          [arena]\nwidth = {w:.2}\nheight = {h:.2}\n\n\
          [robot]\nstart = {{ x = {:.3}, y = {:.3}, heading = 0 }}\n\n\
@@ -499,5 +509,25 @@ fn try_scene(
     match fuzzynav_world::Scenario::from_toml_str(&text, &format!("campaign scene {seed}")) {
         Ok(s) => Ok(Some(s)),
         Err(_) => Ok(None),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_u64_seed_names_a_valid_scene() {
+        // Seeds past i64::MAX gave "no valid scene": the scenario's TOML
+        // seed cannot hold them.
+        for seed in [0, 1, i64::MAX as u64, i64::MAX as u64 + 1, u64::MAX] {
+            let s = scene(seed).unwrap_or_else(|e| panic!("seed {seed}: {e:#}"));
+            assert_eq!(s.name, format!("campaign-{seed}"));
+            assert!(!s.unmapped.is_empty(), "seed {seed}");
+        }
+        assert_eq!(
+            scene(u64::MAX).unwrap().seed,
+            scene(i64::MAX as u64).unwrap().seed
+        );
     }
 }

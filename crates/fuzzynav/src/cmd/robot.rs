@@ -235,6 +235,14 @@ impl Robot {
             Ok(p) => p,
             Err(e) => return Message::Refused(Refusal::new(RefusalCode::NotNow, format!("{e:#}"))),
         };
+        let known = self.map.as_deref().map(|objects| {
+            let walls = self
+                .scenario
+                .arena
+                .walls
+                .then(|| self.scenario.arena.bounds());
+            downloaded_map(objects, walls)
+        });
         match Navigator::new(
             pilot,
             &path,
@@ -242,7 +250,13 @@ impl Robot {
             mission::navigator_config(&self.scenario),
         ) {
             Ok(nav) => {
-                self.nav = Some(nav);
+                // The footprint guard checks commands against the map the
+                // PC downloaded (as `fuzzynav run` does against the known
+                // obstacles), not against the simulated world.
+                self.nav = Some(match known {
+                    Some(map) => nav.with_known_map(map),
+                    None => nav,
+                });
                 self.mode = Mode::Tracing;
                 self.cycles = 0;
                 self.say(format_args!("driving"));
@@ -454,6 +468,42 @@ pub fn run(args: RobotArgs) -> anyhow::Result<()> {
     }
 }
 
+/// The robot's own picture of the known obstacles, from the map message:
+/// polygons from their vertices, circles from their eight perimeter points
+/// (centre their mean, radius their mean distance from it). Decimetre
+/// coordinates make it a few centimetres coarser than the PC's map; an
+/// object whose points make no valid shape (the thesis PC never sends one)
+/// is left out rather than refusing a map the robot can still drive by.
+fn downloaded_map(
+    objects: &[MapObject],
+    walls: Option<fuzzynav_geom::Rect>,
+) -> fuzzynav_nav::guard::KnownMap {
+    use fuzzynav_geom::{Circle, Polygon, Shape};
+    use fuzzynav_link::ObjectKind;
+    let shapes: Vec<Shape> = objects
+        .iter()
+        .filter_map(|o| {
+            let mut pts: Vec<Vec2> = o.points.iter().map(|p| from_wire(*p)).collect();
+            if pts.len() > 1 && pts.first() == pts.last() {
+                pts.pop();
+            }
+            match o.kind {
+                ObjectKind::Polygon => Polygon::new(pts).ok().map(Shape::Polygon),
+                ObjectKind::Circle => {
+                    if pts.is_empty() {
+                        return None;
+                    }
+                    let n = pts.len() as f64;
+                    let c = pts.iter().fold(Vec2::new(0.0, 0.0), |a, p| a + *p) / n;
+                    let r = pts.iter().map(|p| (*p - c).length()).sum::<f64>() / n;
+                    Circle::new(c, r).ok().map(Shape::Circle)
+                }
+            }
+        })
+        .collect();
+    fuzzynav_nav::guard::KnownMap::new(shapes.iter(), walls)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -462,6 +512,32 @@ mod tests {
     fn robot() -> Robot {
         let (s, _) = mission::load_scenario(None, None).unwrap();
         Robot::new(s, None, None, false).unwrap()
+    }
+
+    #[test]
+    fn the_guard_drives_by_the_downloaded_map() {
+        use fuzzynav_nav::guard::{Guard, GuardConfig};
+        let wp = WirePoint::new;
+        // A square at x 2.0–2.6 m, y −0.3–0.3 m, and a disc of 0.3 m at (2.0, 3.0).
+        let square = MapObject {
+            kind: ObjectKind::Polygon,
+            points: vec![wp(20, -3), wp(26, -3), wp(26, 3), wp(20, 3)],
+        };
+        let disc = MapObject::circle(wp(20, 30), 3);
+        let guard = Guard::new(
+            downloaded_map(&[square, disc], None),
+            GuardConfig::default(),
+        );
+        let full = |pose| guard.check(pose, 0.0, 30.0).overridden;
+        // Full speed straight at each object, the robot's front 0.15 m short
+        // (the guard looks 0.8 s ahead: 0.22 m): replaced.
+        assert!(full(Pose::new(1.7, 0.0, 0.0)));
+        assert!(full(Pose::new(2.0, 2.4, std::f64::consts::FRAC_PI_2)));
+        // Driving away from them, or far from them: left alone.
+        assert!(!full(Pose::new(1.7, 0.0, std::f64::consts::PI)));
+        assert!(!full(Pose::new(0.5, 1.5, 0.0)));
+        // Nothing downloaded, nothing known.
+        assert!(downloaded_map(&[], None).is_empty());
     }
 
     #[test]
