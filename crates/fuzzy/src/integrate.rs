@@ -743,15 +743,26 @@ fn activated_polylines(terms: &[OTerm], act: &[Activated], scratch: &mut Scratch
             verts.extend(pts.iter().map(|&(x, y)| (x, y * d)));
             (left * d, right * d)
         } else {
-            for (k, &(x, y)) in pts.iter().enumerate() {
-                if k > 0 {
-                    let (x0, y0) = pts[k - 1];
+            // A vertex on the clip line between two others on it is
+            // dropped (the middle of a plateau): fewer pieces, same set.
+            let push = |verts: &mut Vec<(f64, f64)>, x: f64, y: f64| {
+                let n = verts.len();
+                if y == d && n >= v0 + 2 && verts[n - 1].1 == d && verts[n - 2].1 == d {
+                    verts[n - 1].0 = x;
+                } else {
+                    verts.push((x, y));
+                }
+            };
+            let mut prev: Option<(f64, f64)> = None;
+            for &(x, y) in pts {
+                if let Some((x0, y0)) = prev {
                     // The crossing as the reference sweep computes it.
                     if x > x0 && (y0 - d) * (y - d) < 0.0 {
-                        verts.push((x0 + (d - y0) * (x - x0) / (y - y0), d));
+                        push(verts, x0 + (d - y0) * (x - x0) / (y - y0), d);
                     }
                 }
-                verts.push((x, if y > d { d } else { y }));
+                push(verts, x, if y > d { d } else { y });
+                prev = Some((x, y));
             }
             (left.min(d), right.min(d))
         };
@@ -771,6 +782,13 @@ fn activated_polylines(terms: &[OTerm], act: &[Activated], scratch: &mut Scratch
     }
 }
 
+/// The first vertex in `verts[v0..v1]` right of `x` (or `v1`): a scan, as
+/// activated sets have a handful of vertices.
+#[inline]
+fn first_right_of(verts: &[(f64, f64)], v0: usize, v1: usize, x: f64) -> usize {
+    v0 + verts[v0..v1].iter().take_while(|v| v.0 <= x).count()
+}
+
 /// The sweep: one cursor per activated set walks its polyline, so the cuts
 /// come out already in order (a merge, no sort); each set caches the one
 /// segment it is on, and only sets off the zero line are looked at.
@@ -787,7 +805,7 @@ fn sweep_merged(
         verts, polys, segs, ..
     } = scratch;
     for p in polys.iter_mut() {
-        p.cur = p.v0 + verts[p.v0..p.v1].partition_point(|v| v.0 <= min);
+        p.cur = first_right_of(verts, p.v0, p.v1, min);
         p.enter(verts);
     }
     let mut x = min;
@@ -890,8 +908,12 @@ fn centroid_by_overlaps(scratch: &mut Scratch, min: f64, max: f64) -> Option<f64
         }
         // Insertion by support start (a handful of sets).
         let s = v[0].0;
-        let at = order.partition_point(|&j| verts[polys[j].v0].0 <= s);
-        order.insert(at, i);
+        order.push(i);
+        let mut k = order.len() - 1;
+        while k > 0 && verts[polys[order[k - 1]].v0].0 > s {
+            order.swap(k - 1, k);
+            k -= 1;
+        }
     }
     let start = |i: usize| verts[polys[i].v0].0;
     let end = |i: usize| verts[polys[i].v1 - 1].0;
@@ -921,7 +943,7 @@ fn centroid_by_overlaps(scratch: &mut Scratch, min: f64, max: f64) -> Option<f64
 /// `[lo, hi]`: both polylines walked together, as in the sweep.
 fn min_integrals(mut p: Poly, mut q: Poly, verts: &[(f64, f64)], lo: f64, hi: f64) -> (f64, f64) {
     for s in [&mut p, &mut q] {
-        s.cur = s.v0 + verts[s.v0..s.v1].partition_point(|v| v.0 <= lo);
+        s.cur = first_right_of(verts, s.v0, s.v1, lo);
         s.enter(verts);
     }
     let (mut area, mut moment) = (0.0, 0.0);

@@ -240,6 +240,8 @@ pub(crate) struct Program {
     masks: Vec<u64>,
     /// The rules of the block being run that may fire.
     alive: Vec<u64>,
+    /// Visit every rule of a General block (no bitsets): the reference.
+    visit_all_rules: bool,
     stack: Vec<f64>,
     degrees: Vec<f64>,
     chosen: Vec<bool>,
@@ -657,6 +659,7 @@ impl Program {
             derived,
             masks,
             alive: vec![0; max_words],
+            visit_all_rules: false,
             stack: vec![0.0; max_depth],
             degrees: vec![0.0; max_rules],
             chosen: vec![false; max_rules],
@@ -671,10 +674,7 @@ impl Program {
         for r in &mut self.rules {
             r.fast = None;
         }
-        for b in &self.blocks {
-            let slots = b.m0 + b.words..b.m0 + b.words * (1 + self.mu.len());
-            self.masks[slots].fill(0);
-        }
+        self.visit_all_rules = true;
         for c in &mut self.concl {
             c.merge = false;
         }
@@ -892,6 +892,14 @@ impl Program {
         let b = self.blocks[bi];
         let (conj, disj, imp) = (b.conj, b.disj, b.imp);
         match b.activation {
+            Activation::General if self.visit_all_rules => {
+                for r in b.r0..b.r1 {
+                    if self.rules[r].enabled {
+                        let d = self.degree(r, conj, disj);
+                        self.trigger(r, d, imp);
+                    }
+                }
+            }
             Activation::General => {
                 // Only whether a rule fires matters here, and a flat `and`
                 // with a proposition of degree 0 has degree 0 (or NaN, for
@@ -900,12 +908,21 @@ impl Program {
                 // a few bitset operations per slot instead of a visit per
                 // rule; they run in order, as the loop over all would.
                 let (m0, words) = (b.m0, b.words);
-                self.alive[..words].copy_from_slice(&self.masks[m0..m0 + words]);
-                for (slot, &m) in self.mu.iter().enumerate() {
-                    if m == 0.0 {
-                        let dead = &self.masks[m0 + words * (1 + slot)..][..words];
-                        for (a, &d) in self.alive[..words].iter_mut().zip(dead) {
-                            *a &= !d;
+                if words == 1 {
+                    // Up to 64 rules: one word, no branch per slot.
+                    let masks = &self.masks[m0 + 1..m0 + 1 + self.mu.len()];
+                    let dead = self.mu.iter().zip(masks).fold(0, |dead, (&m, &d)| {
+                        dead | (d & 0u64.wrapping_sub(u64::from(m == 0.0)))
+                    });
+                    self.alive[0] = self.masks[m0] & !dead;
+                } else {
+                    self.alive[..words].copy_from_slice(&self.masks[m0..m0 + words]);
+                    for (slot, &m) in self.mu.iter().enumerate() {
+                        if m == 0.0 {
+                            let dead = &self.masks[m0 + words * (1 + slot)..][..words];
+                            for (a, &d) in self.alive[..words].iter_mut().zip(dead) {
+                                *a &= !d;
+                            }
                         }
                     }
                 }
@@ -1521,7 +1538,13 @@ mod tests {
             "RuleBlock: rules\n  conjunction: Minimum\n  disjunction: Maximum\n  implication: {}\n  activation: General\n",
             if larsen { "AlgebraicProduct" } else { "Minimum" }
         );
-        for _ in 0..rng.gen_range(3..20) {
+        // Now and then more rules than one 64-bit word of a rule bitset.
+        let n_rules = if rng.gen_bool(0.15) {
+            rng.gen_range(65..150)
+        } else {
+            rng.gen_range(3..20)
+        };
+        for _ in 0..n_rules {
             let prop = |rng: &mut ChaCha8Rng| {
                 let hedge = ["", "not ", "very ", "somewhat "][rng.gen_range(0..4)];
                 format!(
