@@ -4,10 +4,15 @@
 //! Exact method: every activated term that is piecewise linear (triangle,
 //! trapezoid, rectangle, ramp, binary, discrete) stays piecewise linear after
 //! clipping (`Minimum` implication, Mamdani) or scaling (`AlgebraicProduct`,
-//! Larsen). The output range is cut at every vertex and every clip crossing;
-//! on each cut the aggregated set (`Maximum`) is the upper envelope of lines,
-//! found by a sweep over slopes, and its area, first moment, half-area point
-//! and maxima follow in closed form. Sets with curved terms or other
+//! Larsen): each activated set gets its own polyline (a clipped one gains a
+//! vertex at each clip crossing). A sweep walks all of them at once, one
+//! cursor each, so the cuts come out in order; on each cut every set is one
+//! segment, and the aggregated set (`Maximum`) is their upper envelope
+//! (two segments in closed form, more by a sweep over slopes). Area, first
+//! moment, half-area point and maxima follow in closed form. The centroid
+//! usually needs no sweep: where the sets' supports overlap at most two at
+//! a time, `max(f, g) = f + g − min(f, g)` gives it from each set's own
+//! integrals less those of `min(f, g)` over each overlap. Sets with curved terms or other
 //! operators fall back to adaptive Simpson quadrature (absolute tolerance about
 //! 1e-10 × range): accurate, but slower than sampling.
 //! All buffers are sized when the engine is built: no allocation here.

@@ -1,6 +1,20 @@
 //! The compiled evaluation program: rules flattened to a postfix op list
 //! over precomputed input memberships, outputs with preallocated buffers
 //! of activated terms. Built once by `Engine::build`; `run` never allocates.
+//!
+//! Shortcuts, each exact for any rule base (the tests compare every one
+//! with the plain path, `Program::reference`):
+//! - every input term's membership is computed once per evaluation, and so
+//!   is every distinct hedged or negated proposition (`DF is not
+//!   VeryClose`), into one array the rules read;
+//! - a rule that is one operator over input propositions — `and` under
+//!   Minimum, `or` under Maximum — is a fold over that array, no stack;
+//! - in a General block, the flat `and` rules that read a membership of 0
+//!   cannot fire: per block and per membership a bitset of such rules
+//!   strikes them all at once, and only the rest are visited, in order;
+//! - under Maximum aggregation, repeated activations of an output term
+//!   are merged into one at the highest degree (see `merges`), so the
+//!   defuzzifier sees one activated set per term.
 
 use crate::activation::Activation;
 use crate::defuzz::{Defuzzifier, Resolution, WeightedKind};
