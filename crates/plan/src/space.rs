@@ -119,18 +119,27 @@ impl EdgeIndex {
     /// edges and walks segments, so both agree at cell boundaries).
     #[inline]
     fn coord(&self, p: Vec2) -> (usize, usize) {
-        let to_cell = |v: f64, n: usize| {
-            // `as` truncates (= floor for v > 0); NaN and v ≤ 0 give 0.
-            if v > 0.0 {
-                (v as usize).min(n - 1)
-            } else {
-                0
-            }
-        };
-        (
-            to_cell((p.x - self.origin.x) * self.inv_cell, self.nx),
-            to_cell((p.y - self.origin.y) * self.inv_cell, self.ny),
-        )
+        (self.column_of(p.x), self.row_of(p.y))
+    }
+
+    #[inline]
+    fn column_of(&self, x: f64) -> usize {
+        Self::to_cell((x - self.origin.x) * self.inv_cell, self.nx)
+    }
+
+    #[inline]
+    fn row_of(&self, y: f64) -> usize {
+        Self::to_cell((y - self.origin.y) * self.inv_cell, self.ny)
+    }
+
+    #[inline]
+    fn to_cell(v: f64, n: usize) -> usize {
+        // Clamp in floats, then truncate (= floor for v ≥ 0); NaN gives 0.
+        if v > 0.0 {
+            v.min((n - 1) as f64) as u32 as usize
+        } else {
+            0
+        }
     }
 
     /// Visit the edges in the cells the segment crosses, column by column
@@ -141,8 +150,7 @@ impl EdgeIndex {
             return false;
         }
         let (lo, hi) = (a.min(b), a.max(b));
-        let (x0, _) = self.coord(lo);
-        let (x1, _) = self.coord(hi);
+        let (x0, x1) = (self.column_of(lo.x), self.column_of(hi.x));
         let d = b - a;
         let slack = 1e-9 * (1.0 + self.cell);
         let column = |x: usize| {
@@ -156,9 +164,7 @@ impl EdgeIndex {
                 let (p, q) = (a.y + d.y * ta, a.y + d.y * tb);
                 (p.min(q) - slack, p.max(q) + slack)
             };
-            let (_, y0) = self.coord(Vec2::new(lo.x, ya));
-            let (_, y1) = self.coord(Vec2::new(lo.x, yb));
-            (y0, y1)
+            (self.row_of(ya), self.row_of(yb))
         };
         let forward = a.x <= b.x;
         for step in 0..=(x1 - x0) {

@@ -54,8 +54,8 @@ impl Default for VisibilityPlanner {
 struct Graph<'s> {
     space: &'s PlanSpace,
     positions: Vec<[f64; 2]>,
-    /// For obstacle vertices: the vertex and the vectors to its polygon
-    /// neighbours (previous, next); NaN for start and goal.
+    /// For obstacle vertices: the vertex and the unit vectors towards its
+    /// polygon neighbours (previous, next); NaN for start and goal.
     corner: Vec<[f64; 6]>,
     /// For obstacle vertices: the unit vector into the obstacle, halfway
     /// between its edges; NaN for start and goal.
@@ -174,8 +174,8 @@ impl VisibilityGraph for Graph<'_> {
         let (dx, dy) = (o[0] - vx, o[1] - vy);
         let a = dx * e1y - dy * e1x;
         let b = dx * e2y - dy * e2x;
-        let scale2 = (dx * dx + dy * dy) * (e1x * e1x + e1y * e1y).max(e2x * e2x + e2y * e2y);
-        a * b >= -1e-12 * scale2
+        // Unit edge vectors: the slack is relative to |d|² alone.
+        a * b >= -1e-12 * (dx * dx + dy * dy)
     }
 
     /// Taut: a shortest path bends round the obstacle at `at`, turning
@@ -221,10 +221,7 @@ impl VisibilityGraph for Graph<'_> {
             return;
         }
         let p = Vec2::from(self.positions[u]);
-        let Some(reach) = self.reach(u, from) else {
-            out.push((2, self.positions.len()));
-            return;
-        };
+        let reach = self.reach(u, from);
         // Offer only runs whose bounding circle comes within reach of u's
         // tangent lines (or taut rays), and that can be tangent towards u
         // themselves.
@@ -252,21 +249,20 @@ impl VisibilityGraph for Graph<'_> {
 }
 
 impl Graph<'_> {
-    /// Where successors of `u` reached from `from` may lie; `None` for a
-    /// degenerate corner (then anywhere).
-    fn reach(&self, u: usize, from: Option<usize>) -> Option<Reach> {
+    /// Where successors of `u` reached from `from` may lie.
+    fn reach(&self, u: usize, from: Option<usize>) -> Reach {
         let [vx, vy, e1x, e1y, e2x, e2y] = self.corner[u];
         if vx.is_nan() {
-            return Some(Reach::Anywhere);
+            return Reach::Anywhere;
         }
         // Tangent lines at u have directions from -e1 turning CCW to e2.
-        let (ca, cb) = (unit(Vec2::new(-e1x, -e1y))?, unit(Vec2::new(e2x, e2y))?);
+        let (ca, cb) = (Vec2::new(-e1x, -e1y), Vec2::new(e2x, e2y));
         let apex = Vec2::new(vx, vy);
         let lines = Reach::Lines { apex, a: ca, b: cb };
         let Some(t) =
             from.and_then(|f| unit(Vec2::from(self.positions[u]) - Vec2::from(self.positions[f])))
         else {
-            return Some(lines);
+            return lines;
         };
         let side = t.cross(self.inward[u]);
         let apex = Vec2::from(self.positions[u]);
@@ -282,7 +278,7 @@ impl Graph<'_> {
                 t
             }
         };
-        Some(if side > 1e-6 {
+        if side > 1e-6 {
             Reach::Rays {
                 apex,
                 a: clamp(t, ca, cb),
@@ -296,7 +292,7 @@ impl Graph<'_> {
             }
         } else {
             lines
-        })
+        }
     }
 }
 
@@ -369,7 +365,7 @@ impl VisibilityPlanner {
                 }
                 let k = positions.len();
                 positions.push([at.x, at.y]);
-                corner.push([c.x, c.y, p.x - c.x, p.y - c.y, q.x - c.x, q.y - c.y]);
+                corner.push([c.x, c.y, -d1.x, -d1.y, d2.x, d2.y]);
                 inward.push(inside);
                 // Extend the open run while it stays consecutive, short,
                 // and within a quarter turn of its first edge.
