@@ -5,9 +5,11 @@
 //! A shortest Euclidean path among the blocked cells bends only at convex
 //! corners of the blocked region: grid corners with exactly one blocked cell
 //! around them, or two blocked cells meeting diagonally. Those corners are
-//! the visibility graph's vertices; the search is [`crate::visgraph`]'s lazy
-//! A* with the tangent filter, and every segment test is exact integer
-//! arithmetic, so lengths agree with the reference to rounding.
+//! the visibility graph's vertices; the search is [`crate::visgraph`]'s A*
+//! over a graph never built in full, with the tangent filter, and every
+//! segment test is exact integer arithmetic, so lengths agree with the
+//! reference to rounding. Edges are tested when found rather than when
+//! popped: these integer walks cost less than queueing every candidate.
 //! To scale to large maps the search is pruned by an upper bound — the
 //! length of the 8-connected grid A* path through cell centres, itself a
 //! valid any-angle path — and corners are grouped in 16 × 16-cell blocks so
