@@ -28,7 +28,10 @@ impl PlanSpace {
                 }
             })
             .collect();
-        PlanSpace::new(polys, labels, cs.free_bounds())
+        let mut space = PlanSpace::new(polys, labels, cs.free_bounds());
+        // Merging leaves grown obstacles more than the gap apart.
+        space.separated = cs.settings().merge_gap > 0.0;
+        space
     }
 }
 

@@ -17,6 +17,9 @@ pub struct PlanSpace {
     labels: Vec<String>,
     bounds: Rect,
     index: EdgeIndex,
+    /// Whether no two obstacles touch or overlap (see
+    /// [`PlanSpace::obstacles_separated`]).
+    pub(crate) separated: bool,
 }
 
 /// A uniform grid over the obstacles' extent holding, per cell, the
@@ -246,7 +249,18 @@ impl PlanSpace {
             labels,
             bounds,
             index,
+            separated: false,
         }
+    }
+
+    /// Whether the obstacles are known to be apart: no two touch or
+    /// overlap, so every convex corner has free space all round its
+    /// outside. A configuration space with a positive merge gap guarantees
+    /// it ([`PlanSpace::from_cspace`]); bare polygons ([`PlanSpace::new`])
+    /// are not assumed to. The visibility planner prunes harder when it
+    /// holds.
+    pub fn obstacles_separated(&self) -> bool {
+        self.separated
     }
 
     /// The obstacle polygons.

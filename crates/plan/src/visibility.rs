@@ -7,9 +7,10 @@
 //! any collision checker, however it treats touching, accepts it, and the
 //! length differs from the true optimum by less than a micrometre per bend.
 //! The reduced graph (the default, and much faster) offers only edges a
-//! shortest path can use: tangent at both ends and taut — bending round
-//! the obstacle at a vertex, never away from it. `full_graph` searches the
-//! full graph.
+//! shortest path can use: tangent at both ends and, where the obstacles are
+//! known to be apart ([`PlanSpace::obstacles_separated`]), taut — bending
+//! round the obstacle at a vertex, never away from it. `full_graph`
+//! searches the full graph.
 //!
 //! Grown outlines are mostly arcs of many nearly collinear convex vertices
 //! (a 50-obstacle scene has ~1,800), so vertices are grouped in short runs
@@ -53,6 +54,11 @@ impl Default for VisibilityPlanner {
 
 struct Graph<'s> {
     space: &'s PlanSpace,
+    /// Whether to demand taut paths: only where obstacles are apart. Where
+    /// two touch, a shortest path may pass their point of contact, which
+    /// is no graph vertex, and the best path through graph vertices then
+    /// need not be taut.
+    taut: bool,
     positions: Vec<[f64; 2]>,
     /// For obstacle vertices: the vertex and the unit vectors towards its
     /// polygon neighbours (previous, next); NaN for start and goal.
@@ -187,7 +193,7 @@ impl VisibilityGraph for Graph<'_> {
             return false;
         }
         let m = self.inward[at];
-        let Some(from) = from.filter(|_| !m.x.is_nan()) else {
+        let Some(from) = from.filter(|_| self.taut && !m.x.is_nan()) else {
             return true;
         };
         let u = Vec2::from(self.positions[at]);
@@ -204,7 +210,7 @@ impl VisibilityGraph for Graph<'_> {
     }
 
     fn depends_on_parent(&self) -> bool {
-        true
+        self.taut
     }
 
     fn candidates(
@@ -221,7 +227,7 @@ impl VisibilityGraph for Graph<'_> {
             return;
         }
         let p = Vec2::from(self.positions[u]);
-        let reach = self.reach(u, from);
+        let reach = self.reach(u, from.filter(|_| self.taut));
         // Offer only runs whose bounding circle comes within reach of u's
         // tangent lines (or taut rays), and that can be tangent towards u
         // themselves.
@@ -408,6 +414,7 @@ impl VisibilityPlanner {
         }
         Graph {
             space,
+            taut: space.obstacles_separated(),
             positions,
             corner,
             inward,

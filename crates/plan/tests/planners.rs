@@ -532,3 +532,55 @@ fn visibility_is_the_shortest_path_round_grown_obstacles() {
     }
     assert!(checked >= 30, "only {checked} free start/goal pairs");
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    /// Boxes on an integer grid, merged where closer than 0.5 (as a
+    /// configuration space does), start and goal on grid points too: exact
+    /// ties between paths and collinear corners everywhere. The reduced
+    /// graph's tangent, taut and run filters must lose nothing against the
+    /// full graph.
+    #[test]
+    fn reduced_graph_is_exact_with_ties_and_collinear_corners(
+        boxes in prop::collection::vec((1u8..9, 1u8..9, 1u8..4, 1u8..4), 1..10),
+        a in (0u8..11, 0u8..11),
+        b in (0u8..11, 0u8..11),
+    ) {
+        let rects: Vec<Polygon> = boxes
+            .iter()
+            .map(|&(x, y, w, h)| {
+                let (x, y) = (x as f64, y as f64);
+                rect(x, y, (x + w as f64).min(9.5), (y + h as f64).min(9.5))
+            })
+            .collect();
+        let arena = Rect::new(v(0.0, 0.0), v(10.0, 10.0)).unwrap();
+        let s = fuzzynav_plan::bridge::space_from_obstacles(&rects, arena, 0.0, 0.5).unwrap().1;
+        prop_assert!(s.obstacles_separated());
+        let (a, b) = (v(a.0.min(10) as f64, a.1.min(10) as f64), v(b.0.min(10) as f64, b.1.min(10) as f64));
+        prop_assume!(s.is_point_free(a) && s.is_point_free(b));
+        let reduced = planner(PlannerKind::Visibility).plan_in(&s, a, b).map(|p| p.length);
+        let full = build_planner(PlannerKind::Visibility, &[("full_graph".into(), 1.0)])
+            .unwrap()
+            .plan_in(&s, a, b)
+            .map(|p| p.length);
+        match (&reduced, &full) {
+            (Ok(x), Ok(y)) => prop_assert!((x - y).abs() < 1e-9, "reduced {} vs full {}", x, y),
+            _ => prop_assert_eq!(reduced.is_ok(), full.is_ok(), "{:?} vs {:?}", reduced, full),
+        }
+    }
+}
+
+#[test]
+fn only_merged_configuration_spaces_count_as_apart() {
+    // Bare polygons may touch (these two boxes meet at (5,2)), so the
+    // visibility planner does not demand taut paths among them.
+    let touching = scene(&[(2.0, 1.0, 3.0, 1.0), (5.0, 2.0, 3.0, 1.0)]);
+    assert!(!touching.obstacles_separated());
+    let boxes = [rect(2.0, 1.0, 5.0, 2.0), rect(5.0, 2.0, 8.0, 3.0)];
+    let arena = Rect::new(v(0.0, 0.0), v(10.0, 10.0)).unwrap();
+    let merged = fuzzynav_plan::bridge::space_from_obstacles(&boxes, arena, 0.0, 0.5)
+        .unwrap()
+        .1;
+    assert!(merged.obstacles_separated());
+    assert_eq!(merged.obstacles().len(), 1);
+}
