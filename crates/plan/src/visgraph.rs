@@ -31,24 +31,17 @@ pub trait VisibilityGraph {
     /// Whether a shortest path that came to `at` from `from` (`None` at the
     /// start) may go on to `to`. By default the tangent test; a graph may
     /// also demand that the path stays *taut* — bends round the obstacle at
-    /// `at`, not away from it — and then must say so in
-    /// [`VisibilityGraph::depends_on_parent`].
+    /// `at`, not away from it. One parent per vertex is enough for that:
+    /// were the bend at `at` not taut for another, equally short parent,
+    /// cutting that corner would give a path shorter than the optimum.
     fn leaves(&self, from: Option<usize>, at: usize, to: usize) -> bool {
         let _ = from;
         self.tangent_at(at, to)
     }
-    /// Whether [`VisibilityGraph::leaves`] or the candidates depend on
-    /// `from`. The search then also follows every other parent that ties
-    /// for a vertex's shortest distance, so no optimum is lost to the
-    /// choice of one parent.
-    fn depends_on_parent(&self) -> bool {
-        false
-    }
     /// Whether edges are tested when popped (lazy, the default) rather
     /// than when found. Lazy tests fewer edges but queues more; eager pays
     /// where segment tests are cheaper than queue traffic (exact integer
-    /// walks on a grid). Parent-dependent graphs are always searched
-    /// lazily.
+    /// walks on a grid).
     fn lazy(&self) -> bool {
         true
     }
@@ -120,8 +113,7 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     let limit = upper_bound + slack;
     let n = graph.positions().len();
     let pos = graph.positions();
-    let ties = reduced && graph.depends_on_parent();
-    let lazy = ties || graph.lazy();
+    let lazy = graph.lazy();
     let mut g = vec![f64::INFINITY; n];
     // Eager search: the best verified distance pushed per vertex.
     let mut best = if lazy {
@@ -131,12 +123,9 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     };
     let mut parent = vec![usize::MAX; n];
     let mut closed = vec![false; n];
-    // (parent, vertex) pairs already expanded as tying parents.
-    let mut tied: Vec<(usize, usize)> = Vec::new();
     let mut heap = BinaryHeap::new();
     let pg = pos[goal];
     let h = |p: [f64; 2]| dist(p, pg);
-    let tie = |a: f64, b: f64| a <= b + 1e-9 * (1.0 + b);
     heap.push(Entry {
         f: h(pos[start]),
         g: 0.0,
@@ -150,12 +139,7 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
     }) = heap.pop()
     {
         if closed[u] {
-            // Only another parent as good as the one u has matters, and
-            // only where the successors depend on the parent.
-            if !(ties && from != parent[u] && tie(gu, g[u]) && !tied.contains(&(from, u))) {
-                continue;
-            }
-            tied.push((from, u));
+            continue;
         }
         // The one collision test an edge ever gets, and only if it would
         // settle its end vertex now (eager: tested when pushed).
@@ -166,11 +150,9 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
         } else if gu > best[u] {
             continue;
         }
-        if !closed[u] {
-            closed[u] = true;
-            g[u] = gu;
-            parent[u] = from;
-        }
+        closed[u] = true;
+        g[u] = gu;
+        parent[u] = from;
         if u == goal {
             let mut path = vec![goal];
             let mut v = goal;
@@ -189,7 +171,7 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
         graph.candidates(u, came, reduced, limit - gu, &mut ranges);
         for &(a, b) in &ranges {
             for v in a..b {
-                if closed[v] && !ties {
+                if closed[v] {
                     continue;
                 }
                 // Arriving at v along a tangent, then leaving u as a
@@ -200,7 +182,7 @@ pub fn shortest_path<G: VisibilityGraph + ?Sized>(
                 let pv = pos[v];
                 let gv = gu + dist(pu, pv);
                 let f = gv + h(pv);
-                if f > limit || (closed[v] && !tie(gv, g[v])) {
+                if f > limit {
                     continue;
                 }
                 if !lazy {

@@ -209,10 +209,6 @@ impl VisibilityGraph for Graph<'_> {
         inside(tin.cross(m), ni) && inside(tout.cross(m), no)
     }
 
-    fn depends_on_parent(&self) -> bool {
-        self.taut
-    }
-
     fn candidates(
         &self,
         u: usize,

@@ -460,6 +460,8 @@ fn grown_scene(n: usize, seed: u64) -> PlanSpace {
 /// Reference shortest length: Dijkstra over the visibility graph of every
 /// convex outline vertex, each edge tested with the plain segment query.
 /// Shares nothing with the planner but `PlanSpace::is_segment_free`.
+/// Vertices are moved 1e-7 m outward, as the planner's are, so that no edge
+/// merely grazes an outline (where rounding may call it blocked).
 fn brute_force_length(s: &PlanSpace, a: Vec2, b: Vec2) -> Option<f64> {
     let mut pts = vec![a, b];
     for p in s.obstacles() {
@@ -467,7 +469,14 @@ fn brute_force_length(s: &PlanSpace, a: Vec2, b: Vec2) -> Option<f64> {
         let n = w.len();
         for i in 0..n {
             let (p, c, q) = (w[(i + n - 1) % n], w[i], w[(i + 1) % n]);
-            if (c - p).cross(q - c) > 0.0 && s.in_bounds(c) {
+            let (Some(d1), Some(d2)) = ((c - p).normalized(), (q - c).normalized()) else {
+                continue;
+            };
+            let Some(out) = (-(d1.perp() + d2.perp())).normalized() else {
+                continue;
+            };
+            let c = c + out * 1e-7;
+            if (d1).cross(d2) > 0.0 && s.in_bounds(c) {
                 pts.push(c);
             }
         }
@@ -522,8 +531,7 @@ fn visibility_is_the_shortest_path_round_grown_obstacles() {
                 brute -= 1;
                 let r = brute_force_length(&s, a, b);
                 match (&l, r) {
-                    // Vertices sit 1e-7 m outside the outlines.
-                    (Ok(x), Some(y)) => assert!((x - y).abs() < 1e-5, "seed {seed}: {x} vs {y}"),
+                    (Ok(x), Some(y)) => assert!((x - y).abs() < 1e-9, "seed {seed}: {x} vs {y}"),
                     _ => assert_eq!(l.is_ok(), r.is_some(), "seed {seed}"),
                 }
             }
