@@ -8,10 +8,11 @@
 //! candidate ranges (whole groups of vertices ruled out at once), the
 //! *tangent* filter (reduced visibility graph: a shortest path only bends
 //! round an obstacle vertex along lines that touch the obstacle there
-//! without entering it), a bound test, and the segment test last — only
-//! when the edge is popped from the queue, so edges that never could
-//! settle a vertex are never tested. Exhausting the queue is a proof that
-//! no path exists in the graph.
+//! without entering it; graphs may add the *taut* test), a bound test, and
+//! the segment test last — only when the edge is popped from the queue, so
+//! edges that never could settle a vertex are never tested (graphs with
+//! very cheap segment tests may ask for them when found instead).
+//! Exhausting the queue is a proof that no path exists in the graph.
 
 use crate::budget::{Budget, BudgetExceeded};
 use std::cmp::Ordering;
