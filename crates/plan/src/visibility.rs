@@ -7,9 +7,10 @@
 //! any collision checker, however it treats touching, accepts it, and the
 //! length differs from the true optimum by less than a micrometre per bend.
 //! The reduced graph (the default, and much faster) offers only edges a
-//! shortest path can use: tangent at both ends and taut — bending round
-//! the obstacle at a vertex, never away from it. `full_graph` searches the
-//! full graph.
+//! shortest path can use: tangent at both ends and, where the obstacles are
+//! known to be apart ([`PlanSpace::obstacles_separated`]), taut — bending
+//! round the obstacle at a vertex, never away from it. `full_graph`
+//! searches the full graph.
 //!
 //! Grown outlines are mostly arcs of many nearly collinear convex vertices
 //! (a 50-obstacle scene has ~1,800), so vertices are grouped in short runs
@@ -53,9 +54,14 @@ impl Default for VisibilityPlanner {
 
 struct Graph<'s> {
     space: &'s PlanSpace,
+    /// Whether to demand taut paths: only where obstacles are apart. Where
+    /// two touch, a shortest path may pass their point of contact, which
+    /// is no graph vertex, and the best path through graph vertices then
+    /// need not be taut.
+    taut: bool,
     positions: Vec<[f64; 2]>,
-    /// For obstacle vertices: the vertex and the vectors to its polygon
-    /// neighbours (previous, next); NaN for start and goal.
+    /// For obstacle vertices: the vertex and the unit vectors towards its
+    /// polygon neighbours (previous, next); NaN for start and goal.
     corner: Vec<[f64; 6]>,
     /// For obstacle vertices: the unit vector into the obstacle, halfway
     /// between its edges; NaN for start and goal.
@@ -174,8 +180,8 @@ impl VisibilityGraph for Graph<'_> {
         let (dx, dy) = (o[0] - vx, o[1] - vy);
         let a = dx * e1y - dy * e1x;
         let b = dx * e2y - dy * e2x;
-        let scale2 = (dx * dx + dy * dy) * (e1x * e1x + e1y * e1y).max(e2x * e2x + e2y * e2y);
-        a * b >= -1e-12 * scale2
+        // Unit edge vectors: the slack is relative to |d|² alone.
+        a * b >= -1e-12 * (dx * dx + dy * dy)
     }
 
     /// Taut: a shortest path bends round the obstacle at `at`, turning
@@ -187,7 +193,7 @@ impl VisibilityGraph for Graph<'_> {
             return false;
         }
         let m = self.inward[at];
-        let Some(from) = from.filter(|_| !m.x.is_nan()) else {
+        let Some(from) = from.filter(|_| self.taut && !m.x.is_nan()) else {
             return true;
         };
         let u = Vec2::from(self.positions[at]);
@@ -201,10 +207,6 @@ impl VisibilityGraph for Graph<'_> {
         }
         let inside = |l: f64, n: f64| s * l >= 0.0 || l * l <= EPS2 * n;
         inside(tin.cross(m), ni) && inside(tout.cross(m), no)
-    }
-
-    fn depends_on_parent(&self) -> bool {
-        true
     }
 
     fn candidates(
@@ -221,10 +223,7 @@ impl VisibilityGraph for Graph<'_> {
             return;
         }
         let p = Vec2::from(self.positions[u]);
-        let Some(reach) = self.reach(u, from) else {
-            out.push((2, self.positions.len()));
-            return;
-        };
+        let reach = self.reach(u, from.filter(|_| self.taut));
         // Offer only runs whose bounding circle comes within reach of u's
         // tangent lines (or taut rays), and that can be tangent towards u
         // themselves.
@@ -252,21 +251,20 @@ impl VisibilityGraph for Graph<'_> {
 }
 
 impl Graph<'_> {
-    /// Where successors of `u` reached from `from` may lie; `None` for a
-    /// degenerate corner (then anywhere).
-    fn reach(&self, u: usize, from: Option<usize>) -> Option<Reach> {
+    /// Where successors of `u` reached from `from` may lie.
+    fn reach(&self, u: usize, from: Option<usize>) -> Reach {
         let [vx, vy, e1x, e1y, e2x, e2y] = self.corner[u];
         if vx.is_nan() {
-            return Some(Reach::Anywhere);
+            return Reach::Anywhere;
         }
         // Tangent lines at u have directions from -e1 turning CCW to e2.
-        let (ca, cb) = (unit(Vec2::new(-e1x, -e1y))?, unit(Vec2::new(e2x, e2y))?);
+        let (ca, cb) = (Vec2::new(-e1x, -e1y), Vec2::new(e2x, e2y));
         let apex = Vec2::new(vx, vy);
         let lines = Reach::Lines { apex, a: ca, b: cb };
         let Some(t) =
             from.and_then(|f| unit(Vec2::from(self.positions[u]) - Vec2::from(self.positions[f])))
         else {
-            return Some(lines);
+            return lines;
         };
         let side = t.cross(self.inward[u]);
         let apex = Vec2::from(self.positions[u]);
@@ -282,7 +280,7 @@ impl Graph<'_> {
                 t
             }
         };
-        Some(if side > 1e-6 {
+        if side > 1e-6 {
             Reach::Rays {
                 apex,
                 a: clamp(t, ca, cb),
@@ -296,7 +294,7 @@ impl Graph<'_> {
             }
         } else {
             lines
-        })
+        }
     }
 }
 
@@ -369,7 +367,7 @@ impl VisibilityPlanner {
                 }
                 let k = positions.len();
                 positions.push([at.x, at.y]);
-                corner.push([c.x, c.y, p.x - c.x, p.y - c.y, q.x - c.x, q.y - c.y]);
+                corner.push([c.x, c.y, -d1.x, -d1.y, d2.x, d2.y]);
                 inward.push(inside);
                 // Extend the open run while it stays consecutive, short,
                 // and within a quarter turn of its first edge.
@@ -412,6 +410,7 @@ impl VisibilityPlanner {
         }
         Graph {
             space,
+            taut: space.obstacles_separated(),
             positions,
             corner,
             inward,

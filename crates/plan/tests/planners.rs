@@ -460,6 +460,8 @@ fn grown_scene(n: usize, seed: u64) -> PlanSpace {
 /// Reference shortest length: Dijkstra over the visibility graph of every
 /// convex outline vertex, each edge tested with the plain segment query.
 /// Shares nothing with the planner but `PlanSpace::is_segment_free`.
+/// Vertices are moved 1e-7 m outward, as the planner's are, so that no edge
+/// merely grazes an outline (where rounding may call it blocked).
 fn brute_force_length(s: &PlanSpace, a: Vec2, b: Vec2) -> Option<f64> {
     let mut pts = vec![a, b];
     for p in s.obstacles() {
@@ -467,7 +469,14 @@ fn brute_force_length(s: &PlanSpace, a: Vec2, b: Vec2) -> Option<f64> {
         let n = w.len();
         for i in 0..n {
             let (p, c, q) = (w[(i + n - 1) % n], w[i], w[(i + 1) % n]);
-            if (c - p).cross(q - c) > 0.0 && s.in_bounds(c) {
+            let (Some(d1), Some(d2)) = ((c - p).normalized(), (q - c).normalized()) else {
+                continue;
+            };
+            let Some(out) = (-(d1.perp() + d2.perp())).normalized() else {
+                continue;
+            };
+            let c = c + out * 1e-7;
+            if (d1).cross(d2) > 0.0 && s.in_bounds(c) {
                 pts.push(c);
             }
         }
@@ -522,8 +531,7 @@ fn visibility_is_the_shortest_path_round_grown_obstacles() {
                 brute -= 1;
                 let r = brute_force_length(&s, a, b);
                 match (&l, r) {
-                    // Vertices sit 1e-7 m outside the outlines.
-                    (Ok(x), Some(y)) => assert!((x - y).abs() < 1e-5, "seed {seed}: {x} vs {y}"),
+                    (Ok(x), Some(y)) => assert!((x - y).abs() < 1e-9, "seed {seed}: {x} vs {y}"),
                     _ => assert_eq!(l.is_ok(), r.is_some(), "seed {seed}"),
                 }
             }
@@ -531,4 +539,56 @@ fn visibility_is_the_shortest_path_round_grown_obstacles() {
         }
     }
     assert!(checked >= 30, "only {checked} free start/goal pairs");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    /// Boxes on an integer grid, merged where closer than 0.5 (as a
+    /// configuration space does), start and goal on grid points too: exact
+    /// ties between paths and collinear corners everywhere. The reduced
+    /// graph's tangent, taut and run filters must lose nothing against the
+    /// full graph.
+    #[test]
+    fn reduced_graph_is_exact_with_ties_and_collinear_corners(
+        boxes in prop::collection::vec((1u8..9, 1u8..9, 1u8..4, 1u8..4), 1..10),
+        a in (0u8..11, 0u8..11),
+        b in (0u8..11, 0u8..11),
+    ) {
+        let rects: Vec<Polygon> = boxes
+            .iter()
+            .map(|&(x, y, w, h)| {
+                let (x, y) = (x as f64, y as f64);
+                rect(x, y, (x + w as f64).min(9.5), (y + h as f64).min(9.5))
+            })
+            .collect();
+        let arena = Rect::new(v(0.0, 0.0), v(10.0, 10.0)).unwrap();
+        let s = fuzzynav_plan::bridge::space_from_obstacles(&rects, arena, 0.0, 0.5).unwrap().1;
+        prop_assert!(s.obstacles_separated());
+        let (a, b) = (v(a.0.min(10) as f64, a.1.min(10) as f64), v(b.0.min(10) as f64, b.1.min(10) as f64));
+        prop_assume!(s.is_point_free(a) && s.is_point_free(b));
+        let reduced = planner(PlannerKind::Visibility).plan_in(&s, a, b).map(|p| p.length);
+        let full = build_planner(PlannerKind::Visibility, &[("full_graph".into(), 1.0)])
+            .unwrap()
+            .plan_in(&s, a, b)
+            .map(|p| p.length);
+        match (&reduced, &full) {
+            (Ok(x), Ok(y)) => prop_assert!((x - y).abs() < 1e-9, "reduced {} vs full {}", x, y),
+            _ => prop_assert_eq!(reduced.is_ok(), full.is_ok(), "{:?} vs {:?}", reduced, full),
+        }
+    }
+}
+
+#[test]
+fn only_merged_configuration_spaces_count_as_apart() {
+    // Bare polygons may touch (these two boxes meet at (5,2)), so the
+    // visibility planner does not demand taut paths among them.
+    let touching = scene(&[(2.0, 1.0, 3.0, 1.0), (5.0, 2.0, 3.0, 1.0)]);
+    assert!(!touching.obstacles_separated());
+    let boxes = [rect(2.0, 1.0, 5.0, 2.0), rect(5.0, 2.0, 8.0, 3.0)];
+    let arena = Rect::new(v(0.0, 0.0), v(10.0, 10.0)).unwrap();
+    let merged = fuzzynav_plan::bridge::space_from_obstacles(&boxes, arena, 0.0, 0.5)
+        .unwrap()
+        .1;
+    assert!(merged.obstacles_separated());
+    assert_eq!(merged.obstacles().len(), 1);
 }
