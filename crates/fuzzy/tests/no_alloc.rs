@@ -5,22 +5,36 @@
 
 use fuzzynav_fuzzy::{fld, fll, Activation, Defuzzifier, Engine, Resolution};
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Count this thread's allocations only: the test harness's own
+    /// thread allocates now and then while a test runs, which made the
+    /// test fail at random.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if COUNTING.try_with(Cell::get).unwrap_or(false) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -48,11 +62,14 @@ fn allocations_during(engine: &mut Engine, rows: &[Vec<f64>]) -> usize {
     let mut out = vec![0.0; engine.outputs().len()];
     engine.build().unwrap();
     engine.evaluate(&rows[0][..n_in], &mut out).unwrap();
+    COUNTING.set(true);
     let before = ALLOCATIONS.load(Ordering::SeqCst);
     for row in rows {
         engine.evaluate(&row[..n_in], &mut out).unwrap();
     }
-    ALLOCATIONS.load(Ordering::SeqCst) - before
+    let n = ALLOCATIONS.load(Ordering::SeqCst) - before;
+    COUNTING.set(false);
+    n
 }
 
 #[test]
@@ -114,7 +131,9 @@ fn evaluation_does_not_allocate() {
         }
     }
     // The counter works: building does allocate.
+    COUNTING.set(true);
     let before = ALLOCATIONS.load(Ordering::SeqCst);
-    let _v: Vec<u8> = Vec::with_capacity(10);
+    let _v: Vec<u8> = std::hint::black_box(Vec::with_capacity(10));
     assert!(ALLOCATIONS.load(Ordering::SeqCst) > before);
+    COUNTING.set(false);
 }
