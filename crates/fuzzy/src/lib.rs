@@ -26,7 +26,8 @@
 //!   [`Engine::evaluate`] performs no heap allocation. Rules that cannot
 //!   fire are skipped by bitsets and repeated activations of a term are
 //!   merged where that changes no result: the thesis pilot's whole cycle
-//!   (three rule bases, exact centroids) takes under a microsecond.
+//!   (three rule bases, exact centroids) takes under a microsecond of
+//!   CPU time.
 //! * **Exact where possible, bit-compatible where asked.** Integral
 //!   defuzzifiers take a [`Resolution`]: `Samples(n)` reproduces fuzzylite
 //!   6.0's midpoint sampling (and its 1e-6 tolerant comparisons) so its
