@@ -74,9 +74,30 @@ fn one_line(err: &anyhow::Error) -> String {
     msg
 }
 
+/// `fuzzynav bench … | head` should end quietly when `head` has read
+/// enough, as Unix tools do, instead of panicking in `println!`: restore
+/// the default SIGPIPE action, which Rust's runtime sets to "ignore". Only
+/// for the commands that print and end; the robot, PC and GUI programs keep
+/// ignoring it, so a peer that goes away is an error they report, not a
+/// silent death.
+fn quiet_broken_pipe() {
+    #[cfg(unix)]
+    // SAFETY: called once at start-up, before any thread exists; SIG_DFL is
+    // a valid disposition for SIGPIPE.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 fn main() {
     let matches = negative_numbers(Cli::command()).get_matches();
     let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    if !matches!(
+        cli.command,
+        Command::Robot(_) | Command::Pc(_) | Command::Gui(_)
+    ) {
+        quiet_broken_pipe();
+    }
     let result = match cli.command {
         Command::Fuzzy(c) => cmd::fuzzy::run(c),
         Command::Check(a) => cmd::scenario::check(a),

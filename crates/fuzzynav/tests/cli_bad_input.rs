@@ -292,3 +292,20 @@ fn check_refuses_planner_options_that_run_would_refuse() {
         assert!(e.contains(want), "{e}");
     }
 }
+
+#[test]
+fn a_closed_stdout_ends_a_printing_command_quietly() {
+    // `fuzzynav … | head` once panicked with "failed printing to stdout".
+    use std::process::Stdio;
+    let mut child = Command::new(BIN)
+        .args(["fuzzy", "eval", &tracing(), "--set", "A=10", "--set", "D=5"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader goes away before anything is printed
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_ne!(out.status.code(), Some(101), "{err}");
+}
