@@ -41,12 +41,6 @@ pub struct MissionOptions {
     /// (`fuzzynav_nav::guard`; beyond the thesis). `false` runs the
     /// thesis's pilot alone (`--no-guard`).
     pub guard: bool,
-    /// Map the sonar echoes and re-plan when the robot is blocked
-    /// ([`Mission::enable_replanning`]; the thesis's ch. 6 answer to a
-    /// blocked robot). On by default: in the campaign it turns most stuck
-    /// robots into arrivals (seeds 1 and 1001: 1903 → 1919 of 2000 scenes
-    /// reached); `false` is `--no-replan`.
-    pub replan: bool,
 }
 
 impl Default for MissionOptions {
@@ -57,7 +51,6 @@ impl Default for MissionOptions {
             stuck_after_s: 40.0,
             record: true,
             guard: true,
-            replan: true,
         }
     }
 }
@@ -274,8 +267,7 @@ impl Mission {
             bail!("the time limit must be a positive number of seconds, got {time_limit}");
         }
         let truth = sim.true_pose();
-        let replan = options.replan;
-        let mut mission = Mission {
+        Ok(Mission {
             name: name.to_string(),
             scenario: scenario.clone(),
             planner,
@@ -302,11 +294,7 @@ impl Mission {
             best_progress: 0.0,
             last_progress_time: 0.0,
             replanning: None,
-        };
-        if replan {
-            mission.enable_replanning()?;
-        }
-        Ok(mission)
+        })
     }
 
     /// Run one control cycle (nothing happens once the mission is over).
@@ -402,8 +390,7 @@ impl Mission {
 
     /// Beyond the thesis: build a sonar local map as the robot drives and
     /// re-plan (scenario's planner, known map + local map) when the robot
-    /// is blocked; see `docs/replanning.md`. Call before the first step
-    /// ([`MissionOptions::replan`] calls it in [`Mission::new`]).
+    /// is blocked; see `docs/replanning.md`. Call before the first step.
     pub fn enable_replanning(&mut self) -> anyhow::Result<()> {
         use fuzzynav_nav::local_map::{LocalMap, LocalMapConfig};
         use fuzzynav_nav::replan::{MonitorConfig, Replanner, Replanning};

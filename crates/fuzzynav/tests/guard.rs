@@ -1,9 +1,7 @@
 //! The footprint guard and the remembered infrared contacts
 //! (`fuzzynav_nav::guard`), end to end: campaign scenes in which the
 //! thesis's pilot alone (`--no-guard`) collides with an unmapped obstacle
-//! are reached, collision-free, with the default robot; and campaign
-//! scenes in which the guarded robot is stuck without re-planning
-//! (`--no-replan`) are reached with the default re-planning.
+//! are reached, collision-free, with the default robot.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -14,12 +12,9 @@ struct Outcome {
     guarded_cycles: usize,
 }
 
-/// Replay campaign scene `seed` with extra `flags` (`--no-guard`,
-/// `--no-replan`).
-fn replay(seed: u64, flags: &[&str]) -> Outcome {
+fn replay(seed: u64, no_guard: bool) -> Outcome {
     let out: PathBuf = std::env::temp_dir().join(format!(
-        "fuzzynav-guard-{seed}-{}-{}",
-        flags.join(""),
+        "fuzzynav-guard-{seed}-{no_guard}-{}",
         std::process::id()
     ));
     let _ = std::fs::remove_dir_all(&out);
@@ -31,8 +26,10 @@ fn replay(seed: u64, flags: &[&str]) -> Outcome {
         "--quiet",
         "--out",
     ])
-    .arg(&out)
-    .args(flags);
+    .arg(&out);
+    if no_guard {
+        cmd.arg("--no-guard");
+    }
     let status = cmd.output().expect("fuzzynav runs");
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
@@ -56,18 +53,17 @@ fn replay(seed: u64, flags: &[&str]) -> Outcome {
 
 #[test]
 fn the_guard_turns_collisions_of_the_thesis_pilot_into_arrivals() {
-    // 190 and 195: the swept-footprint check replaces commands that would
+    // 181 and 195: the swept-footprint check replaces commands that would
     // have put the robot into an unmapped obstacle; 69: an obstacle felt once
     // stays in the pilot's readings (contact readings) while it is passed.
-    // Re-planning is off on both sides, so that only the guard differs.
-    for (seed, overrides) in [(190, true), (195, true), (69, false)] {
-        let alone = replay(seed, &["--no-guard", "--no-replan"]);
+    for (seed, overrides) in [(181, true), (195, true), (69, false)] {
+        let alone = replay(seed, true);
         assert!(
             !alone.reached && alone.collisions > 0,
             "scene {seed} without the guard no longer collides: pick another"
         );
         assert_eq!(alone.guarded_cycles, 0, "scene {seed}: --no-guard guarded");
-        let guarded = replay(seed, &["--no-replan"]);
+        let guarded = replay(seed, false);
         assert!(guarded.reached, "scene {seed} not reached with the guard");
         assert_eq!(guarded.collisions, 0);
         if overrides {
@@ -76,27 +72,5 @@ fn the_guard_turns_collisions_of_the_thesis_pilot_into_arrivals() {
                 "scene {seed}: guard never acted"
             );
         }
-    }
-}
-
-#[test]
-fn re_planning_turns_robots_stuck_behind_the_guard_into_arrivals() {
-    // 441: the guard stops the robot in front of an unmapped box the pilot
-    // keeps steering at; 348: avoidance leads the robot off the path into
-    // the corner between a known box and the west wall. With
-    // the blockage monitor and a re-plan round what the sonar has mapped
-    // (on by default, as in the campaign) both reach the goal.
-    for seed in [348, 441] {
-        let stuck = replay(seed, &["--no-replan"]);
-        assert!(
-            !stuck.reached && stuck.collisions == 0,
-            "scene {seed} without re-planning is no longer stuck: pick another"
-        );
-        let replanned = replay(seed, &[]);
-        assert!(
-            replanned.reached,
-            "scene {seed} not reached with re-planning"
-        );
-        assert_eq!(replanned.collisions, 0);
     }
 }

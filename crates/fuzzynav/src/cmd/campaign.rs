@@ -37,9 +37,6 @@ pub struct CampaignArgs {
     /// infrared contacts (as `run --no-guard`).
     #[arg(long)]
     pub no_guard: bool,
-    /// Do not re-plan when the robot is blocked (as `run --no-replan`).
-    #[arg(long)]
-    pub no_replan: bool,
 }
 
 /// The result of one scene.
@@ -124,9 +121,7 @@ pub struct Report {
 }
 
 /// Run one scene of a campaign (also what `run --campaign-seed` replays).
-/// `guard` and `replan` are [`MissionOptions::guard`] and
-/// [`MissionOptions::replan`].
-pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot, guard: bool, replan: bool) -> SceneResult {
+pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot, guard: bool) -> SceneResult {
     let failed = |outcome: &str, cause: String| SceneResult {
         seed,
         reached: false,
@@ -146,7 +141,6 @@ pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot, guard: bool, replan: bo
     let options = MissionOptions {
         record: false,
         guard,
-        replan,
         ..MissionOptions::default()
     };
     let mut m = match Mission::new(&scenario, &name, pilot.clone(), options) {
@@ -209,12 +203,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
         (0..args.n)
             .into_par_iter()
             .map(|i| {
-                let r = run_scene(
-                    args.seed.wrapping_add(i),
-                    &pilot,
-                    !args.no_guard,
-                    !args.no_replan,
-                );
+                let r = run_scene(args.seed.wrapping_add(i), &pilot, !args.no_guard);
                 if !r.reached {
                     let f = failures.fetch_add(1, Ordering::Relaxed) + 1;
                     bar.set_message(f.to_string());

@@ -33,15 +33,10 @@ pub struct RunArgs {
     /// length, at least 120 s).
     #[arg(long, value_name = "SECONDS")]
     pub max_time: Option<f64>,
-    /// Re-planning is on by default now; kept so that older command lines
-    /// still run.
-    #[arg(long, hide = true, conflicts_with = "no_replan")]
-    pub replan: bool,
-    /// Do not map the sonar echoes or re-plan when the robot is blocked
-    /// (docs/replanning.md; re-planning is on by default, as in the
-    /// campaign).
+    /// Beyond the thesis: map the sonar echoes and re-plan when the robot
+    /// is blocked (docs/replanning.md).
     #[arg(long)]
-    pub no_replan: bool,
+    pub replan: bool,
     /// The thesis's pilot alone: no footprint guard and no remembered
     /// infrared contacts (docs/pilot.md).
     #[arg(long)]
@@ -56,13 +51,15 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         seed: args.seed,
         max_time_s: args.max_time,
         guard: !args.no_guard,
-        replan: !args.no_replan,
         ..MissionOptions::default()
     };
     // Everything that can be wrong with the input fails here, before any
     // file is written.
     let mut mission = Mission::new(&scenario, &name, pilot, options)?;
     crate::files::check_out_dir(&args.out, "--out")?;
+    if args.replan {
+        mission.enable_replanning()?;
+    }
 
     let bar = progress_bar(args.quiet, mission.path_length());
     while !mission.finished() {
