@@ -95,6 +95,15 @@ pub enum Outcome {
         /// What it hit.
         obstacle: String,
     },
+    /// The navigator arrived by its own (dead-reckoned) estimate, but the
+    /// true robot is more than [`GOAL_TOLERANCE`] from the goal: odometry
+    /// drift, which a user of the robot would not call arriving.
+    OffGoal {
+        /// True distance from the goal, metres.
+        goal_error_m: f64,
+        /// Distance between the estimated and the true position, metres.
+        odometry_error_m: f64,
+    },
     /// The robot made no progress for too long.
     Stuck {
         /// When the run was given up, seconds.
@@ -110,11 +119,12 @@ pub enum Outcome {
 }
 
 impl Outcome {
-    /// Short name: running, reached, collided, stuck, timeout.
+    /// Short name: running, reached, off-goal, collided, stuck, timeout.
     pub fn name(&self) -> &'static str {
         match self {
             Outcome::Running => "running",
             Outcome::Reached => "reached",
+            Outcome::OffGoal { .. } => "off-goal",
             Outcome::Collided { .. } => "collided",
             Outcome::Stuck { .. } => "stuck",
             Outcome::Timeout { .. } => "timeout",
@@ -126,6 +136,13 @@ impl Outcome {
         match self {
             Outcome::Running => "still running".to_string(),
             Outcome::Reached => "reached the goal".to_string(),
+            Outcome::OffGoal {
+                goal_error_m,
+                odometry_error_m,
+            } => format!(
+                "arrived by its own estimate, but {goal_error_m:.2} m from the goal \
+                 (dead-reckoning error {odometry_error_m:.2} m)"
+            ),
             Outcome::Collided {
                 time_s,
                 at,
@@ -143,6 +160,13 @@ impl Outcome {
         }
     }
 }
+
+/// How near the goal the true robot must end for a run to count as
+/// reached, metres: the navigator's arrival radius (0.2 m, appendix C's
+/// `2.0` decimetres) plus 0.1 m of dead-reckoning error. The navigator can
+/// only judge arrival from its estimate; the mission judges it from the
+/// truth.
+pub const GOAL_TOLERANCE: f64 = 0.3;
 
 /// The judged result of a mission (written as `summary.json`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -351,7 +375,16 @@ impl Mission {
                 obstacle: obstacle_name(&self.scenario, &c.obstacle),
             }
         } else if report.arrived {
-            Outcome::Reached
+            let truth = self.sim.true_pose().position();
+            let goal_error_m = truth.distance(self.scenario.goal());
+            if goal_error_m <= GOAL_TOLERANCE {
+                Outcome::Reached
+            } else {
+                Outcome::OffGoal {
+                    goal_error_m,
+                    odometry_error_m: truth.distance(report.pose.position()),
+                }
+            }
         } else if t - self.last_progress_time > self.options.stuck_after_s {
             Outcome::Stuck {
                 time_s: t,

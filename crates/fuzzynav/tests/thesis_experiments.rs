@@ -298,3 +298,35 @@ fn bad_input_stops_before_anything_is_written() {
     assert!(err.contains("no path"), "{err}");
     assert!(!out.exists());
 }
+
+#[test]
+fn arriving_by_the_estimate_alone_is_not_reaching_the_goal() {
+    // With 30 % track slip the encoders overstate the travel: the navigator
+    // believes it has arrived short of the goal. The run must say so and
+    // fail, not count it as reached.
+    let dir = std::env::temp_dir().join(format!("fuzzynav-slip-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("slip.toml");
+    std::fs::write(
+        &file,
+        "goal = [7.0, 2.0]\n[arena]\nwidth = 8.0\nheight = 4.0\n[robot]\nstart = { x = 1.0, y = 2.0, heading = 0 }\n\
+         [planner]\nname = \"visibility\"\n[sim]\nslip = 0.3\n",
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_fuzzynav"))
+        .arg("run")
+        .arg(&file)
+        .args(["--quiet", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!o.status.success());
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    assert_eq!(s["reached"], false);
+    assert_eq!(s["outcome"]["kind"], "off_goal", "{}", s["outcome"]);
+    assert!(s["goal_error_m"].as_f64().unwrap() > 0.3);
+}

@@ -46,7 +46,7 @@ pub struct SceneResult {
     pub seed: u64,
     /// Reached the goal with no collision.
     pub reached: bool,
-    /// reached / collided / stuck / timeout / no-path.
+    /// reached / off-goal / collided / stuck / timeout / no-path.
     pub outcome: String,
     /// One sentence on what happened.
     pub cause: String,
@@ -60,6 +60,8 @@ pub struct SceneResult {
     pub mean_deviation_m: f64,
     /// Final odometry error, metres.
     pub final_odometry_error_m: f64,
+    /// Distance of the true final position from the goal, metres.
+    pub goal_error_m: f64,
 }
 
 /// Summary statistics of a series.
@@ -114,6 +116,8 @@ pub struct Report {
     pub mean_deviation_m: Option<Stats>,
     /// Final odometry error, reached scenes, m.
     pub final_odometry_error_m: Option<Stats>,
+    /// True distance from the goal at the end, reached scenes, m.
+    pub goal_error_m: Option<Stats>,
     /// Wall-clock time of the campaign, seconds.
     pub wall_s: f64,
     /// Every scene that failed, with its seed and cause.
@@ -132,6 +136,7 @@ pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot, guard: bool) -> SceneRe
         max_deviation_m: 0.0,
         mean_deviation_m: 0.0,
         final_odometry_error_m: 0.0,
+        goal_error_m: f64::NAN,
     };
     let scenario = match scene(seed) {
         Ok(s) => s,
@@ -163,6 +168,7 @@ pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot, guard: bool) -> SceneRe
         max_deviation_m: s.max_deviation_m,
         mean_deviation_m: s.mean_deviation_m,
         final_odometry_error_m: s.final_odometry_error_m,
+        goal_error_m: s.goal_error_m,
     }
 }
 
@@ -230,6 +236,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
         max_deviation_m: pick(|r| r.max_deviation_m),
         mean_deviation_m: pick(|r| r.mean_deviation_m),
         final_odometry_error_m: pick(|r| r.final_odometry_error_m),
+        goal_error_m: pick(|r| r.goal_error_m),
         wall_s,
         failures: results.iter().filter(|r| !r.reached).cloned().collect(),
     };
@@ -264,6 +271,7 @@ fn print_report(r: &Report) {
     row("max deviation", &r.max_deviation_m, "m");
     row("mean deviation", &r.mean_deviation_m, "m");
     row("final odometry error", &r.final_odometry_error_m, "m");
+    row("true goal error", &r.goal_error_m, "m");
     if !r.failures.is_empty() {
         println!("failures (replay with `fuzzynav run --campaign-seed SEED`):");
         for f in &r.failures {
