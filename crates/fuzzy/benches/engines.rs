@@ -5,35 +5,10 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fuzzynav_fuzzy::{fld, fll, Defuzzifier, Engine, Resolution};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 fn conformance_dir() -> PathBuf {
-    let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/conformance"
-            ))
-        });
-    let dir = root.join("fuzzylite");
-    assert!(dir.is_dir(), "conformance data missing: {}", dir.display());
-    dir
-}
-
-fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            walk(&p, out);
-        } else if p.extension().is_some_and(|e| e == "fll") {
-            out.push(p);
-        }
-    }
+    fuzzynav_fuzzy::conformance::folder("fuzzylite").unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The engine with exact integration, if all its integral outputs are
@@ -60,8 +35,7 @@ fn exact(mut e: Engine) -> Option<Engine> {
 
 fn bench(c: &mut Criterion) {
     let dir = conformance_dir();
-    let mut files = Vec::new();
-    walk(&dir, &mut files);
+    let files = fuzzynav_fuzzy::conformance::files(&dir, "fll").unwrap();
     let filter = std::env::var("FUZZY_BENCH_FILTER").ok();
     for path in files {
         let name = path

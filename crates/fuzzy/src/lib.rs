@@ -108,6 +108,8 @@
 
 mod activation;
 mod chain;
+#[doc(hidden)]
+pub mod conformance;
 mod defuzz;
 mod engine;
 pub mod fld;

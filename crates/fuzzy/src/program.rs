@@ -1384,7 +1384,6 @@ mod tests {
     use crate::{Defuzzifier, Engine, Resolution};
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
-    use std::path::{Path, PathBuf};
 
     /// Same value: equal, both NaN, or (for exact integration) within
     /// `tol` of each other.
@@ -1459,39 +1458,10 @@ mod tests {
         }
     }
 
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        let mut entries: Vec<_> = std::fs::read_dir(dir)
-            .unwrap()
-            .map(|e| e.unwrap().path())
-            .collect();
-        entries.sort();
-        for p in entries {
-            if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|e| e == "fll") {
-                out.push(p);
-            }
-        }
-    }
-
     #[test]
     fn conformance_engines_fast_equals_reference() {
-        let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| {
-                PathBuf::from(concat!(
-                    env!("CARGO_MANIFEST_DIR"),
-                    "/../../../shared/conformance"
-                ))
-            });
-        let dir = root.join("fuzzylite");
-        assert!(
-            dir.is_dir(),
-            "conformance data missing: {} (set FUZZYNAV_CONFORMANCE)",
-            dir.display()
-        );
-        let mut files = Vec::new();
-        walk(&dir, &mut files);
+        let dir = crate::conformance::folder("fuzzylite").unwrap_or_else(|e| panic!("{e}"));
+        let files = crate::conformance::files(&dir, "fll").unwrap();
         assert!(files.len() > 20, "too few engines in {}", dir.display());
         for (i, path) in files.iter().enumerate() {
             let e = crate::fll::read_file(path).unwrap();

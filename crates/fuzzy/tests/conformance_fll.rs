@@ -4,46 +4,16 @@
 //! write → read round trip with identical outputs.
 
 use fuzzynav_fuzzy::{fld, fll};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 const TOLERANCE: f64 = 1e-6;
 
 fn conformance_dir() -> PathBuf {
-    let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/conformance"
-            ))
-        });
-    let dir = root.join("fuzzylite");
-    assert!(
-        dir.is_dir(),
-        "conformance data missing: {} does not exist (set FUZZYNAV_CONFORMANCE to the folder holding fuzzylite/)",
-        dir.display()
-    );
-    dir
-}
-
-fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<_> = std::fs::read_dir(dir)
-        .expect("readable")
-        .map(|e| e.expect("entry").path())
-        .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            walk(&p, out);
-        } else if p.extension().is_some_and(|e| e == "fll") {
-            out.push(p);
-        }
-    }
+    fuzzynav_fuzzy::conformance::folder("fuzzylite").unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn engines() -> Vec<(PathBuf, PathBuf)> {
-    let mut flls = Vec::new();
-    walk(&conformance_dir(), &mut flls);
+    let flls = fuzzynav_fuzzy::conformance::files(&conformance_dir(), "fll").unwrap();
     assert!(
         flls.len() >= 20,
         "expected the fuzzylite engines, found {}",

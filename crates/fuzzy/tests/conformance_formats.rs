@@ -16,7 +16,9 @@
 
 use fuzzynav_fuzzy::fcl::{self, Dialect};
 use fuzzynav_fuzzy::fld::{self, relative_error, Dataset};
-use fuzzynav_fuzzy::{fll, load_file, load_str, save_str, Defuzzifier, Engine, Format, Resolution};
+use fuzzynav_fuzzy::{
+    conformance, fll, load_file, load_str, save_str, Defuzzifier, Engine, Format, Resolution,
+};
 use std::path::{Path, PathBuf};
 
 const TOLERANCE: f64 = 1e-6;
@@ -44,37 +46,10 @@ const FIS_CANNOT_HOLD: &[(&str, &str)] = &[
 ];
 
 fn conformance_root() -> PathBuf {
-    let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/conformance"
-            ))
-        });
     for sub in ["fuzzylite", "jfuzzylogic"] {
-        assert!(
-            root.join(sub).is_dir(),
-            "conformance data missing: {} does not exist (set FUZZYNAV_CONFORMANCE to the folder holding fuzzylite/ and jfuzzylogic/)",
-            root.join(sub).display()
-        );
+        conformance::folder(sub).unwrap_or_else(|e| panic!("{e}"));
     }
-    root
-}
-
-fn fll_engines(dir: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            fll_engines(&p, out);
-        } else if p.extension().is_some_and(|e| e == "fll") {
-            out.push(p);
-        }
-    }
+    conformance::root()
 }
 
 /// Evaluate every row (in order, state carried as fuzzylite did); returns outputs per row.
@@ -154,8 +129,7 @@ fn restore_lost(engine: &mut Engine, reference: &Engine) -> Vec<String> {
 
 fn fuzzylite_exported_formats(root: &Path, failures: &mut Vec<String>) {
     let dir = root.join("fuzzylite");
-    let mut engines = Vec::new();
-    fll_engines(&dir, &mut engines);
+    let engines = conformance::files(&dir, "fll").unwrap();
     assert!(
         engines.len() >= 28,
         "expected the 28 fuzzylite engines, found {}",
@@ -241,8 +215,7 @@ fn same_outputs(a: &[Vec<f64>], b: &[Vec<f64>]) -> f64 {
 
 fn round_trips(root: &Path, failures: &mut Vec<String>) {
     let dir = root.join("fuzzylite");
-    let mut engines = Vec::new();
-    fll_engines(&dir, &mut engines);
+    let engines = conformance::files(&dir, "fll").unwrap();
     let mut refused = Vec::new();
     for fll_path in &engines {
         let name = fll_path

@@ -6,7 +6,6 @@
 use fuzzynav_fuzzy::{fld, fll, Activation, Defuzzifier, Engine, Resolution};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
@@ -42,21 +41,6 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            walk(&p, out);
-        } else if p.extension().is_some_and(|e| e == "fll") {
-            out.push(p);
-        }
-    }
-}
-
 fn allocations_during(engine: &mut Engine, rows: &[Vec<f64>]) -> usize {
     let n_in = engine.inputs().len();
     let mut out = vec![0.0; engine.outputs().len()];
@@ -74,22 +58,8 @@ fn allocations_during(engine: &mut Engine, rows: &[Vec<f64>]) -> usize {
 
 #[test]
 fn evaluation_does_not_allocate() {
-    let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/conformance"
-            ))
-        })
-        .join("fuzzylite");
-    assert!(
-        root.is_dir(),
-        "conformance data missing: {}",
-        root.display()
-    );
-    let mut files = Vec::new();
-    walk(&root, &mut files);
+    let root = fuzzynav_fuzzy::conformance::folder("fuzzylite").unwrap_or_else(|e| panic!("{e}"));
+    let files = fuzzynav_fuzzy::conformance::files(&root, "fll").unwrap();
     assert!(files.len() >= 20);
     for path in files {
         let engine = fll::read_file(&path).unwrap();

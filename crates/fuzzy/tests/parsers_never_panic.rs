@@ -8,7 +8,6 @@
 
 use fuzzynav_fuzzy::{load_str, save_str, Engine, Format};
 use proptest::prelude::*;
-use std::path::PathBuf;
 use std::sync::OnceLock;
 
 fn cases() -> u32 {
@@ -22,18 +21,12 @@ fn cases() -> u32 {
 fn corpus() -> &'static [(Format, String)] {
     static CORPUS: OnceLock<Vec<(Format, String)>> = OnceLock::new();
     CORPUS.get_or_init(|| {
-        let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| {
-                PathBuf::from(concat!(
-                    env!("CARGO_MANIFEST_DIR"),
-                    "/../../../shared/conformance"
-                ))
-            });
+        let root = fuzzynav_fuzzy::conformance::root();
         assert!(
             root.is_dir(),
-            "conformance data missing: {}",
-            root.display()
+            "conformance data missing: {} (set {})",
+            root.display(),
+            fuzzynav_fuzzy::conformance::ENV
         );
         let mut out = Vec::new();
         let mut stack = vec![root];
