@@ -29,6 +29,7 @@ use std::time::Duration;
 
 pub mod constants;
 pub mod motor;
+pub mod sonar;
 
 /// What one sensor pod reports in one read.
 ///

@@ -21,20 +21,8 @@
 use fuzzynav_geom::{Pose, Rect, Vec2};
 use fuzzynav_hal::{PodMount, PodReading};
 
-/// Thesis table 1: range (m), lowest and highest reading seen there.
-pub const SONAR_TABLE: [(f64, u8, u8); 11] = [
-    (0.20, 255, 255),
-    (0.62, 255, 255),
-    (0.77, 236, 252),
-    (0.92, 187, 206),
-    (1.07, 136, 156),
-    (1.22, 89, 113),
-    (1.37, 33, 57),
-    (1.52, 7, 26),
-    (1.67, 6, 19),
-    (1.82, 6, 17),
-    (1.97, 6, 6),
-];
+/// Thesis table 1 (the simulator reads the same: [`fuzzynav_hal::sonar`]).
+pub use fuzzynav_hal::sonar::TABLE_1 as SONAR_TABLE;
 
 /// Rounding slack, counts, when asking whether a reading lies in a band.
 const BAND_SLACK: f64 = 2.0;

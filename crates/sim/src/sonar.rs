@@ -10,20 +10,8 @@
 //! (nothing within range, or an echo lost to specular reflection) reads as
 //! the far floor, [`NO_ECHO_READING`].
 
-/// Thesis table 1: range (m), lowest and highest reading seen there.
-pub const TABLE_1: [(f64, u8, u8); 11] = [
-    (0.20, 255, 255),
-    (0.62, 255, 255),
-    (0.77, 236, 252),
-    (0.92, 187, 206),
-    (1.07, 136, 156),
-    (1.22, 89, 113),
-    (1.37, 33, 57),
-    (1.52, 7, 26),
-    (1.67, 6, 19),
-    (1.82, 6, 17),
-    (1.97, 6, 6),
-];
+/// Thesis table 1 (shared with the robot side: [`fuzzynav_hal::sonar`]).
+pub use fuzzynav_hal::sonar::TABLE_1;
 
 /// Reading when no echo returns (the table's value at 1.97 m).
 pub const NO_ECHO_READING: u8 = 6;
