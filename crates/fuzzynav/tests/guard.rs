@@ -53,10 +53,10 @@ fn replay(seed: u64, no_guard: bool) -> Outcome {
 
 #[test]
 fn the_guard_turns_collisions_of_the_thesis_pilot_into_arrivals() {
-    // 190 and 195: the swept-footprint check replaces commands that would
+    // 32 and 256: the swept-footprint check replaces commands that would
     // have put the robot into an unmapped obstacle; 69: an obstacle felt once
     // stays in the pilot's readings (contact readings) while it is passed.
-    for (seed, overrides) in [(190, true), (195, true), (69, false)] {
+    for (seed, overrides) in [(32, true), (256, true), (69, false)] {
         let alone = replay(seed, true);
         assert!(
             !alone.reached && alone.collisions > 0,

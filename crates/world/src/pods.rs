@@ -9,9 +9,10 @@
 //!   5 cm of track), centred midway between the tracks — its enclosing
 //!   radius, 0.198 m, matches the 0.2 m growth (`S_DIST`) of the thesis's
 //!   planner code (appendix C);
-//! * the front pod looks straight ahead, the left and right pods 45° to
-//!   each side; each sits where a ray from the robot centre in its looking
-//!   direction leaves the footprint;
+//! * the front pod looks straight ahead; the left and right pods sit on the
+//!   front corners and look out along the footprint's diagonal, 40.9° to
+//!   each side ([`tag_side_pod_angle`]); each pod sits where a ray from the
+//!   robot centre in its looking direction leaves the footprint;
 //! * sonar beam 30° wide (a Polaroid-class transducer), range 2.0 m,
 //!   infrared range 0.35 m (the thesis's infrared only covered the sonar's
 //!   blind zone, ch. 5 §5).
@@ -33,8 +34,19 @@ pub const TAG_BEAM_WIDTH_DEG: f64 = 30.0;
 pub const TAG_SONAR_RANGE: f64 = 2.0;
 /// Infrared range (assumed), m.
 pub const TAG_INFRARED_RANGE: f64 = 0.35;
-/// Direction of the Tag robot's side pods from the heading (assumed), degrees.
-pub const TAG_SIDE_POD_ANGLE_DEG: f64 = 45.0;
+/// Direction of the Tag robot's side pods from the heading (assumed),
+/// radians: along the footprint's diagonal, so each side pod sits on a
+/// front corner, atan(0.13 / 0.15) = 40.9°.
+///
+/// Why the corners: with 30° beams the side cones then span 25°…56°,
+/// leaving 10° between them and the front cone (45° left 15°, where small
+/// boxes went unseen until the infrared felt them), while still looking past
+/// the corners the robot turns about. A sweep of the angle over 30°…45° on
+/// the campaign put 38°…41° best (docs/benchmarks/nav.md); 30° (cones
+/// abutting the front one) was the worst, as nothing then looks sideways.
+pub fn tag_side_pod_angle() -> f64 {
+    (0.5 * TAG_WIDTH).atan2(0.5 * TAG_LENGTH)
+}
 
 /// The Tag robot's footprint (robot frame, centred).
 pub fn tag_footprint() -> Polygon {
@@ -51,7 +63,7 @@ pub fn on_outline(footprint: &Polygon, direction: f64) -> Vec2 {
 
 /// The Tag robot's three pods — left, front, right — on `footprint`.
 pub fn tag_pods(footprint: &Polygon) -> Vec<SensorPod> {
-    let side = TAG_SIDE_POD_ANGLE_DEG.to_radians();
+    let side = tag_side_pod_angle();
     [("left", side), ("front", 0.0), ("right", -side)]
         .into_iter()
         .map(|(name, dir)| SensorPod {
@@ -87,4 +99,25 @@ pub fn ring(
             }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn side_pods_sit_on_the_front_corners_looking_along_the_diagonal() {
+        let pods = tag_pods(&tag_footprint());
+        let names: Vec<&str> = pods.iter().map(|p| p.name.as_str()).collect();
+        assert_eq!(names, ["left", "front", "right"]);
+        let (l, w) = (TAG_LENGTH / 2.0, TAG_WIDTH / 2.0);
+        assert!(pods[0].position.distance(Vec2::new(l, w)) < 1e-9);
+        assert!(pods[2].position.distance(Vec2::new(l, -w)) < 1e-9);
+        assert!(pods[1].position.distance(Vec2::new(l, 0.0)) < 1e-9);
+        assert!((pods[0].direction.to_degrees() - 40.914).abs() < 1e-3);
+        assert_eq!(pods[2].direction, -pods[0].direction);
+        // The side cones leave a gap of about 10° to the front cone.
+        let gap = pods[0].direction - 0.5 * pods[0].beam_width - 0.5 * pods[1].beam_width;
+        assert!((gap.to_degrees() - 10.9).abs() < 0.1);
+    }
 }
