@@ -37,9 +37,10 @@ pub struct MissionOptions {
     pub stuck_after_s: f64,
     /// Keep every cycle's row (figures and CSV need it; campaigns do not).
     pub record: bool,
-    /// The footprint guard and the remembered infrared contacts
-    /// (`fuzzynav_nav::guard`; beyond the thesis). `false` runs the
-    /// thesis's pilot alone (`--no-guard`).
+    /// The footprint guard with its remembered infrared contacts
+    /// (`fuzzynav_nav::guard`) and the infrared reflex
+    /// (`NavigatorConfig::infrared_reflex`), both beyond the thesis.
+    /// `false` runs the thesis's pilot alone (`--no-guard`).
     pub guard: bool,
 }
 
@@ -94,6 +95,11 @@ pub enum Outcome {
         at: [f64; 2],
         /// What it hit.
         obstacle: String,
+        /// The point of the obstacle that touched the robot, metres.
+        touched: [f64; 2],
+        /// Which part of the robot touched it ("front-right corner",
+        /// "left flank", …): where the pilot was blind.
+        part: String,
     },
     /// The navigator arrived by its own (dead-reckoned) estimate, but the
     /// true robot is more than [`GOAL_TOLERANCE`] from the goal: odometry
@@ -147,8 +153,10 @@ impl Outcome {
                 time_s,
                 at,
                 obstacle,
+                part,
+                ..
             } => format!(
-                "collided with {obstacle} at t = {time_s:.1} s near ({:.2}, {:.2}) m",
+                "collided with {obstacle} at t = {time_s:.1} s near ({:.2}, {:.2}) m ({part})",
                 at[0], at[1]
             ),
             Outcome::Stuck { time_s, for_s } => format!(
@@ -158,6 +166,37 @@ impl Outcome {
                 format!("timed out: the goal was not reached within {limit_s:.0} s")
             }
         }
+    }
+}
+
+/// Name the part of the robot's outline nearest `point` (world frame) when
+/// the robot stands at `pose`: front, rear, a flank, or a corner — the
+/// footprint's bounding box cut in three along each axis.
+fn robot_part(scenario: &Scenario, pose: Pose, point: Vec2) -> String {
+    let local = pose.inverse_transform_point(point);
+    let bb = scenario.robot.footprint.bounding_box();
+    let third = |v: f64, lo: f64, hi: f64| {
+        let u = (v - lo) / (hi - lo);
+        if u < 1.0 / 3.0 {
+            0
+        } else if u > 2.0 / 3.0 {
+            2
+        } else {
+            1
+        }
+    };
+    let along = third(local.x, bb.min.x, bb.max.x);
+    let across = third(local.y, bb.min.y, bb.max.y);
+    match (along, across) {
+        (2, 1) => "front".into(),
+        (0, 1) => "rear".into(),
+        (1, 2) => "left flank".into(),
+        (1, 0) => "right flank".into(),
+        (2, 2) => "front-left corner".into(),
+        (2, 0) => "front-right corner".into(),
+        (0, 2) => "rear-left corner".into(),
+        (0, 0) => "rear-right corner".into(),
+        _ => "underside".into(),
     }
 }
 
@@ -280,6 +319,7 @@ impl Mission {
         let mut config = navigator_config(scenario);
         if !options.guard {
             config.guard = None;
+            config.infrared_reflex = None;
         }
         let navigator = Navigator::new(pilot, &path, start, config)
             .with_context(|| format!("cannot start the navigator on {name}"))?
@@ -369,10 +409,13 @@ impl Mission {
         let collisions = self.sim.collisions();
         self.outcome = if collisions.len() > collisions_before {
             let c = &collisions[collisions_before];
+            let pose = Pose::new(c.x, c.y, c.theta);
             Outcome::Collided {
                 time_s: c.time,
                 at: [c.x, c.y],
                 obstacle: obstacle_name(&self.scenario, &c.obstacle),
+                touched: c.point,
+                part: robot_part(&self.scenario, pose, Vec2::new(c.point[0], c.point[1])),
             }
         } else if report.arrived {
             let truth = self.sim.true_pose().position();
@@ -775,7 +818,7 @@ fn obstacle_name(scenario: &Scenario, id: &fuzzynav_sim::ObstacleId) -> String {
 
 /// CSV header of the trajectory file; units in the names.
 pub const TRAJECTORY_HEADER: &str = "cycle,t_s,true_x_m,true_y_m,true_theta_rad,est_x_m,est_y_m,est_theta_rad,\
-segment,a_deg,d_cm,df,dl,dr,df2,k,st,vt,sa,va,s,v,left_dac,right_dac,mode,deviation_m,est_deviation_m,clearance_m,collisions,guarded";
+segment,a_deg,d_cm,df,dl,dr,df2,k,st,vt,sa,va,s,v,left_dac,right_dac,mode,deviation_m,est_deviation_m,clearance_m,collisions,guarded,reflex";
 
 /// A track's DAC count for the trajectory: the forward channel's, or the
 /// reverse channel's negated while that one drives (the footprint guard
@@ -789,7 +832,8 @@ fn dac(forward: u8, reverse: u8) -> i32 {
 }
 
 /// Write the trajectory as CSV (one row per cycle; `guarded` is 1 where the
-/// footprint guard replaced the pilot's command).
+/// footprint guard replaced the pilot's command, `reflex` 1 where the
+/// infrared reflex changed its steering; `s`, `v` are the pilot's own).
 pub fn write_trajectory(rows: &[TrajectoryRow], path: &Path) -> std::io::Result<()> {
     use std::io::Write;
     let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
@@ -799,7 +843,7 @@ pub fn write_trajectory(rows: &[TrajectoryRow], path: &Path) -> std::io::Result<
         let p = &c.pilot;
         writeln!(
             out,
-            "{},{:.1},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{:.2},{:.2},{},{},{},{},{:.4},{:.3},{:.3},{:.3},{:.3},{:.3},{:.3},{},{},{},{:.4},{:.4},{:.4},{},{}",
+            "{},{:.1},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{:.2},{:.2},{},{},{},{},{:.4},{:.3},{:.3},{:.3},{:.3},{:.3},{:.3},{},{},{},{:.4},{:.4},{:.4},{},{},{}",
             c.cycle,
             c.time.as_secs_f64(),
             r.truth.x,
@@ -829,7 +873,8 @@ pub fn write_trajectory(rows: &[TrajectoryRow], path: &Path) -> std::io::Result<
             r.estimated_deviation,
             r.clearance,
             r.collisions,
-            u8::from(c.guarded)
+            u8::from(c.guarded),
+            u8::from(c.reflex)
         )?;
     }
     out.flush()

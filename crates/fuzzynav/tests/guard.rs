@@ -1,7 +1,8 @@
-//! The footprint guard and the remembered infrared contacts
-//! (`fuzzynav_nav::guard`), end to end: campaign scenes in which the
-//! thesis's pilot alone (`--no-guard`) collides with an unmapped obstacle
-//! are reached, collision-free, with the default robot.
+//! The footprint guard with its remembered infrared contacts
+//! (`fuzzynav_nav::guard`) and the infrared reflex
+//! (`NavigatorConfig::infrared_reflex`), end to end: campaign scenes in
+//! which the thesis's pilot alone (`--no-guard`) collides with an unmapped
+//! obstacle are reached, collision-free, with the default robot.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -10,6 +11,7 @@ struct Outcome {
     reached: bool,
     collisions: u64,
     guarded_cycles: usize,
+    reflex_cycles: usize,
 }
 
 fn replay(seed: u64, no_guard: bool) -> Outcome {
@@ -36,11 +38,16 @@ fn replay(seed: u64, no_guard: bool) -> Outcome {
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let col = header
-        .iter()
-        .position(|h| *h == "guarded")
-        .expect("guarded column");
-    let guarded_cycles = lines.filter(|l| l.split(',').nth(col) == Some("1")).count();
+    let column = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("{name} column"))
+    };
+    let (guarded, reflex) = (column("guarded"), column("reflex"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let count = |col: usize| rows.iter().filter(|r| r.get(col) == Some(&"1")).count();
+    let (guarded_cycles, reflex_cycles) = (count(guarded), count(reflex));
     std::fs::remove_dir_all(&out).ok();
     let reached = summary["reached"].as_bool().unwrap();
     assert_eq!(reached, status.status.success());
@@ -48,21 +55,24 @@ fn replay(seed: u64, no_guard: bool) -> Outcome {
         reached,
         collisions: summary["collisions"].as_u64().unwrap(),
         guarded_cycles,
+        reflex_cycles,
     }
 }
 
 #[test]
 fn the_guard_turns_collisions_of_the_thesis_pilot_into_arrivals() {
-    // 32 and 256: the swept-footprint check replaces commands that would
-    // have put the robot into an unmapped obstacle; 69: an obstacle felt once
-    // stays in the pilot's readings (contact readings) while it is passed.
-    for (seed, overrides) in [(32, true), (256, true), (69, false)] {
+    // 32 and 301: the swept-footprint check replaces commands that would
+    // have put the robot into an unmapped obstacle; 123: the guard never
+    // has to act — the infrared reflex (and an obstacle felt once staying
+    // in the pilot's readings) keeps the robot off it.
+    for (seed, overrides) in [(32, true), (301, true), (123, false)] {
         let alone = replay(seed, true);
         assert!(
             !alone.reached && alone.collisions > 0,
             "scene {seed} without the guard no longer collides: pick another"
         );
         assert_eq!(alone.guarded_cycles, 0, "scene {seed}: --no-guard guarded");
+        assert_eq!(alone.reflex_cycles, 0, "scene {seed}: --no-guard reflex");
         let guarded = replay(seed, false);
         assert!(guarded.reached, "scene {seed} not reached with the guard");
         assert_eq!(guarded.collisions, 0);
@@ -70,6 +80,12 @@ fn the_guard_turns_collisions_of_the_thesis_pilot_into_arrivals() {
             assert!(
                 guarded.guarded_cycles > 0,
                 "scene {seed}: guard never acted"
+            );
+        } else {
+            assert_eq!(guarded.guarded_cycles, 0, "scene {seed}: guard acted");
+            assert!(
+                guarded.reflex_cycles > 0,
+                "scene {seed}: reflex never acted"
             );
         }
     }

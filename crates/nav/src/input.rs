@@ -152,6 +152,20 @@ impl SonarLayout {
             .all(|s| self.sides.contains(s))
     }
 
+    /// Whether an infrared detector on the left / on the right sees
+    /// something.
+    pub fn infrared_sides(&self, readings: &[PodReading]) -> (bool, bool) {
+        let (mut l, mut r) = (false, false);
+        for (side, p) in self.sides.iter().zip(readings) {
+            match side {
+                Side::Left => l |= p.infrared,
+                Side::Right => r |= p.infrared,
+                _ => {}
+            }
+        }
+        (l, r)
+    }
+
     /// Turn one read of every pod (in mount order) into the pilot's inputs.
     /// A sector without a pod reads 0 (nothing seen).
     pub fn inputs(&self, readings: &[PodReading]) -> SonarInputs {

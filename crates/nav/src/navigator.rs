@@ -19,7 +19,11 @@
 //! 5. read the pods, compute A, D and the sonar inputs;
 //! 6. enter avoidance mode when K > 0.6 and |A| > 40° (K as left by the
 //!    previous cycle, as in `test_controller`);
-//! 7. run the pilot, write the motor DACs, wait out the cycle.
+//! 7. run the pilot;
+//! 8. beyond the thesis: apply the infrared reflex
+//!    ([`NavigatorConfig::infrared_reflex`]) and the footprint guard
+//!    ([`crate::guard`]) to the pilot's S and V, write the motor DACs, wait
+//!    out the cycle.
 //!
 //! The listing's `if (avoidance = 1)` is an assignment (always true); the
 //! evident intent, a test, is implemented. `fndnearstseg` compares the
@@ -64,6 +68,22 @@ pub struct NavigatorConfig {
     /// The footprint guard (see [`crate::guard`]); `None` writes the
     /// pilot's commands unchecked, as the thesis did.
     pub guard: Option<GuardConfig>,
+    /// The infrared reflex (beyond the thesis): while a side pod's infrared
+    /// detector sees something and the other side's does not, the steering
+    /// S is held at least this far (0…85) *away* from that side before the
+    /// guard checks it. `None` drives the pilot's S as it is.
+    ///
+    /// Why: a side detector sits on a front corner and looks 41° out to
+    /// 0.35 m, so when it fires an obstacle is within a robot's width of
+    /// that corner. The pilot cannot tell: the sonar already reads 255
+    /// (table 1's saturated zone) anywhere within 0.62 m, so a wall 0.9 m
+    /// away on the other side weighs about as much in the avoidance rules,
+    /// and the path follower pulls towards the path behind the obstacle.
+    /// The campaign's commonest collision was that corner running into an
+    /// obstacle the robot was steering along. 30 lies between the WeakTurn
+    /// (20) and MedTurn (50) sets; 10, 20, 30 and 45 all halved those
+    /// collisions (docs/benchmarks/nav.md).
+    pub infrared_reflex: Option<f64>,
 }
 
 impl Default for NavigatorConfig {
@@ -77,7 +97,25 @@ impl Default for NavigatorConfig {
             odometry: OdometryConfig::default(),
             echo_hold_fall: DEFAULT_ECHO_HOLD_FALL,
             guard: Some(GuardConfig::default()),
+            infrared_reflex: Some(DEFAULT_INFRARED_REFLEX),
         }
+    }
+}
+
+/// Default least steering away from a side whose infrared detector sees
+/// something (see [`NavigatorConfig::infrared_reflex`]).
+pub const DEFAULT_INFRARED_REFLEX: f64 = 30.0;
+
+/// The steering `s` with the infrared reflex applied: at least `least` to
+/// the left (S > 0) while only the right detector sees something, at least
+/// `least` to the right while only the left one does; unchanged otherwise
+/// (both or neither: a corridor, or nothing near).
+pub fn infrared_reflex(s: f64, least: f64, left_sees: bool, right_sees: bool) -> f64 {
+    let least = least.clamp(0.0, crate::motor::S_MAX);
+    match (left_sees, right_sees) {
+        (false, true) => s.max(least),
+        (true, false) => s.min(-least),
+        _ => s,
     }
 }
 
@@ -150,6 +188,10 @@ pub struct CycleReport {
     pub pilot: PilotOutputs,
     /// The DAC values written this cycle.
     pub motors: MotorCommand,
+    /// The infrared reflex changed the pilot's steering this cycle (see
+    /// [`NavigatorConfig::infrared_reflex`]); `pilot` holds the pilot's
+    /// own outputs, `motors` what was driven.
+    pub reflex: bool,
     /// The footprint guard replaced the pilot's command this cycle.
     pub guarded: bool,
     /// Mode after this cycle.
@@ -314,6 +356,7 @@ impl Navigator {
             touching |= slot.tactile;
             infrared |= slot.infrared;
         }
+        let (left_sees, right_sees) = layout.infrared_sides(&self.readings);
         if let Some(g) = &mut self.guard {
             g.observe(pose, time.as_secs_f64(), &self.mounts, &self.readings);
             let c = g.config();
@@ -341,6 +384,7 @@ impl Navigator {
                 infrared,
                 pilot: PilotOutputs::default(),
                 motors: self.command,
+                reflex: false,
                 guarded: false,
                 mode: Mode::Arrived,
                 arrived: true,
@@ -361,21 +405,27 @@ impl Navigator {
             {
                 self.mode = Mode::Avoiding;
             }
-            // 7. Pilot and motors.
+            // 7. Pilot.
             let outputs = self.pilot.evaluate(&PilotInputs {
                 a_deg: path.a_deg,
                 d_cm: path.d_cm,
                 sonar,
             });
             self.k = outputs.k;
+            // 8. Infrared reflex, then the guard.
+            let s = match self.config.infrared_reflex {
+                Some(least) => infrared_reflex(outputs.s, least, left_sees, right_sees),
+                None => outputs.s,
+            };
+            let reflex = s != outputs.s;
             let mut guarded = false;
             self.command = match &self.guard {
                 Some(g) => {
-                    let verdict = g.check(pose, outputs.s, outputs.v);
+                    let verdict = g.check(pose, s, outputs.v);
                     guarded = verdict.overridden;
                     verdict.command
                 }
-                None => calc_motor_value(outputs.s, outputs.v),
+                None => calc_motor_value(s, outputs.v),
             };
             io.write_motors(self.command)?;
             CycleReport {
@@ -389,6 +439,7 @@ impl Navigator {
                 infrared,
                 pilot: outputs,
                 motors: self.command,
+                reflex,
                 guarded,
                 mode: self.mode,
                 arrived: false,
@@ -488,6 +539,7 @@ mod tests {
         carry: (f64, f64),
         counts: EncoderCounts,
         sonar: [u8; 3],
+        infrared: [bool; 3],
         time: Duration,
     }
 
@@ -507,6 +559,7 @@ mod tests {
                 carry: (0.0, 0.0),
                 counts: EncoderCounts::default(),
                 sonar: [6; 3],
+                infrared: [false; 3],
                 time: Duration::ZERO,
             }
         }
@@ -524,6 +577,7 @@ mod tests {
         fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
             Ok(PodReading {
                 sonar: self.sonar[index],
+                infrared: self.infrared[index],
                 ..Default::default()
             })
         }
@@ -572,6 +626,53 @@ mod tests {
             }
         }
         out
+    }
+
+    #[test]
+    fn the_infrared_reflex_steers_away_from_the_side_that_sees() {
+        assert_eq!(infrared_reflex(-60.0, 30.0, false, true), 30.0);
+        assert_eq!(infrared_reflex(70.0, 30.0, false, true), 70.0);
+        assert_eq!(infrared_reflex(60.0, 30.0, true, false), -30.0);
+        assert_eq!(infrared_reflex(-70.0, 30.0, true, false), -70.0);
+        // Both sides or neither: the pilot's own steering.
+        assert_eq!(infrared_reflex(-60.0, 30.0, true, true), -60.0);
+        assert_eq!(infrared_reflex(-60.0, 30.0, false, false), -60.0);
+        // The least steering is kept within the thesis's ±85.
+        assert_eq!(infrared_reflex(0.0, 500.0, false, true), 85.0);
+    }
+
+    #[test]
+    fn a_right_detector_keeps_the_path_follower_from_turning_into_it() {
+        // The robot is 0.5 m left of the path, heading along it, with a
+        // wall about 0.9 m off on its left (sonar 190): the pilot turns
+        // right, towards the path — and towards whatever the right pod's
+        // infrared detector feels within 0.35 m.
+        let path = [v(0.0, 0.0), v(10.0, 0.0)];
+        let start = Pose::new(0.0, 0.5, 0.0);
+        for reflex in [None, Some(DEFAULT_INFRARED_REFLEX)] {
+            let config = NavigatorConfig {
+                infrared_reflex: reflex,
+                guard: None,
+                ..NavigatorConfig::default()
+            };
+            let mut nav = Navigator::new(Pilot::thesis(), &path, start, config).unwrap();
+            let mut robot = FakeRobot::new(start);
+            robot.infrared = [false, false, true];
+            robot.sonar = [190, 6, 6];
+            let r = nav.step(&mut robot).unwrap();
+            assert!(r.pilot.s < -10.0, "the pilot steers right: {:?}", r.pilot);
+            let (left, right) = (r.motors.left_forward, r.motors.right_forward);
+            match reflex {
+                None => {
+                    assert!(left > right, "{:?}", r.motors);
+                    assert!(!r.reflex);
+                }
+                Some(_) => {
+                    assert!(right > left, "turns left, away: {:?}", r.motors);
+                    assert!(r.reflex);
+                }
+            }
+        }
     }
 
     #[test]

@@ -33,8 +33,8 @@ pub struct CampaignArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
-    /// The thesis's pilot alone: no footprint guard and no remembered
-    /// infrared contacts (as `run --no-guard`).
+    /// The thesis's pilot alone: no footprint guard, no remembered
+    /// infrared contacts and no infrared reflex (as `run --no-guard`).
     #[arg(long)]
     pub no_guard: bool,
 }

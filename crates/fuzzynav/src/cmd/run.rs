@@ -37,8 +37,8 @@ pub struct RunArgs {
     /// is blocked (docs/replanning.md).
     #[arg(long)]
     pub replan: bool,
-    /// The thesis's pilot alone: no footprint guard and no remembered
-    /// infrared contacts (docs/pilot.md).
+    /// The thesis's pilot alone: no footprint guard, no remembered
+    /// infrared contacts and no infrared reflex (docs/pilot.md).
     #[arg(long)]
     pub no_guard: bool,
 }
