@@ -38,8 +38,8 @@ pub struct MissionOptions {
     /// Keep every cycle's row (figures and CSV need it; campaigns do not).
     pub record: bool,
     /// The footprint guard with its remembered infrared contacts
-    /// (`fuzzynav_nav::guard`) and the infrared reflex
-    /// (`NavigatorConfig::infrared_reflex`), both beyond the thesis.
+    /// (`fuzzynav_nav::guard`) and the infrared reflex (`fuzzynav_nav::reflex`),
+    /// all beyond the thesis.
     /// `false` runs the thesis's pilot alone (`--no-guard`).
     pub guard: bool,
 }

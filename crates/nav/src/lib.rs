@@ -36,6 +36,9 @@
 //!   the pod readings, and a swept-footprint check of every command against
 //!   the downloaded map and those contacts (on by default;
 //!   [`NavigatorConfig::guard`]).
+//! * [`reflex`] — beyond the thesis: the infrared reflex, never steering
+//!   towards a side whose infrared detector sees something (on by default;
+//!   [`NavigatorConfig::infrared_reflex`]).
 //!
 //! **Key design decision: the robot side sees the world only through
 //! [`fuzzynav_hal::RobotIo`]**, never through the simulator. The navigator
@@ -78,6 +81,7 @@ pub mod motor;
 pub mod navigator;
 pub mod odometry;
 pub mod pilot;
+pub mod reflex;
 pub mod replan;
 
 pub use navigator::{CycleReport, Mode, NavError, Navigator, NavigatorConfig};

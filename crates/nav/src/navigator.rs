@@ -20,10 +20,9 @@
 //! 6. enter avoidance mode when K > 0.6 and |A| > 40° (K as left by the
 //!    previous cycle, as in `test_controller`);
 //! 7. run the pilot;
-//! 8. beyond the thesis: apply the infrared reflex
-//!    ([`NavigatorConfig::infrared_reflex`]) and the footprint guard
-//!    ([`crate::guard`]) to the pilot's S and V, write the motor DACs, wait
-//!    out the cycle.
+//! 8. beyond the thesis: apply the reflexes ([`crate::reflex`]) and the
+//!    footprint guard ([`crate::guard`]) to the pilot's S and V, write the
+//!    motor DACs, wait out the cycle.
 //!
 //! The listing's `if (avoidance = 1)` is an assignment (always true); the
 //! evident intent, a test, is implemented. `fndnearstseg` compares the
@@ -44,6 +43,7 @@ use crate::input::{
 use crate::motor::calc_motor_value;
 use crate::odometry::{Odometry, OdometryConfig};
 use crate::pilot::{Pilot, PilotInputs, PilotOutputs};
+use crate::reflex::{infrared_reflex, DEFAULT_INFRARED_REFLEX};
 
 /// Tunable constants of the navigator; the defaults are the thesis's.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,21 +68,10 @@ pub struct NavigatorConfig {
     /// The footprint guard (see [`crate::guard`]); `None` writes the
     /// pilot's commands unchecked, as the thesis did.
     pub guard: Option<GuardConfig>,
-    /// The infrared reflex (beyond the thesis): while a side pod's infrared
-    /// detector sees something and the other side's does not, the steering
-    /// S is held at least this far (0…85) *away* from that side before the
-    /// guard checks it. `None` drives the pilot's S as it is.
-    ///
-    /// Why: a side detector sits on a front corner and looks 41° out to
-    /// 0.35 m, so when it fires an obstacle is within a robot's width of
-    /// that corner. The pilot cannot tell: the sonar already reads 255
-    /// (table 1's saturated zone) anywhere within 0.62 m, so a wall 0.9 m
-    /// away on the other side weighs about as much in the avoidance rules,
-    /// and the path follower pulls towards the path behind the obstacle.
-    /// The campaign's commonest collision was that corner running into an
-    /// obstacle the robot was steering along. 30 lies between the WeakTurn
-    /// (20) and MedTurn (50) sets; 10, 20, 30 and 45 all halved those
-    /// collisions (docs/benchmarks/nav.md).
+    /// The infrared reflex (beyond the thesis, [`crate::reflex`]): while a
+    /// side pod's infrared detector sees something and the other side's
+    /// does not, the steering S is held at least this far (0…85) *away*
+    /// from that side. `None` drives the pilot's S as it is.
     pub infrared_reflex: Option<f64>,
 }
 
@@ -99,23 +88,6 @@ impl Default for NavigatorConfig {
             guard: Some(GuardConfig::default()),
             infrared_reflex: Some(DEFAULT_INFRARED_REFLEX),
         }
-    }
-}
-
-/// Default least steering away from a side whose infrared detector sees
-/// something (see [`NavigatorConfig::infrared_reflex`]).
-pub const DEFAULT_INFRARED_REFLEX: f64 = 30.0;
-
-/// The steering `s` with the infrared reflex applied: at least `least` to
-/// the left (S > 0) while only the right detector sees something, at least
-/// `least` to the right while only the left one does; unchanged otherwise
-/// (both or neither: a corridor, or nothing near).
-pub fn infrared_reflex(s: f64, least: f64, left_sees: bool, right_sees: bool) -> f64 {
-    let least = least.clamp(0.0, crate::motor::S_MAX);
-    match (left_sees, right_sees) {
-        (false, true) => s.max(least),
-        (true, false) => s.min(-least),
-        _ => s,
     }
 }
 
@@ -188,9 +160,9 @@ pub struct CycleReport {
     pub pilot: PilotOutputs,
     /// The DAC values written this cycle.
     pub motors: MotorCommand,
-    /// The infrared reflex changed the pilot's steering this cycle (see
-    /// [`NavigatorConfig::infrared_reflex`]); `pilot` holds the pilot's
-    /// own outputs, `motors` what was driven.
+    /// The infrared reflex ([`crate::reflex`]) changed the pilot's steering
+    /// this cycle; `pilot` holds the pilot's own outputs, `motors` what was
+    /// driven.
     pub reflex: bool,
     /// The footprint guard replaced the pilot's command this cycle.
     pub guarded: bool,
@@ -412,7 +384,7 @@ impl Navigator {
                 sonar,
             });
             self.k = outputs.k;
-            // 8. Infrared reflex, then the guard.
+            // 8. The infrared reflex, then the guard.
             let s = match self.config.infrared_reflex {
                 Some(least) => infrared_reflex(outputs.s, least, left_sees, right_sees),
                 None => outputs.s,
@@ -626,19 +598,6 @@ mod tests {
             }
         }
         out
-    }
-
-    #[test]
-    fn the_infrared_reflex_steers_away_from_the_side_that_sees() {
-        assert_eq!(infrared_reflex(-60.0, 30.0, false, true), 30.0);
-        assert_eq!(infrared_reflex(70.0, 30.0, false, true), 70.0);
-        assert_eq!(infrared_reflex(60.0, 30.0, true, false), -30.0);
-        assert_eq!(infrared_reflex(-70.0, 30.0, true, false), -70.0);
-        // Both sides or neither: the pilot's own steering.
-        assert_eq!(infrared_reflex(-60.0, 30.0, true, true), -60.0);
-        assert_eq!(infrared_reflex(-60.0, 30.0, false, false), -60.0);
-        // The least steering is kept within the thesis's ±85.
-        assert_eq!(infrared_reflex(0.0, 500.0, false, true), 85.0);
     }
 
     #[test]

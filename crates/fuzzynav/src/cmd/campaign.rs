@@ -34,7 +34,7 @@ pub struct CampaignArgs {
     #[arg(long)]
     pub quiet: bool,
     /// The thesis's pilot alone: no footprint guard, no remembered
-    /// infrared contacts and no infrared reflex (as `run --no-guard`).
+    /// infrared contacts, no infrared reflex (as `run --no-guard`).
     #[arg(long)]
     pub no_guard: bool,
 }

@@ -38,7 +38,7 @@ pub struct RunArgs {
     #[arg(long)]
     pub replan: bool,
     /// The thesis's pilot alone: no footprint guard, no remembered
-    /// infrared contacts and no infrared reflex (docs/pilot.md).
+    /// infrared contacts, no infrared reflex (docs/pilot.md).
     #[arg(long)]
     pub no_guard: bool,
 }
