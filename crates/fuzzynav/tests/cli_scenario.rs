@@ -44,7 +44,7 @@ fn check_summarises_the_example() {
     assert!(out.contains("arena     8 × 6 m, walled"), "{out}");
     assert!(out.contains("3 known, 1 unmapped, 1 moving"), "{out}");
     assert!(
-        out.contains("pods      3: left +41°, front +0°, right -41°"),
+        out.contains("pods      3: left +30°, front +0°, right -30°"),
         "{out}"
     );
     // desk and cabinet are 0.55 m apart: grown by ~0.25 m each they merge.

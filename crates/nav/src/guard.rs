@@ -6,10 +6,10 @@
 //! detectors have touched something. A command that would sweep the
 //! footprint into either is replaced by the nearest command that does not.
 //!
-//! Why: the pilot sees the world through three pods looking ahead and 45°
-//! to each side, with 30° beams. Nothing looks at the robot's flanks or
-//! rear corners, and a face struck more than 30° off its normal returns no
-//! echo (specular reflection), so a small box turned 45° is often felt
+//! Why: the pilot sees the world through three pods looking ahead and 30°
+//! to each side from the front corners, with 30° beams. Nothing looks at
+//! the robot's flanks or rear corners, and a face struck more than 30° off
+//! its normal returns no echo (specular reflection), so a small box turned 45° is often felt
 //! only by an infrared detector (0.35 m) when the robot is nearly on it.
 //! The turn the pilot then makes — with these forward-only tracks a pivot
 //! about one track — swings the rear corner through the place the box

@@ -5,7 +5,7 @@
 //!
 //! * [`infrared_reflex`] — a side pod's infrared detector sees something:
 //!   do not steer towards that side. The detectors sit on the front
-//!   corners and look 41° out to 0.35 m, so an obstacle is within a
+//!   corners and look 30° out to 0.35 m, so an obstacle is within a
 //!   robot's width of that corner; the sonar already reads 255 anywhere
 //!   within 0.62 m (table 1), so the rule bases cannot tell it from a wall
 //!   0.9 m off on the other side, and the path follower pulls towards the
@@ -23,8 +23,10 @@ use crate::motor::S_MAX;
 
 /// Default least steering away from a side whose infrared detector sees
 /// something (`NavigatorConfig::infrared_reflex`): between the avoidance
-/// rule base's WeakTurn (20) and MedTurn (50) sets. 10, 20, 30 and 45 all
-/// halved the collisions it addresses (docs/benchmarks/nav.md).
+/// rule base's WeakTurn (20) and MedTurn (50) sets. In the campaign
+/// (docs/benchmarks/nav.md, 10 000 scenes) it cuts the collisions by a
+/// quarter (62 → 46); 15 and 45 did no better on the scenes it was chosen
+/// on.
 pub const DEFAULT_INFRARED_REFLEX: f64 = 30.0;
 
 /// The steering `s` with the infrared reflex: at least `least` to the left

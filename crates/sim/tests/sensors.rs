@@ -179,7 +179,8 @@ fn crosstalk_hears_the_neighbours_echo() {
 #[test]
 fn readings_are_high_near_and_low_far_for_the_tag_pods() {
     // The default robot facing a wall 0.8 m ahead of its front pod: the
-    // side pods (45° off) see it further away, the same on both sides.
+    // side pods (30° off, on the corners) see it further away, the same on
+    // both sides.
     let mut cfg = SimConfig::new(
         SimConfig::rectangle(10.0, 10.0),
         RobotBody::tag(Pose::new(9.05, 5.0, 0.0)),

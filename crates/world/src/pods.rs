@@ -9,10 +9,11 @@
 //!   5 cm of track), centred midway between the tracks — its enclosing
 //!   radius, 0.198 m, matches the 0.2 m growth (`S_DIST`) of the thesis's
 //!   planner code (appendix C);
-//! * the front pod looks straight ahead; the left and right pods sit on the
-//!   front corners and look out along the footprint's diagonal, 40.9° to
-//!   each side ([`tag_side_pod_angle`]); each pod sits where a ray from the
-//!   robot centre in its looking direction leaves the footprint;
+//! * the front pod sits mid-front and looks straight ahead; the left and
+//!   right pods sit on the front corners and look 30° to each side, one
+//!   beam width, so the three cones cover the 90° ahead without a gap
+//!   (front ±15°, sides 15°…45°) and the lanes straight ahead of the
+//!   corners are seen from close by ([`TAG_SIDE_POD_ANGLE_DEG`]);
 //! * sonar beam 30° wide (a Polaroid-class transducer), range 2.0 m,
 //!   infrared range 0.35 m (the thesis's infrared only covered the sonar's
 //!   blind zone, ch. 5 §5).
@@ -35,18 +36,17 @@ pub const TAG_SONAR_RANGE: f64 = 2.0;
 /// Infrared range (assumed), m.
 pub const TAG_INFRARED_RANGE: f64 = 0.35;
 /// Direction of the Tag robot's side pods from the heading (assumed),
-/// radians: along the footprint's diagonal, so each side pod sits on a
-/// front corner, atan(0.13 / 0.15) = 40.9°.
+/// degrees: one beam width, so the side cones abut the front one.
 ///
-/// Why the corners: with 30° beams the side cones then span 25°…56°,
-/// leaving 10° between them and the front cone (45° left 15°, where small
-/// boxes went unseen until the infrared felt them), while still looking past
-/// the corners the robot turns about. A sweep of the angle over 30°…45° on
-/// the campaign put 38°…41° best (docs/benchmarks/nav.md); 30° (cones
-/// abutting the front one) was the worst, as nothing then looks sideways.
-pub fn tag_side_pod_angle() -> f64 {
-    (0.5 * TAG_WIDTH).atan2(0.5 * TAG_LENGTH)
-}
+/// Why (the thesis's figures with the pods are lost): the campaign's
+/// collisions were the front corners meeting obstacles no beam covered.
+/// With the side pods on the outline at 45° (the first guess) the cones
+/// left 15° gaps beside the front cone and nothing looked along the lanes
+/// straight ahead of the corners; on the corners looking 41° out (along
+/// the diagonal) the gaps were 11°; on the corners looking 30° out there
+/// are none. Campaign (docs/benchmarks/nav.md): 94–96 %, 96–97 % and
+/// 98–99 % of scenes reached.
+pub const TAG_SIDE_POD_ANGLE_DEG: f64 = TAG_BEAM_WIDTH_DEG;
 
 /// The Tag robot's footprint (robot frame, centred).
 pub fn tag_footprint() -> Polygon {
@@ -61,20 +61,29 @@ pub fn on_outline(footprint: &Polygon, direction: f64) -> Vec2 {
         .map_or(Vec2::ZERO, |h| h.point)
 }
 
-/// The Tag robot's three pods — left, front, right — on `footprint`.
+/// The Tag robot's three pods — left, front, right — on `footprint`: the
+/// front one where the heading leaves it, the side ones on its front
+/// corners (where the diagonal of its bounding box leaves it), looking
+/// [`TAG_SIDE_POD_ANGLE_DEG`] to each side.
 pub fn tag_pods(footprint: &Polygon) -> Vec<SensorPod> {
-    let side = tag_side_pod_angle();
-    [("left", side), ("front", 0.0), ("right", -side)]
-        .into_iter()
-        .map(|(name, dir)| SensorPod {
-            name: name.to_string(),
-            position: on_outline(footprint, dir),
-            direction: dir,
-            beam_width: TAG_BEAM_WIDTH_DEG.to_radians(),
-            range: TAG_SONAR_RANGE,
-            infrared_range: TAG_INFRARED_RANGE,
-        })
-        .collect()
+    let side = TAG_SIDE_POD_ANGLE_DEG.to_radians();
+    let bb = footprint.bounding_box();
+    let corner = bb.max.y.atan2(bb.max.x);
+    [
+        ("left", corner, side),
+        ("front", 0.0, 0.0),
+        ("right", -corner, -side),
+    ]
+    .into_iter()
+    .map(|(name, at, dir)| SensorPod {
+        name: name.to_string(),
+        position: on_outline(footprint, at),
+        direction: dir,
+        beam_width: TAG_BEAM_WIDTH_DEG.to_radians(),
+        range: TAG_SONAR_RANGE,
+        infrared_range: TAG_INFRARED_RANGE,
+    })
+    .collect()
 }
 
 /// `n` pods evenly spaced round the footprint, the first looking ahead,
@@ -106,7 +115,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn side_pods_sit_on_the_front_corners_looking_along_the_diagonal() {
+    fn side_pods_sit_on_the_front_corners_and_their_cones_abut_the_front_one() {
         let pods = tag_pods(&tag_footprint());
         let names: Vec<&str> = pods.iter().map(|p| p.name.as_str()).collect();
         assert_eq!(names, ["left", "front", "right"]);
@@ -114,10 +123,10 @@ mod tests {
         assert!(pods[0].position.distance(Vec2::new(l, w)) < 1e-9);
         assert!(pods[2].position.distance(Vec2::new(l, -w)) < 1e-9);
         assert!(pods[1].position.distance(Vec2::new(l, 0.0)) < 1e-9);
-        assert!((pods[0].direction.to_degrees() - 40.914).abs() < 1e-3);
+        assert!((pods[0].direction.to_degrees() - 30.0).abs() < 1e-9);
         assert_eq!(pods[2].direction, -pods[0].direction);
-        // The side cones leave a gap of about 10° to the front cone.
+        // The side cones abut the front cone: no gap, no overlap.
         let gap = pods[0].direction - 0.5 * pods[0].beam_width - 0.5 * pods[1].beam_width;
-        assert!((gap.to_degrees() - 10.9).abs() < 0.1);
+        assert!(gap.abs() < 1e-9);
     }
 }
