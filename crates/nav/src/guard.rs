@@ -65,6 +65,15 @@ pub struct GuardConfig {
     pub map_readings: bool,
     /// Contacts older than this are forgotten, seconds.
     pub memory: f64,
+    /// When no forward command is clear, back off slowly (the tracks have
+    /// reverse channels; the thesis's code never used them). Off by
+    /// default: the Tag robot has no sensor looking back, and its encoders
+    /// count pulses without a direction, so each reversal also costs dead
+    /// reckoning. In the campaign backing off caused 9 of the 22 rear
+    /// collisions and all 16 off-goal arrivals per 10 000 scenes; without
+    /// it the robot stops instead (collisions 46 → 21, stuck 76 → 107,
+    /// reached 98.6 → 98.7 %). Turn it on for a robot that can see behind.
+    pub back_off: bool,
 }
 
 impl Default for GuardConfig {
@@ -81,6 +90,7 @@ impl Default for GuardConfig {
             contact_readings: true,
             map_readings: false,
             memory: 60.0,
+            back_off: false,
         }
     }
 }
@@ -267,9 +277,9 @@ impl Guard {
     /// The command to write for the pilot's steering `s` and speed `v` at
     /// the estimated `pose`: the pilot's own when its swept footprint stays
     /// clear; otherwise the clear forward command whose motion is nearest
-    /// to it; if no forward command is clear, the nearest clear one backing
-    /// off slowly (the tracks have reverse channels; the thesis's code never
-    /// used them); if nothing is clear, stop.
+    /// to it; if no forward command is clear and
+    /// [`GuardConfig::back_off`] is on, the nearest clear one backing off
+    /// slowly; if nothing is clear, stop.
     pub fn check(&self, pose: Pose, s: f64, v: f64) -> Verdict {
         let wanted = calc_motor_value(s, v);
         let scene = self.near(pose);
@@ -301,7 +311,7 @@ impl Guard {
                 consider(calc_motor_value(sc, vc), 0.0);
             }
         }
-        for &sc in &STEER_CHOICES {
+        for &sc in STEER_CHOICES.iter().filter(|_| self.config.back_off) {
             let (l, r) = track_counts(sc, BACK_OFF_V);
             let back = MotorCommand {
                 left_reverse: l,
@@ -627,6 +637,29 @@ mod tests {
         );
         let r = on.virtual_reading(Pose::new(0.0, 0.0, 0.0), &front);
         assert!((160..=180).contains(&r), "{r}");
+    }
+
+    #[test]
+    fn boxed_in_in_front_it_stops_or_backs_off_as_configured() {
+        // A wall 2 cm beyond the grown nose and walls close on both
+        // flanks: no forward command, not even a pivot, is clear.
+        let front = Shape::Rect(Rect::new(v(0.2, -1.0), v(0.4, 1.0)).unwrap());
+        let left = Shape::Rect(Rect::new(v(-1.0, 0.18), v(0.2, 0.4)).unwrap());
+        let right = Shape::Rect(Rect::new(v(-1.0, -0.4), v(0.2, -0.18)).unwrap());
+        let map = KnownMap::new([&front, &left, &right], None);
+        let pose = Pose::new(0.0, 0.0, 0.0);
+        let stop = Guard::new(map.clone(), GuardConfig::default()).check(pose, 60.0, 0.0);
+        assert!(stop.overridden);
+        assert_eq!(stop.command, MotorCommand::STOP);
+        let config = GuardConfig {
+            back_off: true,
+            ..GuardConfig::default()
+        };
+        let back = Guard::new(map, config).check(pose, 60.0, 0.0);
+        assert!(back.overridden);
+        let c = back.command;
+        assert!(c.left_reverse > c.left_forward || c.right_reverse > c.right_forward);
+        assert!(motion(c).0 < 0.0, "backs off: {c:?}");
     }
 
     #[test]
