@@ -37,7 +37,10 @@ pub struct GuardConfig {
     /// The robot's footprint in its own frame (x forward, y left), metres.
     pub footprint: Rect,
     /// Extra clearance the swept footprint must keep, metres (covers a few
-    /// centimetres of odometry drift and of motor lag).
+    /// centimetres of odometry drift and of motor lag). A robot already
+    /// inside it is checked with the bare footprint, so it can move off
+    /// (before, it stopped for good: 10 of the 20 stuck robots of seeds 1
+    /// and 1001 in the campaign).
     pub margin: f64,
     /// How far ahead a command is followed, seconds (four control cycles:
     /// 0.6 s and 1.0 s did slightly worse in the campaign, a 5 cm margin
@@ -283,7 +286,20 @@ impl Guard {
     pub fn check(&self, pose: Pose, s: f64, v: f64) -> Verdict {
         let wanted = calc_motor_value(s, v);
         let scene = self.near(pose);
-        if scene.is_clear(&self.config, pose, wanted) {
+        // Already inside the margin (a late contact, a little drift), every
+        // command's first step would "hit" and the robot would stand for
+        // good: the bare footprint is checked instead, so it can still move
+        // off — never into what it knows.
+        let bare = GuardConfig {
+            margin: 0.0,
+            ..self.config
+        };
+        let config = if scene.hits(&self.config, pose) {
+            &bare
+        } else {
+            &self.config
+        };
+        if scene.is_clear(config, pose, wanted) {
             return Verdict {
                 command: wanted,
                 overridden: false,
@@ -302,7 +318,7 @@ impl Guard {
             if best.is_some_and(|(b, _)| b <= c) || cmd == MotorCommand::STOP {
                 return;
             }
-            if scene.is_clear(&self.config, pose, cmd) {
+            if scene.is_clear(config, pose, cmd) {
                 best = Some((c, cmd));
             }
         };
@@ -660,6 +676,27 @@ mod tests {
         let c = back.command;
         assert!(c.left_reverse > c.left_forward || c.right_reverse > c.right_forward);
         assert!(motion(c).0 < 0.0, "backs off: {c:?}");
+    }
+
+    #[test]
+    fn inside_the_margin_it_may_move_off_but_not_closer() {
+        // A known wall 1.5 cm from the left flank: inside the 3 cm margin.
+        let wall = Shape::Rect(Rect::new(v(-1.0, 0.145), v(1.0, 0.4)).unwrap());
+        let g = Guard::new(KnownMap::new([&wall], None), GuardConfig::default());
+        let pose = Pose::new(0.0, 0.0, 0.0);
+        // Along the wall: allowed (with the grown footprint it was refused,
+        // and so was every other command: the robot stopped for good).
+        assert!(!g.check(pose, 0.0, 20.0).overridden);
+        assert!(!g.is_clear(pose, calc_motor_value(0.0, 20.0)));
+        // Turning right swings the left rear corner towards the wall.
+        assert!(g.check(pose, -40.0, 20.0).overridden);
+        // A hard left turn swings the left front corner into it: replaced
+        // by one that does not (on the spot no pivot is clear: stop).
+        let out = g.check(pose, 85.0, 20.0);
+        assert!(out.overridden);
+        assert_ne!(out.command, calc_motor_value(85.0, 20.0));
+        assert_ne!(out.command, MotorCommand::STOP);
+        assert_eq!(g.check(pose, 85.0, 0.0).command, MotorCommand::STOP);
     }
 
     #[test]
