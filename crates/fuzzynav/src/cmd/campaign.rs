@@ -3,6 +3,7 @@
 //! every failure named with the seed that replays it
 //! (`fuzzynav run --campaign-seed S`).
 
+use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::Context;
@@ -62,6 +63,9 @@ pub struct SceneResult {
     pub final_odometry_error_m: f64,
     /// Distance of the true final position from the goal, metres.
     pub goal_error_m: f64,
+    /// For a collision: the part of the robot that touched ("front-left
+    /// corner", "rear", …).
+    pub part: Option<String>,
 }
 
 /// Summary statistics of a series.
@@ -120,8 +124,26 @@ pub struct Report {
     pub goal_error_m: Option<Stats>,
     /// Wall-clock time of the campaign, seconds.
     pub wall_s: f64,
+    /// Failed scenes by outcome (collided, stuck, off-goal, …).
+    pub failures_by_outcome: BTreeMap<String, u64>,
+    /// Collided scenes by the part of the robot that touched first.
+    pub collisions_by_part: BTreeMap<String, u64>,
     /// Every scene that failed, with its seed and cause.
     pub failures: Vec<SceneResult>,
+}
+
+/// How many of `failures` ended each way, and where the collided ones were
+/// touched: the first thing to read when the success rate falls.
+fn tally(failures: &[SceneResult]) -> (BTreeMap<String, u64>, BTreeMap<String, u64>) {
+    let mut by_outcome = BTreeMap::new();
+    let mut by_part = BTreeMap::new();
+    for f in failures {
+        *by_outcome.entry(f.outcome.clone()).or_insert(0) += 1;
+        if let Some(p) = &f.part {
+            *by_part.entry(p.clone()).or_insert(0) += 1;
+        }
+    }
+    (by_outcome, by_part)
 }
 
 /// Run one scene of a campaign (also what `run --campaign-seed` replays).
@@ -137,6 +159,7 @@ pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot, guard: bool) -> SceneRe
         mean_deviation_m: 0.0,
         final_odometry_error_m: 0.0,
         goal_error_m: f64::NAN,
+        part: None,
     };
     let scenario = match scene(seed) {
         Ok(s) => s,
@@ -169,6 +192,10 @@ pub fn run_scene(seed: u64, pilot: &fuzzynav_nav::Pilot, guard: bool) -> SceneRe
         mean_deviation_m: s.mean_deviation_m,
         final_odometry_error_m: s.final_odometry_error_m,
         goal_error_m: s.goal_error_m,
+        part: match &s.outcome {
+            crate::mission::Outcome::Collided { part, .. } => Some(part.clone()),
+            _ => None,
+        },
     }
 }
 
@@ -225,6 +252,8 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
 
     let ok: Vec<&SceneResult> = results.iter().filter(|r| r.reached).collect();
     let pick = |f: fn(&SceneResult) -> f64| Stats::of(ok.iter().map(|r| f(r)).collect());
+    let failures: Vec<SceneResult> = results.iter().filter(|r| !r.reached).cloned().collect();
+    let (failures_by_outcome, collisions_by_part) = tally(&failures);
     let report = Report {
         scenes: args.n,
         seed: args.seed,
@@ -238,7 +267,9 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
         final_odometry_error_m: pick(|r| r.final_odometry_error_m),
         goal_error_m: pick(|r| r.goal_error_m),
         wall_s,
-        failures: results.iter().filter(|r| !r.reached).cloned().collect(),
+        failures_by_outcome,
+        collisions_by_part,
+        failures,
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
@@ -273,6 +304,19 @@ fn print_report(r: &Report) {
     row("final odometry error", &r.final_odometry_error_m, "m");
     row("true goal error", &r.goal_error_m, "m");
     if !r.failures.is_empty() {
+        let list = |m: &BTreeMap<String, u64>| {
+            m.iter()
+                .map(|(k, n)| format!("{k} {n}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        println!(
+            "  failures                 {}",
+            list(&r.failures_by_outcome)
+        );
+        if !r.collisions_by_part.is_empty() {
+            println!("  collisions, touched at   {}", list(&r.collisions_by_part));
+        }
         println!("failures (replay with `fuzzynav run --campaign-seed SEED`):");
         for f in &r.failures {
             println!("  seed {:>8}  {:<10} {}", f.seed, f.outcome, f.cause);
@@ -523,6 +567,34 @@ fn try_scene(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn failures_are_tallied_by_outcome_and_by_the_part_touched() {
+        let r = |outcome: &str, part: Option<&str>| SceneResult {
+            seed: 1,
+            reached: false,
+            outcome: outcome.into(),
+            cause: String::new(),
+            time_s: 0.0,
+            collisions: 0,
+            max_deviation_m: 0.0,
+            mean_deviation_m: 0.0,
+            final_odometry_error_m: 0.0,
+            goal_error_m: 0.0,
+            part: part.map(Into::into),
+        };
+        let (outcomes, parts) = tally(&[
+            r("collided", Some("rear")),
+            r("stuck", None),
+            r("collided", Some("front-left corner")),
+            r("collided", Some("rear")),
+        ]);
+        assert_eq!(outcomes["collided"], 3);
+        assert_eq!(outcomes["stuck"], 1);
+        assert_eq!(parts["rear"], 2);
+        assert_eq!(parts["front-left corner"], 1);
+        assert_eq!(parts.len(), 2);
+    }
 
     #[test]
     fn every_u64_seed_names_a_valid_scene() {
