@@ -16,7 +16,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context};
-use fuzzynav_geom::{Pose, Segment, Shape, ShapeQuery, Vec2};
+use fuzzynav_geom::{Pose, Rect, Segment, Shape, ShapeQuery, Vec2};
 use fuzzynav_nav::{CycleReport, Mode, Navigator, NavigatorConfig, Pilot};
 use fuzzynav_plan::PlanSpace;
 use fuzzynav_sim::Simulator;
@@ -38,9 +38,9 @@ pub struct MissionOptions {
     /// Keep every cycle's row (figures and CSV need it; campaigns do not).
     pub record: bool,
     /// The footprint guard with its remembered infrared contacts
-    /// (`fuzzynav_nav::guard`) and the infrared reflex (`fuzzynav_nav::reflex`),
-    /// all beyond the thesis.
-    /// `false` runs the thesis's pilot alone (`--no-guard`).
+    /// (`fuzzynav_nav::guard`) and the infrared reflex
+    /// (`fuzzynav_nav::reflex`), all beyond the thesis. `false` runs the
+    /// thesis's pilot alone (`--no-guard`).
     pub guard: bool,
 }
 
@@ -170,11 +170,11 @@ impl Outcome {
 }
 
 /// Name the part of the robot's outline nearest `point` (world frame) when
-/// the robot stands at `pose`: front, rear, a flank, or a corner — the
-/// footprint's bounding box cut in three along each axis.
-fn robot_part(scenario: &Scenario, pose: Pose, point: Vec2) -> String {
+/// the robot, whose footprint's bounding box is `bb` (robot frame), stands
+/// at `pose`: front, rear, a flank, or a corner — the box cut in three
+/// along each axis.
+fn robot_part(bb: Rect, pose: Pose, point: Vec2) -> String {
     let local = pose.inverse_transform_point(point);
-    let bb = scenario.robot.footprint.bounding_box();
     let third = |v: f64, lo: f64, hi: f64| {
         let u = (v - lo) / (hi - lo);
         if u < 1.0 / 3.0 {
@@ -415,7 +415,11 @@ impl Mission {
                 at: [c.x, c.y],
                 obstacle: obstacle_name(&self.scenario, &c.obstacle),
                 touched: c.point,
-                part: robot_part(&self.scenario, pose, Vec2::new(c.point[0], c.point[1])),
+                part: robot_part(
+                    self.scenario.robot.footprint.bounding_box(),
+                    pose,
+                    Vec2::new(c.point[0], c.point[1]),
+                ),
             }
         } else if report.arrived {
             let truth = self.sim.true_pose().position();
@@ -1061,5 +1065,21 @@ mod tests {
         );
         scenario.robot.track_width = 0.3;
         assert_eq!(navigator_config(&scenario).odometry.track_separation, 0.3);
+    }
+
+    #[test]
+    fn a_collision_names_the_part_of_the_robot_that_touched() {
+        let bb = Rect::new(Vec2::new(-0.15, -0.13), Vec2::new(0.15, 0.13)).unwrap();
+        // Facing north (+y): the robot's left is west (−x).
+        let pose = Pose::new(2.0, 1.0, std::f64::consts::FRAC_PI_2);
+        let at = |x: f64, y: f64| robot_part(bb, pose, Vec2::new(2.0 + x, 1.0 + y));
+        assert_eq!(at(0.0, 0.15), "front");
+        assert_eq!(at(0.0, -0.15), "rear");
+        assert_eq!(at(-0.13, 0.0), "left flank");
+        assert_eq!(at(0.13, 0.0), "right flank");
+        assert_eq!(at(-0.13, 0.15), "front-left corner");
+        assert_eq!(at(0.13, 0.15), "front-right corner");
+        assert_eq!(at(-0.12, -0.14), "rear-left corner");
+        assert_eq!(at(0.12, -0.14), "rear-right corner");
     }
 }

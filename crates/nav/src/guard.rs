@@ -9,8 +9,9 @@
 //! Why: the pilot sees the world through three pods looking ahead and 30°
 //! to each side from the front corners, with 30° beams. Nothing looks at
 //! the robot's flanks or rear corners, and a face struck more than 30° off
-//! its normal returns no echo (specular reflection), so a small box turned 45° is often felt
-//! only by an infrared detector (0.35 m) when the robot is nearly on it.
+//! its normal returns no echo (specular reflection), so a small box turned
+//! 45° is often felt only by an infrared detector (0.35 m) when the robot
+//! is nearly on it.
 //! The turn the pilot then makes — with these forward-only tracks a pivot
 //! about one track — swings the rear corner through the place the box
 //! was felt, or the path follower, once the box has left every beam, steers
@@ -286,19 +287,7 @@ impl Guard {
     pub fn check(&self, pose: Pose, s: f64, v: f64) -> Verdict {
         let wanted = calc_motor_value(s, v);
         let scene = self.near(pose);
-        // Already inside the margin (a late contact, a little drift), every
-        // command's first step would "hit" and the robot would stand for
-        // good: the bare footprint is checked instead, so it can still move
-        // off — never into what it knows.
-        let bare = GuardConfig {
-            margin: 0.0,
-            ..self.config
-        };
-        let config = if scene.hits(&self.config, pose) {
-            &bare
-        } else {
-            &self.config
-        };
+        let config = &self.checking(&scene, pose);
         if scene.is_clear(config, pose, wanted) {
             return Verdict {
                 command: wanted,
@@ -342,9 +331,27 @@ impl Guard {
         }
     }
 
-    /// Whether `command` keeps the footprint clear over the horizon.
+    /// Whether `command` keeps the footprint clear over the horizon (what
+    /// [`Guard::check`] lets through unchanged).
     pub fn is_clear(&self, pose: Pose, command: MotorCommand) -> bool {
-        self.near(pose).is_clear(&self.config, pose, command)
+        let scene = self.near(pose);
+        scene.is_clear(&self.checking(&scene, pose), pose, command)
+    }
+
+    /// The settings a command at `pose` is checked with. Already inside the
+    /// margin (a late contact, a little drift), every command's first step
+    /// would "hit" and the robot would stand for good: the bare footprint
+    /// is checked instead, so it can still move off — never into what it
+    /// knows.
+    fn checking(&self, scene: &Nearby<'_>, pose: Pose) -> GuardConfig {
+        if scene.hits(&self.config, pose) {
+            GuardConfig {
+                margin: 0.0,
+                ..self.config
+            }
+        } else {
+            self.config
+        }
     }
 
     /// What lies within reach of the robot over the horizon.
@@ -687,7 +694,11 @@ mod tests {
         // Along the wall: allowed (with the grown footprint it was refused,
         // and so was every other command: the robot stopped for good).
         assert!(!g.check(pose, 0.0, 20.0).overridden);
-        assert!(!g.is_clear(pose, calc_motor_value(0.0, 20.0)));
+        assert!(g.is_clear(pose, calc_motor_value(0.0, 20.0)));
+        // Two centimetres further off, outside the margin, the margin holds:
+        // a command that would bring the flank within it is refused.
+        let off = Pose::new(0.0, -0.02, 0.0);
+        assert!(!g.is_clear(off, calc_motor_value(60.0, 20.0)));
         // Turning right swings the left rear corner towards the wall.
         assert!(g.check(pose, -40.0, 20.0).overridden);
         // A hard left turn swings the left front corner into it: replaced

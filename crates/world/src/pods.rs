@@ -44,7 +44,7 @@ pub const TAG_INFRARED_RANGE: f64 = 0.35;
 /// left 15° gaps beside the front cone and nothing looked along the lanes
 /// straight ahead of the corners; on the corners looking 41° out (along
 /// the diagonal) the gaps were 11°; on the corners looking 30° out there
-/// are none. Campaign (docs/benchmarks/nav.md): 94–96 %, 96–97 % and
+/// are none. Campaign (docs/benchmarks/nav.md): 94–96 %, 95–97 % and
 /// 98–99 % of scenes reached.
 pub const TAG_SIDE_POD_ANGLE_DEG: f64 = TAG_BEAM_WIDTH_DEG;
 
