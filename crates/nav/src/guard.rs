@@ -129,6 +129,34 @@ impl KnownMap {
     pub fn is_empty(&self) -> bool {
         self.polygons.is_empty() && self.circles.is_empty() && self.walls.is_none()
     }
+
+    /// Distance along `ray` to the first known surface — an obstacle's
+    /// outline or, from inside a walled arena, its walls — within `limit`
+    /// metres, or `None`.
+    pub fn cast_ray(&self, ray: &Ray, limit: f64) -> Option<f64> {
+        let mut nearest: Option<f64> = None;
+        let mut take = |d: f64| {
+            if nearest.is_none_or(|n| d < n) {
+                nearest = Some(d);
+            }
+        };
+        for poly in &self.polygons {
+            if let Some(h) = poly.cast_ray(ray, limit) {
+                take(h.distance);
+            }
+        }
+        for c in &self.circles {
+            if let Some(h) = c.cast_ray(ray, limit) {
+                take(h.distance);
+            }
+        }
+        if let Some(w) = &self.walls {
+            if let Some(h) = w.cast_ray(ray, limit) {
+                take(h.distance);
+            }
+        }
+        nearest
+    }
 }
 
 /// The guard: the known map, remembered infrared contacts, and the check.

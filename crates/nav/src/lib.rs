@@ -36,6 +36,9 @@
 //!   the pod readings, and a swept-footprint check of every command against
 //!   the downloaded map and those contacts (on by default;
 //!   [`NavigatorConfig::guard`]).
+//! * [`expected`] — beyond the thesis: expected readings from the known
+//!   map; echoes it explains are not shown to the pilot while the robot
+//!   follows its path (on by default; [`NavigatorConfig::map_echoes`]).
 //! * [`reflex`] — beyond the thesis: the infrared reflex, never steering
 //!   towards a side whose infrared detector sees something (on by default;
 //!   [`NavigatorConfig::infrared_reflex`]).
@@ -74,6 +77,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod expected;
 pub mod guard;
 pub mod input;
 pub mod local_map;

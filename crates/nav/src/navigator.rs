@@ -36,6 +36,7 @@ use std::time::Duration;
 use fuzzynav_geom::{Pose, Vec2};
 use fuzzynav_hal::{constants, HalError, MotorCommand, PodReading, RobotIo};
 
+use crate::expected::{self, MapEchoConfig};
 use crate::guard::{Guard, GuardConfig, KnownMap};
 use crate::input::{
     path_inputs, EchoHold, PathInputs, SonarInputs, SonarLayout, DEFAULT_ECHO_HOLD_FALL,
@@ -73,6 +74,13 @@ pub struct NavigatorConfig {
     /// does not, the steering S is held at least this far (0…85) *away*
     /// from that side. `None` drives the pilot's S as it is.
     pub infrared_reflex: Option<f64>,
+    /// Map-explained echoes (beyond the thesis, [`crate::expected`]): while
+    /// the robot follows its path, a pod's echo that the downloaded map
+    /// explains (a known obstacle or wall, which the planned path already
+    /// clears) reads "nothing" to the rule bases. Applied only while the
+    /// footprint guard is on (it keeps the robot off what it is no longer
+    /// shown). `None` feeds every echo to the pilot, as the thesis did.
+    pub map_echoes: Option<MapEchoConfig>,
 }
 
 impl Default for NavigatorConfig {
@@ -87,6 +95,7 @@ impl Default for NavigatorConfig {
             echo_hold_fall: DEFAULT_ECHO_HOLD_FALL,
             guard: Some(GuardConfig::default()),
             infrared_reflex: Some(DEFAULT_INFRARED_REFLEX),
+            map_echoes: Some(MapEchoConfig::default()),
         }
     }
 }
@@ -166,6 +175,9 @@ pub struct CycleReport {
     pub reflex: bool,
     /// The footprint guard replaced the pilot's command this cycle.
     pub guarded: bool,
+    /// How many pods' echoes the known map explained and the pilot was
+    /// not shown this cycle ([`NavigatorConfig::map_echoes`]).
+    pub explained: usize,
     /// Mode after this cycle.
     pub mode: Mode,
     /// The goal has been reached (the motors are stopped).
@@ -187,6 +199,7 @@ pub struct Navigator {
     mounts: Vec<fuzzynav_hal::PodMount>,
     readings: Vec<PodReading>,
     guard: Option<Guard>,
+    map: KnownMap,
     hold: EchoHold,
     homing: bool,
     cycle: u64,
@@ -226,30 +239,40 @@ impl Navigator {
             mounts: Vec::new(),
             readings: Vec::new(),
             guard: config.guard.map(|g| Guard::new(KnownMap::default(), g)),
+            map: KnownMap::default(),
             hold: EchoHold::new(config.echo_hold_fall),
             homing: false,
             cycle: 0,
         })
     }
 
-    /// Give the guard the downloaded map (known obstacles and walls), so
-    /// the robot never sweeps its footprint into what it knows is there.
-    /// Does nothing when the guard is off.
+    /// Give the navigator the downloaded map (known obstacles and walls):
+    /// the guard, so the robot never sweeps its footprint into what it
+    /// knows is there, and the map-explained echoes
+    /// ([`NavigatorConfig::map_echoes`]).
     pub fn with_known_map(mut self, map: KnownMap) -> Navigator {
         if let Some(g) = &mut self.guard {
-            *g = Guard::new(map, *g.config());
+            *g = Guard::new(map.clone(), *g.config());
         }
+        self.map = map;
         self
     }
 
-    /// Carry `old`'s footprint guard — its map and the contacts it has
-    /// felt — over to this navigator (a re-planned path does not make the
-    /// robot forget what it knows). Does nothing when either has none.
+    /// Carry `old`'s downloaded map and footprint guard — with the
+    /// contacts it has felt — over to this navigator (a re-planned path
+    /// does not make the robot forget what it knows). The guard is carried
+    /// only when both have one.
     pub fn keeping_guard_of(mut self, old: &Navigator) -> Navigator {
         if let (Some(mine), Some(theirs)) = (&mut self.guard, &old.guard) {
             *mine = theirs.clone();
         }
+        self.map = old.map.clone();
         self
+    }
+
+    /// The downloaded map the navigator was given.
+    pub fn known_map(&self) -> &KnownMap {
+        &self.map
     }
 
     /// The footprint guard, when on.
@@ -328,7 +351,6 @@ impl Navigator {
             touching |= slot.tactile;
             infrared |= slot.infrared;
         }
-        let (left_sees, right_sees) = layout.infrared_sides(&self.readings);
         if let Some(g) = &mut self.guard {
             g.observe(pose, time.as_secs_f64(), &self.mounts, &self.readings);
             let c = g.config();
@@ -338,6 +360,40 @@ impl Navigator {
                 }
             }
         }
+        // Beyond the thesis: echoes the known map explains are not shown to
+        // the pilot while it follows its path.
+        let mut explained = 0;
+        // Only with the guard, which keeps the robot off the known surfaces
+        // the pilot is no longer shown.
+        let echo_config = self.config.map_echoes.filter(|_| self.guard.is_some());
+        if let (Some(c), false) = (&echo_config, self.map.is_empty()) {
+            let (from, to) = self.segment_ends();
+            let p = path_inputs(pose, from, to);
+            if self.mode != Mode::Arrived && expected::on_path(c, p.offset_m, p.a_deg) {
+                let ir_range = self
+                    .guard
+                    .as_ref()
+                    .map_or(DEFAULT_INFRARED_RANGE, |g| g.config().infrared_range);
+                for (m, r) in self.mounts.iter().zip(self.readings.iter_mut()) {
+                    if r.sonar <= SILENT && !r.infrared {
+                        continue;
+                    }
+                    let known = expected::expected_range(
+                        &self.map,
+                        pose,
+                        m,
+                        c.rays,
+                        c.heading_slack_deg.to_radians(),
+                    );
+                    if expected::explained(r.sonar, r.infrared, known, ir_range, c.tolerance) {
+                        r.sonar = 0;
+                        r.infrared = false;
+                        explained += 1;
+                    }
+                }
+            }
+        }
+        let (left_sees, right_sees) = layout.infrared_sides(&self.readings);
         self.hold.apply(&mut self.readings);
         let sonar = layout.inputs(&self.readings);
 
@@ -358,6 +414,7 @@ impl Navigator {
                 motors: self.command,
                 reflex: false,
                 guarded: false,
+                explained,
                 mode: Mode::Arrived,
                 arrived: true,
             }
@@ -413,6 +470,7 @@ impl Navigator {
                 motors: self.command,
                 reflex,
                 guarded,
+                explained,
                 mode: self.mode,
                 arrived: false,
             }
@@ -476,6 +534,12 @@ impl Navigator {
     }
 }
 
+/// Infrared range assumed when the guard (which knows the robot's) is off:
+/// the Tag robot's 0.35 m.
+const DEFAULT_INFRARED_RANGE: f64 = 0.35;
+/// A sonar reading at or below this hears nothing worth explaining.
+const SILENT: u8 = 10;
+
 fn dist(a: Vec2, b: Vec2) -> f64 {
     (a.x - b.x).hypot(a.y - b.y)
 }
@@ -513,6 +577,9 @@ mod tests {
         sonar: [u8; 3],
         infrared: [bool; 3],
         time: Duration,
+        /// A wall across the world at this x, heard by the sonars at the
+        /// mid-band reading of table 1 (overrides `sonar`).
+        wall_x: Option<f64>,
     }
 
     impl FakeRobot {
@@ -533,6 +600,7 @@ mod tests {
                 sonar: [6; 3],
                 infrared: [false; 3],
                 time: Duration::ZERO,
+                wall_x: None,
             }
         }
 
@@ -547,6 +615,23 @@ mod tests {
             &self.mounts
         }
         fn read_pod(&mut self, index: usize) -> Result<PodReading, HalError> {
+            if let Some(x) = self.wall_x {
+                let m = self.mounts[index];
+                let (s, c) = self.pose.theta.sin_cos();
+                let px = self.pose.x + c * m.x - s * m.y;
+                let along = (self.pose.theta + m.direction).cos();
+                let range = if along > 1e-6 {
+                    (x - px) / along
+                } else {
+                    f64::INFINITY
+                };
+                self.sonar[index] = if range <= m.max_range {
+                    let (lo, hi) = crate::local_map::reading_band(range.max(0.0));
+                    (0.5 * (lo + hi)).round() as u8
+                } else {
+                    6
+                };
+            }
             Ok(PodReading {
                 sonar: self.sonar[index],
                 infrared: self.infrared[index],
@@ -629,6 +714,94 @@ mod tests {
                 Some(_) => {
                     assert!(right > left, "turns left, away: {:?}", r.motors);
                     assert!(r.reflex);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn an_echo_the_map_explains_is_not_avoided_while_the_robot_follows_its_path() {
+        use crate::guard::KnownMap;
+        use fuzzynav_geom::Rect;
+        // A walled 8 × 3 m corridor; the goal 0.3 m in front of the end
+        // wall; the robot on the path 0.4 m short of the goal, its front
+        // pod 0.6 m from the wall, which it hears (255: within 0.62 m).
+        let corridor = Rect::new(v(0.0, 0.0), v(8.0, 3.0)).unwrap();
+        let hall = Rect::new(v(0.0, -10.0), v(20.0, 10.0)).unwrap();
+        let path = [v(1.0, 1.5), v(7.7, 1.5)];
+        let first_cycle = |start: Pose, config: NavigatorConfig, walls: Rect| {
+            let mut nav = Navigator::new(Pilot::thesis(), &path, start, config)
+                .unwrap()
+                .with_known_map(KnownMap::new([], Some(walls)));
+            let mut robot = FakeRobot::new(start);
+            robot.sonar = [6, 255, 6];
+            nav.step(&mut robot).unwrap()
+        };
+        let on = Pose::new(7.3, 1.5, 0.0);
+        let cfg = NavigatorConfig::default();
+        // Explained: the pilot is shown nothing ahead and drives on.
+        let r = first_cycle(on, cfg, corridor);
+        assert_eq!(r.explained, 1);
+        assert_eq!(r.sonar.df, 0.0);
+        assert!(r.pilot.k < 0.05 && r.pilot.v > 25.0, "{:?}", r.pilot);
+        // The thesis's pilot (setting off) hears the wall and stops.
+        let thesis = NavigatorConfig {
+            map_echoes: None,
+            ..cfg
+        };
+        let r = first_cycle(on, thesis, corridor);
+        assert_eq!(r.explained, 0);
+        assert!(r.pilot.k > 0.9 && r.pilot.v < 5.0, "{:?}", r.pilot);
+        // The same echo with the nearest known wall 8 m away is something
+        // the map does not hold: avoided.
+        let r = first_cycle(on, cfg, hall);
+        assert_eq!(r.explained, 0);
+        assert!(r.pilot.k > 0.9, "{:?}", r.pilot);
+        // Off the path (0.5 m aside) the path's clearance no longer
+        // protects the robot: the wall is avoided as ever.
+        let r = first_cycle(Pose::new(7.3, 2.0, 0.0), cfg, corridor);
+        assert_eq!(r.explained, 0);
+        assert!(r.pilot.k > 0.9, "{:?}", r.pilot);
+        // Without the guard, nothing keeps a drifting robot off what it is
+        // not shown: every echo goes to the pilot.
+        let bare = NavigatorConfig { guard: None, ..cfg };
+        let r = first_cycle(on, bare, corridor);
+        assert_eq!(r.explained, 0);
+        assert!(r.pilot.k > 0.9, "{:?}", r.pilot);
+    }
+
+    #[test]
+    fn a_goal_half_a_metre_before_a_known_wall_is_reached() {
+        use crate::guard::KnownMap;
+        use fuzzynav_geom::Rect;
+        // Closed loop: a walled 8 × 3 m corridor, the goal 0.5 m in front of
+        // the end wall, which the front sonar hears. The thesis's pilot
+        // turns away from the echo and never arrives; with the map
+        // explained it drives on to the goal.
+        let corridor = Rect::new(v(0.0, 0.0), v(8.0, 3.0)).unwrap();
+        let path = [v(1.0, 1.5), v(7.5, 1.5)];
+        let start = Pose::new(1.0, 1.5, 0.0);
+        for map_echoes in [None, Some(MapEchoConfig::default())] {
+            let config = NavigatorConfig {
+                map_echoes,
+                ..NavigatorConfig::default()
+            };
+            let mut nav = Navigator::new(Pilot::thesis(), &path, start, config)
+                .unwrap()
+                .with_known_map(KnownMap::new([], Some(corridor)));
+            let mut robot = FakeRobot::new(start);
+            robot.wall_x = Some(8.0);
+            let reports = drive(&mut nav, &mut robot, 600);
+            let heard = reports.iter().any(|r| r.explained > 0);
+            match map_echoes {
+                None => {
+                    assert!(!nav.arrived() && !heard);
+                    assert!(robot.pose.x < 7.3, "{:?}", robot.pose);
+                }
+                Some(_) => {
+                    assert!(nav.arrived() && heard, "{:?}", robot.pose);
+                    assert!((robot.pose.x - 7.5).hypot(robot.pose.y - 1.5) < 0.25);
+                    assert!(robot.pose.x < 7.85, "into the wall: {:?}", robot.pose);
                 }
             }
         }
