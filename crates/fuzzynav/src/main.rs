@@ -1,17 +1,11 @@
 //! `fuzzynav`: the command-line front end.
 //!
-//! A thin layer: it parses arguments, wires the library crates together and
-//! prints. Each subcommand lives in its own module under `cmd/`.
+//! A thin layer: it parses arguments, calls the library crates and prints.
+//! Each subcommand lives in its own module under `cmd/`; what a subcommand
+//! does lives in a library (`fuzzynav-mission`, `fuzzynav-station`,
+//! `fuzzynav-gui`, `fuzzynav-figure`, …), so other front ends can do it too.
 
 mod cmd;
-mod figure;
-mod files;
-mod fuzzy_plot;
-mod gui;
-mod mission;
-mod plan_figure;
-mod run_figure;
-mod scene_figure;
 
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 

@@ -4,16 +4,12 @@
 //! struct and `run_*` function; to add one, add a variant and a match arm.
 
 use anyhow::{bail, Context};
-use fuzzynav_geom::Vec2;
+use fuzzynav_mission::bench::{build_profile, PlannersBench};
 use fuzzynav_plan::anyangle::AnyAngleMap;
-use fuzzynav_plan::bridge;
 use fuzzynav_plan::budget::Budget;
 use fuzzynav_plan::grid_search::GridSearch;
 use fuzzynav_plan::movingai;
-use fuzzynav_plan::planner::{build_planner, PlannerKind};
-use fuzzynav_plan::scenes::{self, SceneKind};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use fuzzynav_plan::scenes::SceneKind;
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -268,14 +264,6 @@ fn print_mismatches(v: &serde_json::Value) {
     }
 }
 
-pub(crate) fn build_profile() -> &'static str {
-    if cfg!(debug_assertions) {
-        "debug"
-    } else {
-        "release"
-    }
-}
-
 /// Print as JSON or as text, then fail (non-zero exit) if there were
 /// mismatches, so the command can gate CI.
 fn report(
@@ -324,92 +312,18 @@ pub struct PlannersArgs {
     pub json: bool,
 }
 
-struct Trial {
-    kind: SceneKind,
-    solvable: bool,
-    optimum: Option<f64>,
-    /// Per planner: length or error class, seconds.
-    results: Vec<(Result<f64, String>, f64)>,
-}
-
-fn error_class(e: &fuzzynav_plan::PlanError) -> String {
-    use fuzzynav_plan::warren::WarrenFailure as W;
-    use fuzzynav_plan::PlanError as E;
-    match e {
-        E::NoPath { .. } => "no path".into(),
-        E::Budget { .. } => "budget".into(),
-        E::LocalMinimum { .. } => "local minimum".into(),
-        E::Warren(W::Converged { .. }) => "converged".into(),
-        E::Warren(W::Cycle { .. }) => "cycle".into(),
-        E::Warren(W::GoalBlocked { .. }) => "goal blocked".into(),
-        E::Warren(W::TooManyGoals { .. }) => "too many goals".into(),
-        E::CollidingPath { .. } => "colliding path withheld".into(),
-        other => other.to_string(),
-    }
-}
-
-fn free_point_near(
-    space: &fuzzynav_plan::PlanSpace,
-    p: Vec2,
-    rng: &mut ChaCha8Rng,
-) -> Option<Vec2> {
-    if space.is_point_free(p) {
-        return Some(p);
-    }
-    let b = space.bounds();
-    for k in 0..400 {
-        let r = 0.05 * (k as f64 + 1.0);
-        let q = p + Vec2::new(rng.gen_range(-r..r), rng.gen_range(-r..r));
-        let q = Vec2::new(q.x.clamp(b.min.x, b.max.x), q.y.clamp(b.min.y, b.max.y));
-        if space.is_point_free(q) {
-            return Some(q);
-        }
-    }
-    None
-}
-
-fn percentile(sorted: &[f64], p: f64) -> f64 {
-    if sorted.is_empty() {
-        return f64::NAN;
-    }
-    sorted[((sorted.len() - 1) as f64 * p).round() as usize]
-}
-
 fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
     if let Some(f) = &a.plot {
-        crate::figure::check_figure(f, "--plot")?;
+        fuzzynav_figure::save::check_figure(f, "--plot")?;
     }
-    if a.n == 0 {
-        bail!("--n must be at least 1");
-    }
-    for (flag, v) in [("--growth", a.growth), ("--merge-gap", a.merge_gap)] {
-        if !(v.is_finite() && v >= 0.0) {
-            bail!(
-                "{flag} must be a length ≥ 0 in metres, got {}",
-                fuzzynav_world::number::num(v)
-            );
-        }
-    }
-    let params = |kind: PlannerKind| -> Vec<(String, f64)> {
-        let mut p = vec![("time_limit".to_string(), a.time_limit)];
-        match kind {
-            PlannerKind::Grid | PlannerKind::Theta => p.push(("resolution".into(), a.resolution)),
-            PlannerKind::Quadtree => p.push(("min_cell".into(), a.resolution)),
-            _ => {}
-        }
-        p
+    let bench = PlannersBench {
+        n: a.n,
+        seed: a.seed,
+        growth: a.growth,
+        merge_gap: a.merge_gap,
+        resolution: a.resolution,
+        time_limit: a.time_limit,
     };
-    let planners = PlannerKind::ALL
-        .iter()
-        .map(|&k| build_planner(k, &params(k)))
-        .collect::<Result<Vec<_>, _>>()?;
-    let vis = PlannerKind::ALL
-        .iter()
-        .position(|k| *k == PlannerKind::Visibility)
-        .expect("listed");
-    let mut rng = ChaCha8Rng::seed_from_u64(a.seed);
-    let mut trials = Vec::with_capacity(a.n);
-    let mut skipped = 0usize;
     let progress = indicatif::ProgressBar::new(a.n as u64);
     progress.set_style(
         indicatif::ProgressStyle::with_template(
@@ -417,102 +331,12 @@ fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
         )
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
-    for i in 0..a.n {
-        progress.inc(1);
-        let kind = SceneKind::ALL[i % SceneKind::ALL.len()];
-        let count = rng.gen_range(1..=100);
-        let scene = scenes::generate(kind, count, rng.gen());
-        let (cspace, space) = bridge::space_from_obstacles(
-            &scene.obstacles,
-            scenes::arena(&scene),
-            a.growth,
-            a.merge_gap,
-        )
-        .with_context(|| {
-            format!(
-                "scene {i} ({}): building the configuration space",
-                kind.name()
-            )
-        })?;
-        let (Some(start), Some(goal)) = (
-            free_point_near(&space, scene.start, &mut rng),
-            free_point_near(&space, scene.goal, &mut rng),
-        ) else {
-            skipped += 1;
-            continue;
-        };
-        let mut results = Vec::with_capacity(planners.len());
-        for p in &planners {
-            let t0 = Instant::now();
-            let r = p.plan(&cspace, start, goal);
-            let dt = t0.elapsed().as_secs_f64();
-            results.push((r.map(|p| p.length).map_err(|e| error_class(&e)), dt));
-        }
-        let optimum = results[vis].0.as_ref().ok().copied();
-        let solvable = optimum.is_some() || !matches!(&results[vis].0, Err(c) if c == "no path");
-        trials.push(Trial {
-            kind,
-            solvable,
-            optimum,
-            results,
-        });
-    }
+    let v = fuzzynav_mission::bench::planners(&bench, &mut || progress.inc(1))?;
     progress.finish_and_clear();
-    let mut per_planner = Vec::new();
-    for (pi, &pk) in PlannerKind::ALL.iter().enumerate() {
-        let solvable: Vec<&Trial> = trials.iter().filter(|t| t.solvable).collect();
-        let ok = solvable.iter().filter(|t| t.results[pi].0.is_ok()).count();
-        let unsolvable: Vec<&Trial> = trials.iter().filter(|t| !t.solvable).collect();
-        let proved = unsolvable
-            .iter()
-            .filter(|t| matches!(&t.results[pi].0, Err(c) if c == "no path"))
-            .count();
-        let mut ratios: Vec<f64> = trials
-            .iter()
-            .filter_map(|t| match (&t.results[pi].0, t.optimum) {
-                (Ok(l), Some(o)) if o > 0.0 => Some(l / o),
-                _ => None,
-            })
-            .collect();
-        ratios.sort_by(f64::total_cmp);
-        let mut times: Vec<f64> = trials.iter().map(|t| t.results[pi].1 * 1e3).collect();
-        times.sort_by(f64::total_cmp);
-        let mut failures = std::collections::BTreeMap::<String, usize>::new();
-        for t in trials.iter().filter(|t| t.solvable) {
-            if let Err(c) = &t.results[pi].0 {
-                *failures.entry(c.clone()).or_default() += 1;
-            }
-        }
-        let by_kind: serde_json::Map<String, serde_json::Value> = SceneKind::ALL
-            .iter()
-            .map(|&k| {
-                let ts: Vec<&&Trial> = solvable.iter().filter(|t| t.kind == k).collect();
-                let ok = ts.iter().filter(|t| t.results[pi].0.is_ok()).count();
-                let rate = if ts.is_empty() {
-                    f64::NAN
-                } else {
-                    ok as f64 / ts.len() as f64
-                };
-                (k.name().to_string(), json!(rate))
-            })
-            .collect();
-        per_planner.push(json!({
-            "planner": pk.name(),
-            "success_rate": if solvable.is_empty() { f64::NAN } else { ok as f64 / solvable.len() as f64 },
-            "success_by_scene": by_kind,
-            "no_path_proved": format!("{proved}/{}", unsolvable.len()),
-            "length_ratio": {"mean": if ratios.is_empty() { f64::NAN } else { ratios.iter().sum::<f64>() / ratios.len() as f64 },
-                             "median": percentile(&ratios, 0.5), "p95": percentile(&ratios, 0.95), "max": percentile(&ratios, 1.0)},
-            "time_ms": {"p50": percentile(&times, 0.5), "p90": percentile(&times, 0.9), "p99": percentile(&times, 0.99), "max": percentile(&times, 1.0)},
-            "failures": failures,
-        }));
-    }
-    let solvable = trials.iter().filter(|t| t.solvable).count();
-    let v = json!({
-        "benchmark": "planners", "scenes": trials.len(), "skipped_no_free_start_or_goal": skipped,
-        "solvable": solvable, "seed": a.seed, "growth": a.growth, "resolution": a.resolution,
-        "build": build_profile(), "planners": per_planner,
-    });
+    let per_planner = v["planners"].as_array().cloned().unwrap_or_default();
+    let scenes = v["scenes"].as_u64().unwrap_or(0);
+    let solvable = v["solvable"].as_u64().unwrap_or(0);
+    let skipped = v["skipped_no_free_start_or_goal"].as_u64().unwrap_or(0);
     if let Some(f) = &a.plot {
         let cats: Vec<String> = SceneKind::ALL
             .iter()
@@ -528,19 +352,17 @@ fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
                     .collect();
                 (
                     p["planner"].as_str().unwrap_or("?").to_string(),
-                    crate::plan_figure::COLORS[i],
+                    fuzzynav_figure::plan::COLORS[i],
                     vals,
                 )
             })
             .collect();
         let title = format!(
             "Planner success rate by scene kind ({} scenes, seed {}, growth {} m)",
-            trials.len(),
-            a.seed,
-            a.growth
+            scenes, a.seed, a.growth
         );
-        crate::figure::save(
-            &crate::plan_figure::bar_chart(&title, &cats, &series, 100.0, "%"),
+        fuzzynav_figure::save::save(
+            &fuzzynav_figure::plan::bar_chart(&title, &cats, &series, 100.0, "%"),
             f,
         )?;
     }
@@ -550,7 +372,7 @@ fn run_planners(a: PlannersArgs) -> anyhow::Result<()> {
     }
     println!(
         "{} scenes ({} solvable, {} skipped: no free start/goal), seed {}, growth {} m, resolution {} m, {} build",
-        trials.len(),
+        scenes,
         solvable,
         skipped,
         a.seed,

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 
-use crate::mission::{Mission, MissionOptions};
+use fuzzynav_mission::{Mission, MissionOptions};
 
 /// The thesis experiments, as shipped in `scenarios/`.
 pub const THESIS_SCENARIOS: [(&str, &str); 10] = [
@@ -66,8 +66,8 @@ pub struct FiguresArgs {
 
 /// Run the subcommand.
 pub fn run(args: FiguresArgs) -> anyhow::Result<()> {
-    crate::files::check_out_dir(&args.out, "--out")?;
-    let pilot = crate::mission::load_pilot(args.controller.as_deref())?;
+    fuzzynav_figure::files::check_out_dir(&args.out, "--out")?;
+    let pilot = fuzzynav_mission::load_pilot(args.controller.as_deref())?;
     // Plan every scenario first: a broken one stops the command before any
     // figure is written.
     let mut missions = Vec::new();
@@ -87,8 +87,9 @@ pub fn run(args: FiguresArgs) -> anyhow::Result<()> {
     let mut failed = Vec::new();
     for mut m in missions {
         m.run_to_end(|_| {})?;
-        let svg = crate::run_figure::svg(&m);
-        let [svg_path, png_path] = crate::figure::save_svg_and_png(&svg, &args.out.join(m.name()))?;
+        let svg = fuzzynav_mission::run_svg(&m);
+        let [svg_path, png_path] =
+            fuzzynav_figure::save::save_svg_and_png(&svg, &args.out.join(m.name()))?;
         let s = m.summary();
         println!(
             "{:<26} {:<40} {} {}",

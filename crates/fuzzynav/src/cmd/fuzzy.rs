@@ -1,11 +1,11 @@
 //! `fuzzynav fuzzy ...`: evaluate, check against a dataset, convert and
 //! plot fuzzy engines in any of the three formats (FCL, FIS, FLL).
 
-use crate::figure;
-use crate::fuzzy_plot::{self, CurveShape, SurfacePlot, TermCurve, VariablePlot};
 use anyhow::{bail, Context};
+use fuzzynav_figure::fuzzy as fuzzy_plot;
+use fuzzynav_figure::save as figure;
 use fuzzynav_fuzzy::fld::relative_error;
-use fuzzynav_fuzzy::{fcl, Engine, Format, Term};
+use fuzzynav_fuzzy::{fcl, Engine, Format};
 use std::path::{Path, PathBuf};
 
 /// The `fuzzy` subcommands.
@@ -105,7 +105,7 @@ fn load(path: &Path) -> anyhow::Result<Engine> {
             path.display()
         );
     };
-    let text = crate::files::read_text(path, "engine")?;
+    let text = fuzzynav_figure::files::read_text(path, "engine")?;
     let engine = fuzzynav_fuzzy::load_str(&text, format)
         .map_err(|e| anyhow::anyhow!("{}:{e}", path.display()))?;
     for (kind, n) in [
@@ -197,7 +197,7 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
         bail!("--tolerance must be a number ≥ 0");
     }
     let mut engine = load(&args.engine)?;
-    let text = crate::files::read_text(&args.data, "dataset")?;
+    let text = fuzzynav_figure::files::read_text(&args.data, "dataset")?;
     // `file:line:column:` as every other message that points into a file.
     let data = fuzzynav_fuzzy::fld::parse(&text).map_err(|e| {
         anyhow::anyhow!(
@@ -302,7 +302,7 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
 }
 
 fn convert(args: ConvertArgs) -> anyhow::Result<()> {
-    crate::files::check_out_file(&args.output, "OUTPUT")?;
+    fuzzynav_figure::files::check_out_file(&args.output, "OUTPUT")?;
     let engine = load(&args.input)?;
     let Some(format) = Format::from_path(&args.output) else {
         bail!(
@@ -342,7 +342,7 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
         },
         None => PathBuf::from(args.file.file_stem().unwrap_or_default()),
     };
-    crate::files::check_out_file(&stem.with_extension("svg"), "--out")?;
+    fuzzynav_figure::files::check_out_file(&stem.with_extension("svg"), "--out")?;
     // Validate everything before drawing or writing anything.
     let surface = match &args.surface {
         Some(names) => {
@@ -353,7 +353,14 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
                 bail!("--samples must be between 2 and 1000");
             }
             let held = assignments(&engine, &args.set)?;
-            Some(surface(&mut engine, x, y, z, args.samples, &held)?)
+            Some(fuzzy_plot::surface(
+                &mut engine,
+                x,
+                y,
+                z,
+                args.samples,
+                &held,
+            )?)
         }
         None => {
             if !args.set.is_empty() {
@@ -367,7 +374,7 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
     } else {
         engine.name().to_string()
     };
-    let variables = variable_plots(&engine);
+    let variables = fuzzy_plot::variable_plots(&engine);
     let svg = fuzzy_plot::memberships_svg(&format!("{title}: membership functions"), &variables);
     let mut written = figure::save_svg_and_png(&svg, &stem)?.to_vec();
     if let Some(s) = surface {
@@ -382,140 +389,4 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
         println!("wrote {}", p.display());
     }
     Ok(())
-}
-
-fn sample_term(term: &Term, height: f64, min: f64, max: f64) -> CurveShape {
-    match term {
-        Term::Singleton { value } => CurveShape::Spike { x: *value, height },
-        Term::Constant { value } => CurveShape::Spike { x: *value, height },
-        Term::Linear { .. } => CurveShape::Unplottable("linear function of the inputs".to_string()),
-        Term::Function(f) if !f.variables().is_empty() => {
-            CurveShape::Unplottable(format!("function of other variables: {}", f.text()))
-        }
-        _ => {
-            let n = 400;
-            let mut xs: Vec<f64> = (0..=n)
-                .map(|i| min + (max - min) * i as f64 / n as f64)
-                .collect();
-            // Corners of piece-wise linear shapes exactly.
-            for p in term.parameters() {
-                if p > min && p < max {
-                    xs.push(p);
-                }
-            }
-            xs.sort_by(f64::total_cmp);
-            xs.dedup();
-            CurveShape::Line(
-                xs.into_iter()
-                    .map(|x| (x, height * term.membership(x)))
-                    .collect(),
-            )
-        }
-    }
-}
-
-fn variable_plots(engine: &Engine) -> Vec<VariablePlot> {
-    let mut plots = Vec::new();
-    let mut add = |name: &str,
-                   role: &'static str,
-                   min: f64,
-                   max: f64,
-                   terms: &[fuzzynav_fuzzy::NamedTerm]| {
-        plots.push(VariablePlot {
-            name: name.to_string(),
-            role,
-            min,
-            max,
-            terms: terms
-                .iter()
-                .map(|t| TermCurve {
-                    name: t.name.clone(),
-                    shape: sample_term(&t.term, t.height, min, max),
-                })
-                .collect(),
-        });
-    };
-    for v in engine.inputs() {
-        add(&v.name, "input", v.minimum, v.maximum, &v.terms);
-    }
-    for v in engine.outputs() {
-        add(&v.name, "output", v.minimum, v.maximum, &v.terms);
-    }
-    plots
-}
-
-fn surface(
-    engine: &mut Engine,
-    x: &str,
-    y: &str,
-    z: &str,
-    samples: usize,
-    held: &[(usize, f64)],
-) -> anyhow::Result<SurfacePlot> {
-    let names: Vec<String> = engine.inputs().iter().map(|v| v.name.clone()).collect();
-    let find = |name: &str| {
-        engine.input_index(name).with_context(|| {
-            format!(
-                "--surface: the engine has no input `{name}` (inputs: {})",
-                names.join(", ")
-            )
-        })
-    };
-    let xi = find(x)?;
-    let yi = find(y)?;
-    if xi == yi {
-        bail!("--surface: X and Y must be two different inputs");
-    }
-    let Some(zi) = engine.output_index(z) else {
-        let outputs: Vec<&str> = engine.outputs().iter().map(|v| v.name.as_str()).collect();
-        bail!(
-            "--surface: the engine has no output `{z}` (outputs: {})",
-            outputs.join(", ")
-        );
-    };
-    let axis = |i: usize| {
-        let v = &engine.inputs()[i];
-        (0..samples)
-            .map(|k| v.minimum + (v.maximum - v.minimum) * k as f64 / (samples - 1) as f64)
-            .collect::<Vec<f64>>()
-    };
-    let xs = axis(xi);
-    let ys = axis(yi);
-    let mut inputs: Vec<f64> = engine
-        .inputs()
-        .iter()
-        .map(|v| (v.minimum + v.maximum) / 2.0)
-        .collect();
-    for &(i, v) in held {
-        if i == xi || i == yi {
-            bail!("--set {}: that input is an axis of the surface", names[i]);
-        }
-        inputs[i] = v;
-    }
-    let held_names: Vec<(String, f64)> = (0..inputs.len())
-        .filter(|&i| i != xi && i != yi)
-        .map(|i| (names[i].clone(), inputs[i]))
-        .collect();
-    let mut outputs = vec![0.0; engine.outputs().len()];
-    let mut grid = Vec::with_capacity(ys.len());
-    for &yv in &ys {
-        let mut row = Vec::with_capacity(xs.len());
-        for &xv in &xs {
-            inputs[xi] = xv;
-            inputs[yi] = yv;
-            engine.reset();
-            engine.evaluate(&inputs, &mut outputs)?;
-            row.push(outputs[zi]);
-        }
-        grid.push(row);
-    }
-    Ok(SurfacePlot {
-        x_name: x.to_string(),
-        y_name: y.to_string(),
-        z_name: z.to_string(),
-        xs,
-        ys,
-        z: grid,
-        held: held_names,
-    })
 }

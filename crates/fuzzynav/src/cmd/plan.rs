@@ -2,9 +2,9 @@
 //! planner (or all of them) and print way-points, length and planning time;
 //! optionally draw the result.
 
-use crate::plan_figure;
-use crate::scene_figure::{SceneFigure, Style};
 use anyhow::{bail, Context};
+use fuzzynav_figure::plan as plan_figure;
+use fuzzynav_figure::scene::{SceneFigure, Style};
 use fuzzynav_geom::Vec2;
 use fuzzynav_plan::cspace::ConfigSpace;
 use fuzzynav_plan::planner::{parameter_names, planner_from_settings, PlannerKind};
@@ -92,7 +92,7 @@ fn planner_for(
 pub fn run(args: PlanArgs) -> anyhow::Result<()> {
     let scenario = Scenario::load(&args.scenario)?;
     if let Some(f) = &args.svg {
-        crate::figure::check_figure(f, "--svg")?;
+        fuzzynav_figure::save::check_figure(f, "--svg")?;
     }
     let sets = parse_sets(&args.set)?;
     let kinds: Vec<PlannerKind> = if args.all {
@@ -127,7 +127,7 @@ pub fn run(args: PlanArgs) -> anyhow::Result<()> {
     print_outcomes(&args, &scenario, &outcomes)?;
     if let Some(f) = &args.svg {
         let svg = figure(&scenario, &cspace, &outcomes);
-        crate::figure::save(&svg, f)?;
+        fuzzynav_figure::save::save(&svg, f)?;
         if !args.json {
             println!("figure written to {}", f.display());
         }

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 
-use crate::mission::{self, Mission, MissionOptions};
+use fuzzynav_mission::{self as mission, Mission, MissionOptions};
 
 /// Arguments of this subcommand.
 #[derive(clap::Args)]
@@ -56,7 +56,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     // Everything that can be wrong with the input fails here, before any
     // file is written.
     let mut mission = Mission::new(&scenario, &name, pilot, options)?;
-    crate::files::check_out_dir(&args.out, "--out")?;
+    fuzzynav_figure::files::check_out_dir(&args.out, "--out")?;
     if args.replan {
         mission.enable_replanning()?;
     }

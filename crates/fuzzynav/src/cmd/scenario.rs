@@ -4,8 +4,8 @@
 //! Both validate the whole file first; nothing is written for a file that
 //! does not pass.
 
-use crate::scene_figure::SceneFigure;
 use anyhow::{bail, Context};
+use fuzzynav_figure::scene::SceneFigure;
 use fuzzynav_plan::cspace::{ConfigSpace, Nearby};
 use fuzzynav_world::number::num;
 use fuzzynav_world::Scenario;
@@ -171,7 +171,7 @@ pub fn check(args: CheckArgs) -> anyhow::Result<()> {
 
 /// Draw a scenario.
 pub fn draw(args: DrawArgs) -> anyhow::Result<()> {
-    crate::figure::check_figure(&args.out, "--out")?;
+    fuzzynav_figure::save::check_figure(&args.out, "--out")?;
     if let Some(k) = args.scale {
         if !(k.is_finite() && k > 0.0) {
             bail!(
@@ -196,7 +196,7 @@ pub fn draw(args: DrawArgs) -> anyhow::Result<()> {
         }
         fig = fig.with_scale(k);
     }
-    crate::figure::save(&fig.to_svg(), &args.out)?;
+    fuzzynav_figure::save::save(&fig.to_svg(), &args.out)?;
     println!("wrote {}", args.out.display());
     Ok(())
 }

@@ -8,9 +8,9 @@ use super::drive::MissionDrive;
 use super::link::LinkDrive;
 use super::protocol::{PlanMsg, Scene, ServerMsg};
 use super::scene::{scene_of, to_scenario};
-use crate::mission::{load_pilot, plan_path, plan_space};
 use anyhow::Context;
 use fuzzynav_geom::Vec2;
+use fuzzynav_mission::{load_pilot, plan_path, plan_space};
 use fuzzynav_nav::Pilot;
 use fuzzynav_plan::PlanSpace;
 use fuzzynav_world::{PlannerKind, Scenario};
@@ -36,8 +36,8 @@ pub fn plan_msg(s: &Scenario, space: &PlanSpace, path: &[Vec2], millis: f64) -> 
     }
 }
 
-/// Plan as a run does ([`crate::mission::plan_space`] and
-/// [`crate::mission::plan_path`]: start, way-points, goal).
+/// Plan as a run does ([`fuzzynav_mission::plan_space`] and
+/// [`fuzzynav_mission::plan_path`]: start, way-points, goal).
 pub fn plan_scenario(s: &Scenario) -> Result<PlanMsg, String> {
     let t0 = Instant::now();
     let space = plan_space(s).map_err(|e| format!("{e:#}"))?;
@@ -93,7 +93,7 @@ impl Engine {
                  pass a scenario file",
             )?,
         };
-        let text = crate::files::read_text(&path, "scenario")?;
+        let text = fuzzynav_figure::files::read_text(&path, "scenario")?;
         let scenario = Scenario::from_toml_str(&text, &path.display().to_string())
             .map_err(|e| anyhow::anyhow!("{e}"))?;
         Ok((
@@ -193,7 +193,7 @@ impl Backend for Engine {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gui::protocol::{Obstacle, PoseMsg, ShapeMsg};
+    use crate::protocol::{Obstacle, PoseMsg, ShapeMsg};
 
     #[test]
     fn opens_the_default_scenario() {

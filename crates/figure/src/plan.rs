@@ -1,8 +1,8 @@
 //! Figures of planning results: several scene figures (one per planner,
-//! drawn with [`crate::scene_figure::SceneFigure`]) side by side, and the
+//! drawn with [`crate::scene::SceneFigure`]) side by side, and the
 //! planner benchmark's bar chart. Plain SVG text, saved by `figure::save`.
 
-use crate::figure::escape;
+use crate::save::escape;
 use std::fmt::Write;
 
 /// Colours for planners' paths, in `PlannerKind::ALL` order.

@@ -247,7 +247,7 @@ fn file_name(name: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gui::backend::tests::{scene, FakeBackend};
+    use crate::backend::tests::{scene, FakeBackend};
 
     fn app(access: Access) -> App {
         App {

@@ -13,9 +13,9 @@
 use super::backend::{Drive, Step};
 use super::protocol::{Frame, PodMsg, PoseMsg, RunSummary};
 use super::scene::shape_msg;
-use crate::mission::{Mission, MissionOptions, Outcome};
 use fuzzynav_geom::Pose;
 use fuzzynav_hal::RobotIo;
+use fuzzynav_mission::{Mission, MissionOptions, Outcome};
 use fuzzynav_nav::input::Side;
 use fuzzynav_nav::Pilot;
 use fuzzynav_world::Scenario;

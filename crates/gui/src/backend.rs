@@ -66,7 +66,7 @@ pub trait Backend: Send + Sync {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::gui::protocol::{Arena, Obstacle, PoseMsg, ShapeMsg};
+    use crate::protocol::{Arena, Obstacle, PoseMsg, ShapeMsg};
 
     /// A small scene for tests.
     pub fn scene() -> Scene {

@@ -6,7 +6,9 @@
 //! the `from_engine` adapters sample an engine into that data, so the
 //! layout code knows nothing of the engine and is easy to test.
 
-use crate::figure::escape;
+use crate::save::escape;
+use anyhow::{bail, Context};
+use fuzzynav_fuzzy::{Engine, Term};
 use std::fmt::Write as _;
 
 /// One term's curve, sampled: `(x, μ)` points, or a spike at `x` of height `μ`.
@@ -21,8 +23,13 @@ pub struct TermCurve {
 pub enum CurveShape {
     /// A polyline through sampled points.
     Line(Vec<(f64, f64)>),
-    /// A vertical stick (singletons, Takagi-Sugeno constants) at `x`, height `h`.
-    Spike { x: f64, height: f64 },
+    /// A vertical stick (singletons, Takagi-Sugeno constants).
+    Spike {
+        /// Where.
+        x: f64,
+        /// How high (the term's height).
+        height: f64,
+    },
     /// Nothing to draw (e.g. a Takagi-Sugeno linear function); listed by name.
     Unplottable(String),
 }
@@ -482,6 +489,148 @@ pub fn surface_svg(title: &str, surface: &SurfacePlot) -> String {
     }
     svg.push_str("</svg>\n");
     svg
+}
+
+/// `term` sampled for drawing between `min` and `max` (its corners exactly),
+/// scaled to `height`; spikes for singletons, a note for what cannot be drawn.
+pub fn sample_term(term: &Term, height: f64, min: f64, max: f64) -> CurveShape {
+    match term {
+        Term::Singleton { value } => CurveShape::Spike { x: *value, height },
+        Term::Constant { value } => CurveShape::Spike { x: *value, height },
+        Term::Linear { .. } => CurveShape::Unplottable("linear function of the inputs".to_string()),
+        Term::Function(f) if !f.variables().is_empty() => {
+            CurveShape::Unplottable(format!("function of other variables: {}", f.text()))
+        }
+        _ => {
+            let n = 400;
+            let mut xs: Vec<f64> = (0..=n)
+                .map(|i| min + (max - min) * i as f64 / n as f64)
+                .collect();
+            // Corners of piece-wise linear shapes exactly.
+            for p in term.parameters() {
+                if p > min && p < max {
+                    xs.push(p);
+                }
+            }
+            xs.sort_by(f64::total_cmp);
+            xs.dedup();
+            CurveShape::Line(
+                xs.into_iter()
+                    .map(|x| (x, height * term.membership(x)))
+                    .collect(),
+            )
+        }
+    }
+}
+
+/// Every input and output variable of `engine`, with its terms sampled.
+pub fn variable_plots(engine: &Engine) -> Vec<VariablePlot> {
+    let mut plots = Vec::new();
+    let mut add = |name: &str,
+                   role: &'static str,
+                   min: f64,
+                   max: f64,
+                   terms: &[fuzzynav_fuzzy::NamedTerm]| {
+        plots.push(VariablePlot {
+            name: name.to_string(),
+            role,
+            min,
+            max,
+            terms: terms
+                .iter()
+                .map(|t| TermCurve {
+                    name: t.name.clone(),
+                    shape: sample_term(&t.term, t.height, min, max),
+                })
+                .collect(),
+        });
+    };
+    for v in engine.inputs() {
+        add(&v.name, "input", v.minimum, v.maximum, &v.terms);
+    }
+    for v in engine.outputs() {
+        add(&v.name, "output", v.minimum, v.maximum, &v.terms);
+    }
+    plots
+}
+
+/// The control surface of output `z` over inputs `x` and `y` (`samples`
+/// per axis), the other inputs held at `held` or mid-range. Errors name the
+/// variable that does not exist (as `--surface`/`--set` arguments).
+pub fn surface(
+    engine: &mut Engine,
+    x: &str,
+    y: &str,
+    z: &str,
+    samples: usize,
+    held: &[(usize, f64)],
+) -> anyhow::Result<SurfacePlot> {
+    let names: Vec<String> = engine.inputs().iter().map(|v| v.name.clone()).collect();
+    let find = |name: &str| {
+        engine.input_index(name).with_context(|| {
+            format!(
+                "--surface: the engine has no input `{name}` (inputs: {})",
+                names.join(", ")
+            )
+        })
+    };
+    let xi = find(x)?;
+    let yi = find(y)?;
+    if xi == yi {
+        bail!("--surface: X and Y must be two different inputs");
+    }
+    let Some(zi) = engine.output_index(z) else {
+        let outputs: Vec<&str> = engine.outputs().iter().map(|v| v.name.as_str()).collect();
+        bail!(
+            "--surface: the engine has no output `{z}` (outputs: {})",
+            outputs.join(", ")
+        );
+    };
+    let axis = |i: usize| {
+        let v = &engine.inputs()[i];
+        (0..samples)
+            .map(|k| v.minimum + (v.maximum - v.minimum) * k as f64 / (samples - 1) as f64)
+            .collect::<Vec<f64>>()
+    };
+    let xs = axis(xi);
+    let ys = axis(yi);
+    let mut inputs: Vec<f64> = engine
+        .inputs()
+        .iter()
+        .map(|v| (v.minimum + v.maximum) / 2.0)
+        .collect();
+    for &(i, v) in held {
+        if i == xi || i == yi {
+            bail!("--set {}: that input is an axis of the surface", names[i]);
+        }
+        inputs[i] = v;
+    }
+    let held_names: Vec<(String, f64)> = (0..inputs.len())
+        .filter(|&i| i != xi && i != yi)
+        .map(|i| (names[i].clone(), inputs[i]))
+        .collect();
+    let mut outputs = vec![0.0; engine.outputs().len()];
+    let mut grid = Vec::with_capacity(ys.len());
+    for &yv in &ys {
+        let mut row = Vec::with_capacity(xs.len());
+        for &xv in &xs {
+            inputs[xi] = xv;
+            inputs[yi] = yv;
+            engine.reset();
+            engine.evaluate(&inputs, &mut outputs)?;
+            row.push(outputs[zi]);
+        }
+        grid.push(row);
+    }
+    Ok(SurfacePlot {
+        x_name: x.to_string(),
+        y_name: y.to_string(),
+        z_name: z.to_string(),
+        xs,
+        ys,
+        z: grid,
+        held: held_names,
+    })
 }
 
 #[cfg(test)]

@@ -214,7 +214,7 @@ impl Hub {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::gui::backend::tests::{scene, FakeBackend};
+    use crate::backend::tests::{scene, FakeBackend};
 
     fn wait_until(what: &str, f: impl Fn() -> bool) {
         let t0 = Instant::now();

@@ -1,6 +1,10 @@
 //! The browser GUI server: the thesis's PC program (map entry, planning,
-//! path display with its length, the robot's trail) as a web page served
-//! by the binary.
+//! path display with its length, the robot's trail) as a web page.
+//!
+//! Owns the HTTP server, the websocket hub and protocol, authentication and
+//! the embedded page (`web/` in the repository). It drives robots through
+//! `fuzzynav-mission` (simulated) or `fuzzynav-link` (a robot daemon) and
+//! draws with `fuzzynav-figure`; it must never depend on the command line.
 //!
 //! **Design decision:** one server holds one robot and one scene, and every
 //! open page is a view of it; pages send requests over a websocket and the
@@ -18,6 +22,22 @@
 //! - [`link`]: a robot daemon over the link (`--robot tcp://HOST:PORT`).
 //! - [`fuzzyview`]: membership functions and control surfaces for the page.
 //! - [`server`]: HTTP routes and the per-page websocket loop.
+//! - [`run`]: binding and serving ([`serve`]).
+//!
+//! ```no_run
+//! use fuzzynav_gui::{serve, GuiConfig, Notice};
+//! let config = GuiConfig {
+//!     scenario: None,
+//!     bind: "127.0.0.1:8080".parse().unwrap(),
+//!     robot: None,
+//!     allow_remote: false,
+//!     controller: None,
+//! };
+//! serve(config, &mut |n: Notice| println!("{n:?}"))?;
+//! # Ok::<(), anyhow::Error>(())
+//! ```
+
+#![deny(missing_docs)]
 
 pub mod assets;
 pub mod auth;
@@ -28,5 +48,8 @@ pub mod fuzzyview;
 pub mod hub;
 pub mod link;
 pub mod protocol;
+pub mod run;
 pub mod scene;
 pub mod server;
+
+pub use run::{serve, GuiConfig, Notice};

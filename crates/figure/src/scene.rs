@@ -7,9 +7,9 @@
 //! written — so a scale or title set after drawing still holds for every
 //! element. Elements go into [`Layer`]s drawn in a fixed order, so an overlay added late still lands
 //! above the obstacles and below the legend. Output is SVG text, saved
-//! with `crate::figure::save` as `.svg` or `.png`.
+//! with `crate::save::save` as `.svg` or `.png`.
 
-use crate::figure::escape;
+use crate::save::escape;
 use fuzzynav_geom::{Polygon, Pose, Rect, Shape, Vec2};
 use fuzzynav_plan::cspace::ConfigSpace;
 use fuzzynav_world::{Motion, Scenario};
@@ -796,7 +796,7 @@ mod tests {
         assert!(svg.contains("a&lt;b"));
         // 1 m grid over 4 × 3 m: 5 + 4 lines; one path; two trail lines.
         assert_eq!(svg.matches("<polyline").count(), 9 + 1 + 2);
-        let png = crate::figure::render_png(&svg).unwrap();
+        let png = crate::save::render_png(&svg).unwrap();
         assert_eq!(&png[1..4], b"PNG");
     }
 }

@@ -1,0 +1,358 @@
+//! Running a campaign: scenes in parallel (rayon), each a pure function of
+//! its seed, so a campaign split into shards — threads here, processes or
+//! machines elsewhere — and merged gives the same per-scene results as one
+//! run ([`Report::from_results`] takes them in any order).
+
+use std::collections::BTreeMap;
+use std::ops::Range;
+
+use anyhow::Context;
+use fuzzynav_nav::Pilot;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::{Mission, MissionOptions, Outcome};
+
+/// The result of one scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SceneResult {
+    /// Scene seed (replay with `fuzzynav run --campaign-seed`).
+    pub seed: u64,
+    /// Reached the goal with no collision.
+    pub reached: bool,
+    /// reached / off-goal / collided / stuck / timeout / no-path.
+    pub outcome: String,
+    /// One sentence on what happened.
+    pub cause: String,
+    /// Simulated time, seconds.
+    pub time_s: f64,
+    /// Collisions counted.
+    pub collisions: u64,
+    /// Max deviation from the path outside avoidance, metres.
+    pub max_deviation_m: f64,
+    /// Mean deviation from the path outside avoidance, metres.
+    pub mean_deviation_m: f64,
+    /// Final odometry error, metres.
+    pub final_odometry_error_m: f64,
+    /// Distance of the true final position from the goal, metres.
+    pub goal_error_m: f64,
+    /// For a collision: the part of the robot that touched ("front-left
+    /// corner", "rear", …).
+    pub part: Option<String>,
+}
+
+/// Summary statistics of a series.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Stats {
+    /// Mean.
+    pub mean: f64,
+    /// Median.
+    pub median: f64,
+    /// 95th percentile.
+    pub p95: f64,
+    /// Largest.
+    pub max: f64,
+}
+
+impl Stats {
+    /// The statistics of `v`; `None` for an empty series.
+    pub fn of(mut v: Vec<f64>) -> Option<Stats> {
+        if v.is_empty() {
+            return None;
+        }
+        v.sort_by(f64::total_cmp);
+        let q = |p: f64| v[((v.len() - 1) as f64 * p).round() as usize];
+        Some(Stats {
+            mean: v.iter().sum::<f64>() / v.len() as f64,
+            median: q(0.5),
+            p95: q(0.95),
+            max: v[v.len() - 1],
+        })
+    }
+}
+
+/// The campaign report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Report {
+    /// Scenes run.
+    pub scenes: u64,
+    /// Campaign seed.
+    pub seed: u64,
+    /// Scenes whose goal was reached with no collision.
+    pub reached: u64,
+    /// reached / scenes.
+    pub success_rate: f64,
+    /// Scenes with at least one collision.
+    pub scenes_with_collisions: u64,
+    /// All collisions counted.
+    pub collisions: u64,
+    /// Simulated time to the goal, over the reached scenes, seconds.
+    pub time_s: Option<Stats>,
+    /// Max deviation from the path outside avoidance, reached scenes, m.
+    pub max_deviation_m: Option<Stats>,
+    /// Mean deviation from the path outside avoidance, reached scenes, m.
+    pub mean_deviation_m: Option<Stats>,
+    /// Final odometry error, reached scenes, m.
+    pub final_odometry_error_m: Option<Stats>,
+    /// True distance from the goal at the end, reached scenes, m.
+    pub goal_error_m: Option<Stats>,
+    /// Wall-clock time of the campaign, seconds.
+    pub wall_s: f64,
+    /// Failed scenes by outcome (collided, stuck, off-goal, …).
+    pub failures_by_outcome: BTreeMap<String, u64>,
+    /// Collided scenes by the part of the robot that touched first.
+    pub collisions_by_part: BTreeMap<String, u64>,
+    /// Every scene that failed, with its seed and cause.
+    pub failures: Vec<SceneResult>,
+}
+
+impl Report {
+    /// The report of a campaign of seed `seed` from its per-scene results,
+    /// in any order (shards merged by concatenation give the same report).
+    pub fn from_results(seed: u64, mut results: Vec<SceneResult>, wall_s: f64) -> Report {
+        results.sort_by_key(|r| r.seed);
+        let ok: Vec<&SceneResult> = results.iter().filter(|r| r.reached).collect();
+        let pick = |f: fn(&SceneResult) -> f64| Stats::of(ok.iter().map(|r| f(r)).collect());
+        let failures: Vec<SceneResult> = results.iter().filter(|r| !r.reached).cloned().collect();
+        let (failures_by_outcome, collisions_by_part) = tally(&failures);
+        let n = results.len() as u64;
+        Report {
+            scenes: n,
+            seed,
+            reached: ok.len() as u64,
+            success_rate: if n == 0 {
+                0.0
+            } else {
+                ok.len() as f64 / n as f64
+            },
+            scenes_with_collisions: results.iter().filter(|r| r.collisions > 0).count() as u64,
+            collisions: results.iter().map(|r| r.collisions).sum(),
+            time_s: pick(|r| r.time_s),
+            max_deviation_m: pick(|r| r.max_deviation_m),
+            mean_deviation_m: pick(|r| r.mean_deviation_m),
+            final_odometry_error_m: pick(|r| r.final_odometry_error_m),
+            goal_error_m: pick(|r| r.goal_error_m),
+            wall_s,
+            failures_by_outcome,
+            collisions_by_part,
+            failures,
+        }
+    }
+}
+
+/// How many of `failures` ended each way, and where the collided ones were
+/// touched: the first thing to read when the success rate falls.
+fn tally(failures: &[SceneResult]) -> (BTreeMap<String, u64>, BTreeMap<String, u64>) {
+    let mut by_outcome = BTreeMap::new();
+    let mut by_part = BTreeMap::new();
+    for f in failures {
+        *by_outcome.entry(f.outcome.clone()).or_insert(0) += 1;
+        if let Some(p) = &f.part {
+            *by_part.entry(p.clone()).or_insert(0) += 1;
+        }
+    }
+    (by_outcome, by_part)
+}
+
+/// Run one scene of a campaign (also what `run --campaign-seed` replays).
+pub fn run_scene(seed: u64, pilot: &Pilot, guard: bool) -> SceneResult {
+    let failed = |outcome: &str, cause: String| SceneResult {
+        seed,
+        reached: false,
+        outcome: outcome.to_string(),
+        cause,
+        time_s: 0.0,
+        collisions: 0,
+        max_deviation_m: 0.0,
+        mean_deviation_m: 0.0,
+        final_odometry_error_m: 0.0,
+        goal_error_m: f64::NAN,
+        part: None,
+    };
+    let scenario = match super::scene(seed) {
+        Ok(s) => s,
+        Err(e) => return failed("invalid-scene", format!("{e:#}")),
+    };
+    let name = format!("campaign-{seed}");
+    let options = MissionOptions {
+        record: false,
+        guard,
+        ..MissionOptions::default()
+    };
+    let mut m = match Mission::new(&scenario, &name, pilot.clone(), options) {
+        Ok(m) => m,
+        Err(e) => return failed("no-path", format!("{e:#}")),
+    };
+    while !m.finished() {
+        if let Err(e) = m.step() {
+            return failed("error", format!("{e:#}"));
+        }
+    }
+    let s = m.summary();
+    SceneResult {
+        seed,
+        reached: s.reached,
+        outcome: s.outcome.name().to_string(),
+        cause: s.outcome.describe(),
+        time_s: s.time_s,
+        collisions: s.collisions as u64,
+        max_deviation_m: s.max_deviation_m,
+        mean_deviation_m: s.mean_deviation_m,
+        final_odometry_error_m: s.final_odometry_error_m,
+        goal_error_m: s.goal_error_m,
+        part: match &s.outcome {
+            Outcome::Collided { part, .. } => Some(part.clone()),
+            _ => None,
+        },
+    }
+}
+
+/// Most worker threads a campaign may ask for (each is a whole simulation).
+pub const MAX_JOBS: usize = 1024;
+
+/// A campaign: `scenes` random scenes from seed `seed` (scene `i` uses scene
+/// seed `seed + i`), driven by one pilot.
+#[derive(Debug, Clone)]
+pub struct Campaign {
+    /// Campaign seed.
+    pub seed: u64,
+    /// Number of scenes.
+    pub scenes: u64,
+    /// The pilot every scene is driven with.
+    pub pilot: Pilot,
+    /// The footprint guard and infrared reflex on (see
+    /// [`MissionOptions::guard`]).
+    pub guard: bool,
+    /// Worker threads; `None`: one per core.
+    pub jobs: Option<usize>,
+}
+
+impl Campaign {
+    /// A campaign of `scenes` scenes from `seed` with the thesis's pilot,
+    /// guard on, one thread per core.
+    pub fn new(seed: u64, scenes: u64) -> Campaign {
+        Campaign {
+            seed,
+            scenes,
+            pilot: Pilot::thesis(),
+            guard: true,
+            jobs: None,
+        }
+    }
+
+    /// The scene seed of scene `i`.
+    pub fn scene_seed(&self, i: u64) -> u64 {
+        self.seed.wrapping_add(i)
+    }
+
+    /// Run scenes `range` (indices into the campaign) on the calling rayon
+    /// pool, calling `each` as every scene ends (from worker threads, in no
+    /// particular order); results come back in scene order. A shard of a
+    /// distributed campaign is one such range.
+    pub fn run_range(
+        &self,
+        range: Range<u64>,
+        each: impl Fn(&SceneResult) + Sync,
+    ) -> Vec<SceneResult> {
+        range
+            .into_par_iter()
+            .map(|i| {
+                let r = run_scene(self.scene_seed(i), &self.pilot, self.guard);
+                each(&r);
+                r
+            })
+            .collect()
+    }
+
+    /// Run the whole campaign on its own pool of [`Campaign::jobs`] threads
+    /// and report; `each` as in [`Campaign::run_range`].
+    pub fn run(&self, each: impl Fn(&SceneResult) + Sync + Send) -> anyhow::Result<Report> {
+        anyhow::ensure!(self.scenes > 0, "a campaign needs at least 1 scene");
+        let mut b = rayon::ThreadPoolBuilder::new();
+        if let Some(j) = self.jobs {
+            anyhow::ensure!(
+                (1..=MAX_JOBS).contains(&j),
+                "--jobs must be between 1 and {MAX_JOBS} (got {j})"
+            );
+            // More threads than scenes would only start idle threads.
+            b = b.num_threads(j.min(usize::try_from(self.scenes).unwrap_or(usize::MAX)));
+        }
+        let pool = b.build().context("cannot start the worker threads")?;
+        let started = std::time::Instant::now();
+        let results = pool.install(|| self.run_range(0..self.scenes, each));
+        Ok(Report::from_results(
+            self.seed,
+            results,
+            started.elapsed().as_secs_f64(),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn r(seed: u64, outcome: &str, part: Option<&str>) -> SceneResult {
+        SceneResult {
+            seed,
+            reached: outcome == "reached",
+            outcome: outcome.into(),
+            cause: String::new(),
+            time_s: seed as f64,
+            collisions: u64::from(part.is_some()),
+            max_deviation_m: 0.0,
+            mean_deviation_m: 0.0,
+            final_odometry_error_m: 0.0,
+            goal_error_m: 0.0,
+            part: part.map(Into::into),
+        }
+    }
+
+    #[test]
+    fn failures_are_tallied_by_outcome_and_by_the_part_touched() {
+        let (outcomes, parts) = tally(&[
+            r(1, "collided", Some("rear")),
+            r(2, "stuck", None),
+            r(3, "collided", Some("front-left corner")),
+            r(4, "collided", Some("rear")),
+        ]);
+        assert_eq!(outcomes["collided"], 3);
+        assert_eq!(outcomes["stuck"], 1);
+        assert_eq!(parts["rear"], 2);
+        assert_eq!(parts["front-left corner"], 1);
+        assert_eq!(parts.len(), 2);
+    }
+
+    #[test]
+    fn shards_merged_in_any_order_give_the_same_report() {
+        let all = vec![
+            r(10, "reached", None),
+            r(11, "stuck", None),
+            r(12, "reached", None),
+            r(13, "collided", Some("rear")),
+        ];
+        let whole = Report::from_results(10, all.clone(), 0.0);
+        let mut shuffled = all[2..].to_vec();
+        shuffled.extend_from_slice(&all[..2]);
+        assert_eq!(Report::from_results(10, shuffled, 0.0), whole);
+        assert_eq!(whole.reached, 2);
+        assert_eq!(whole.scenes_with_collisions, 1);
+        assert_eq!(whole.time_s.as_ref().unwrap().mean, 11.0);
+        assert_eq!(
+            whole.failures.iter().map(|f| f.seed).collect::<Vec<_>>(),
+            [11, 13]
+        );
+    }
+
+    #[test]
+    fn a_range_runs_the_same_scenes_as_the_whole_campaign() {
+        let c = Campaign::new(7, 4);
+        let whole = c.run(|_| {}).unwrap();
+        let mut parts = c.run_range(2..4, |_| {});
+        parts.extend(c.run_range(0..2, |_| {}));
+        let merged = Report::from_results(7, parts, whole.wall_s);
+        // As JSON: a failed scene's goal error is NaN, which is never equal.
+        let json = |r: &Report| serde_json::to_string(r).unwrap();
+        assert_eq!(json(&merged), json(&whole));
+    }
+}

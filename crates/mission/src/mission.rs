@@ -1,0 +1,449 @@
+//! One mission, end to end: scenario → configuration space → planner →
+//! simulated robot → navigator and pilot, cycle by cycle.
+//!
+//! `fuzzynav run`, `fuzzynav campaign`, the robot daemon and the GUI all
+//! drive this same type, so a robot behaves the same whichever front end
+//! watches it. [`Mission::new`] does everything that can fail on bad input
+//! (loading, planning, building the simulator and the navigator) before a
+//! single cycle runs; [`Mission::step`] runs one 200 ms control cycle and
+//! records it; the mission ends when the goal is reached, the robot
+//! collides, makes no progress for [`MissionOptions::stuck_after_s`], or the
+//! time limit runs out. [`Mission::summary`] judges the run.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context};
+use fuzzynav_geom::{Pose, Vec2};
+use fuzzynav_nav::{Mode, Navigator, Pilot};
+use fuzzynav_plan::PlanSpace;
+use fuzzynav_sim::Simulator;
+use fuzzynav_world::Scenario;
+
+use crate::measure::{arc_length_at, clearance, distance_to_path};
+use crate::outcome::{obstacle_name, robot_part};
+use crate::setup::{known_map, navigator_config, plan_path, plan_space, scenario_planner};
+use crate::trajectory::write_trajectory;
+use crate::{Outcome, Summary, TrajectoryRow, GOAL_TOLERANCE};
+
+/// Settings of a mission that are not part of the scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MissionOptions {
+    /// Simulator seed; `None`: the scenario's own.
+    pub seed: Option<u64>,
+    /// Give up after this much simulated time; `None`: from the path
+    /// length (four times the time at a tenth of top speed... see
+    /// [`default_time_limit`]).
+    pub max_time_s: Option<f64>,
+    /// Give up when the robot has not got closer along the path for this
+    /// long (simulated seconds).
+    pub stuck_after_s: f64,
+    /// Keep every cycle's row (figures and CSV need it; campaigns do not).
+    pub record: bool,
+    /// The footprint guard with its remembered infrared contacts
+    /// (`fuzzynav_nav::guard`) and the infrared reflex
+    /// (`fuzzynav_nav::reflex`), all beyond the thesis. `false` runs the
+    /// thesis's pilot alone (`--no-guard`).
+    pub guard: bool,
+}
+
+impl Default for MissionOptions {
+    fn default() -> Self {
+        MissionOptions {
+            seed: None,
+            max_time_s: None,
+            stuck_after_s: 40.0,
+            record: true,
+            guard: true,
+        }
+    }
+}
+
+/// Time limit for a path: generous enough for detours round unmapped
+/// obstacles, short enough that a lost robot does not run forever.
+pub fn default_time_limit(path_length_m: f64) -> f64 {
+    (120.0 + 8.0 * path_length_m / fuzzynav_hal::constants::MAX_SPEED).max(120.0)
+}
+
+/// A mission in progress.
+pub struct Mission {
+    name: String,
+    scenario: Scenario,
+    planner: String,
+    space: PlanSpace,
+    path: Vec<Vec2>,
+    path_length: f64,
+    sim: Simulator,
+    navigator: Navigator,
+    options: MissionOptions,
+    seed: u64,
+    time_limit: f64,
+    rows: Vec<TrajectoryRow>,
+    outcome: Outcome,
+    // Running statistics (kept even when rows are not recorded).
+    cycles: u64,
+    avoiding_cycles: u64,
+    v_sum: f64,
+    dev_max: f64,
+    dev_sum: f64,
+    dev_n: u64,
+    est_dev_max: f64,
+    min_clearance: f64,
+    distance: f64,
+    last_truth: Pose,
+    best_progress: f64,
+    last_progress_time: f64,
+    /// Beyond the thesis: local map and re-planning (`run --replan`).
+    replanning: Option<fuzzynav_nav::replan::Replanning>,
+}
+
+impl Mission {
+    /// Plan on the scenario's known map and set up the simulated robot and
+    /// the navigator. Fails — before anything runs — when the scenario has
+    /// no path to its goal or the robot cannot be built.
+    pub fn new(
+        scenario: &Scenario,
+        name: &str,
+        pilot: Pilot,
+        options: MissionOptions,
+    ) -> anyhow::Result<Mission> {
+        let space = plan_space(scenario)?;
+        let (planner, path) = plan_path(scenario, &space)?;
+        let path_length = path.windows(2).map(|w| w[0].distance(w[1])).sum::<f64>();
+        let seed = options.seed.unwrap_or(scenario.seed);
+        let sim = Simulator::new(scenario, seed)
+            .with_context(|| format!("cannot simulate the robot of {name}"))?;
+        {
+            use fuzzynav_hal::RobotIo;
+            let layout = fuzzynav_nav::input::SonarLayout::new(sim.pod_mounts());
+            if !layout.covers_front_left_right() {
+                bail!(
+                    "{name}: the pilot needs sonar pods looking ahead (within 25°), to the left and to the right; this robot's {} pod(s) do not cover all three",
+                    layout.len()
+                );
+            }
+        }
+        let start = scenario.start();
+        let mut config = navigator_config(scenario);
+        if !options.guard {
+            config.guard = None;
+            config.infrared_reflex = None;
+        }
+        let navigator = Navigator::new(pilot, &path, start, config)
+            .with_context(|| format!("cannot start the navigator on {name}"))?
+            .with_known_map(known_map(scenario));
+        let time_limit = options
+            .max_time_s
+            .unwrap_or_else(|| default_time_limit(path_length));
+        if !(time_limit.is_finite() && time_limit > 0.0) {
+            bail!("the time limit must be a positive number of seconds, got {time_limit}");
+        }
+        let truth = sim.true_pose();
+        Ok(Mission {
+            name: name.to_string(),
+            scenario: scenario.clone(),
+            planner,
+            space,
+            path,
+            path_length,
+            sim,
+            navigator,
+            options,
+            seed,
+            time_limit,
+            rows: Vec::new(),
+            outcome: Outcome::Running,
+            cycles: 0,
+            avoiding_cycles: 0,
+            v_sum: 0.0,
+            dev_max: 0.0,
+            dev_sum: 0.0,
+            dev_n: 0,
+            est_dev_max: 0.0,
+            min_clearance: f64::INFINITY,
+            distance: 0.0,
+            last_truth: truth,
+            best_progress: 0.0,
+            last_progress_time: 0.0,
+            replanning: None,
+        })
+    }
+
+    /// Run one control cycle (nothing happens once the mission is over).
+    pub fn step(&mut self) -> anyhow::Result<Option<&TrajectoryRow>> {
+        if self.finished() {
+            return Ok(None);
+        }
+        let truth = self.sim.true_pose();
+        let collisions_before = self.sim.collisions().len();
+        let report = match &mut self.replanning {
+            Some(r) => r.step(&mut self.navigator, &mut self.sim),
+            None => self.navigator.step(&mut self.sim),
+        }
+        .context("the robot's hardware failed")?;
+        let t = self.sim.time();
+        if self.replanning.is_some() && self.navigator.path() != self.path.as_slice() {
+            // Re-planned: deviation and progress are measured on the new path.
+            self.path = self.navigator.path().to_vec();
+            self.best_progress = arc_length_at(&self.path, self.sim.true_pose().position());
+            self.last_progress_time = t;
+        }
+
+        let deviation = distance_to_path(&self.path, truth.position());
+        let estimated_deviation = distance_to_path(&self.path, report.pose.position());
+        let clearance = clearance(&self.scenario, &truth, report.time.as_secs_f64());
+        self.cycles += 1;
+        self.v_sum += report.pilot.v;
+        if report.mode == Mode::Avoiding {
+            self.avoiding_cycles += 1;
+        } else if report.mode == Mode::Tracing {
+            self.dev_max = self.dev_max.max(deviation);
+            self.est_dev_max = self.est_dev_max.max(estimated_deviation);
+            self.dev_sum += deviation;
+            self.dev_n += 1;
+        }
+        self.min_clearance = self.min_clearance.min(clearance);
+        let now = self.sim.true_pose();
+        self.distance += now.position().distance(self.last_truth.position());
+        self.last_truth = now;
+
+        // Progress: how far along the path the nearest point of the path is.
+        let progress = arc_length_at(&self.path, now.position());
+        if progress > self.best_progress + 0.05 {
+            self.best_progress = progress;
+            self.last_progress_time = t;
+        }
+
+        let collisions = self.sim.collisions();
+        self.outcome = if collisions.len() > collisions_before {
+            let c = &collisions[collisions_before];
+            let pose = Pose::new(c.x, c.y, c.theta);
+            Outcome::Collided {
+                time_s: c.time,
+                at: [c.x, c.y],
+                obstacle: obstacle_name(&self.scenario, &c.obstacle),
+                touched: c.point,
+                part: robot_part(
+                    self.scenario.robot.footprint.bounding_box(),
+                    pose,
+                    Vec2::new(c.point[0], c.point[1]),
+                ),
+            }
+        } else if report.arrived {
+            let truth = self.sim.true_pose().position();
+            let goal_error_m = truth.distance(self.scenario.goal());
+            if goal_error_m <= GOAL_TOLERANCE {
+                Outcome::Reached
+            } else {
+                Outcome::OffGoal {
+                    goal_error_m,
+                    odometry_error_m: truth.distance(report.pose.position()),
+                }
+            }
+        } else if t - self.last_progress_time > self.options.stuck_after_s {
+            Outcome::Stuck {
+                time_s: t,
+                for_s: t - self.last_progress_time,
+            }
+        } else if t >= self.time_limit {
+            Outcome::Timeout {
+                limit_s: self.time_limit,
+            }
+        } else {
+            Outcome::Running
+        };
+        if self.outcome != Outcome::Running && self.outcome != Outcome::Reached {
+            // Stop the robot where it is, as the PC's stop command would.
+            use fuzzynav_hal::RobotIo;
+            let _ = self.sim.write_motors(fuzzynav_hal::MotorCommand::STOP);
+        }
+
+        let row = TrajectoryRow {
+            report,
+            truth,
+            deviation,
+            estimated_deviation,
+            clearance,
+            collisions: self.sim.collisions().len(),
+        };
+        if self.options.record {
+            self.rows.push(row);
+            Ok(self.rows.last())
+        } else {
+            self.rows.clear();
+            self.rows.push(row);
+            Ok(self.rows.last())
+        }
+    }
+
+    /// Beyond the thesis: build a sonar local map as the robot drives and
+    /// re-plan (scenario's planner, known map + local map) when the robot
+    /// is blocked; see `docs/replanning.md`. Call before the first step.
+    pub fn enable_replanning(&mut self) -> anyhow::Result<()> {
+        use fuzzynav_nav::local_map::{LocalMap, LocalMapConfig};
+        use fuzzynav_nav::replan::{MonitorConfig, Replanner, Replanning};
+        let s = &self.scenario;
+        let map = LocalMap::new(
+            s.arena.bounds(),
+            LocalMapConfig {
+                robot_radius: s.robot.radius,
+                ..LocalMapConfig::default()
+            },
+        );
+        let replanner = Replanner::new(
+            s.known.clone(),
+            s.arena.clone(),
+            fuzzynav_plan::cspace::CSpaceSettings::from_scenario(s),
+            scenario_planner(s)?,
+            s.goal(),
+        );
+        self.replanning = Some(Replanning::new(
+            self.navigator.pose().position(),
+            *self.navigator.config(),
+            map,
+            MonitorConfig::default(),
+            replanner,
+            3,
+        ));
+        Ok(())
+    }
+
+    /// The re-plannings so far (empty without [`Mission::enable_replanning`]).
+    pub fn replan_events(&self) -> &[fuzzynav_nav::replan::ReplanEvent] {
+        self.replanning.as_ref().map_or(&[], |r| r.events())
+    }
+
+    /// Run cycles until the mission ends, calling `each` after every cycle.
+    pub fn run_to_end(&mut self, mut each: impl FnMut(&Mission)) -> anyhow::Result<()> {
+        while !self.finished() {
+            self.step()?;
+            each(self);
+        }
+        Ok(())
+    }
+
+    /// Whether the mission is over.
+    pub fn finished(&self) -> bool {
+        self.outcome != Outcome::Running
+    }
+
+    /// How it ended (or [`Outcome::Running`]).
+    pub fn outcome(&self) -> &Outcome {
+        &self.outcome
+    }
+
+    /// The scenario's name (or the name the mission was given).
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The planned path (way-points, metres).
+    pub fn path(&self) -> &[Vec2] {
+        &self.path
+    }
+
+    /// Length of the planned path, metres.
+    pub fn path_length(&self) -> f64 {
+        self.path_length
+    }
+
+    /// The configuration space the path was planned in.
+    pub fn space(&self) -> &PlanSpace {
+        &self.space
+    }
+
+    /// Furthest point along the path reached so far, metres.
+    pub fn progress_m(&self) -> f64 {
+        self.best_progress
+    }
+
+    /// Recorded cycles.
+    pub fn rows(&self) -> &[TrajectoryRow] {
+        &self.rows
+    }
+
+    /// The simulated robot (ground truth, for figures and logs).
+    pub fn simulator(&self) -> &Simulator {
+        &self.sim
+    }
+
+    /// The navigator.
+    pub fn navigator(&self) -> &Navigator {
+        &self.navigator
+    }
+
+    /// Simulated time, seconds.
+    pub fn time_s(&self) -> f64 {
+        self.sim.time()
+    }
+
+    /// The judged result so far.
+    pub fn summary(&self) -> Summary {
+        let truth = self.sim.true_pose();
+        let est = self.navigator.pose();
+        let heading_err = fuzzynav_nav::odometry::wrap_angle(est.theta - truth.theta);
+        Summary {
+            scenario: self.name.clone(),
+            reached: self.outcome == Outcome::Reached && self.sim.collisions().is_empty(),
+            outcome: self.outcome.clone(),
+            time_s: self.sim.time(),
+            distance_m: self.distance,
+            path_length_m: self.path_length,
+            max_deviation_m: self.dev_max,
+            mean_deviation_m: if self.dev_n == 0 {
+                0.0
+            } else {
+                self.dev_sum / self.dev_n as f64
+            },
+            max_estimated_deviation_m: self.est_dev_max,
+            min_clearance_m: if self.min_clearance.is_finite() {
+                self.min_clearance
+            } else {
+                0.0
+            },
+            collisions: self.sim.collisions().len(),
+            final_odometry_error_m: est.position().distance(truth.position()),
+            final_heading_error_deg: heading_err.to_degrees(),
+            goal_error_m: truth.position().distance(self.scenario.goal()),
+            cycles: self.cycles,
+            avoidance_fraction: if self.cycles == 0 {
+                0.0
+            } else {
+                self.avoiding_cycles as f64 / self.cycles as f64
+            },
+            mean_v: if self.cycles == 0 {
+                0.0
+            } else {
+                self.v_sum / self.cycles as f64
+            },
+            planner: self.planner.clone(),
+            path: self.path.iter().map(|p| [p.x, p.y]).collect(),
+            controllers: self.navigator.pilot().source().to_string(),
+            seed: self.seed,
+        }
+    }
+
+    /// Write the figure (SVG and PNG), `trajectory.csv` and `summary.json`
+    /// into `dir` (which must exist); returns the paths written.
+    pub fn write_outputs(&self, dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
+        let mut written = Vec::new();
+        let svg = crate::figure::run_svg(self);
+        let [svg_path, png_path] =
+            fuzzynav_figure::save::save_svg_and_png(&svg, &dir.join("figure"))?;
+        written.push(svg_path);
+        written.push(png_path);
+        let csv = dir.join("trajectory.csv");
+        write_trajectory(&self.rows, &csv)
+            .with_context(|| format!("cannot write {}", csv.display()))?;
+        written.push(csv);
+        let json = dir.join("summary.json");
+        std::fs::write(&json, serde_json::to_string_pretty(&self.summary())? + "\n")
+            .with_context(|| format!("cannot write {}", json.display()))?;
+        written.push(json);
+        Ok(written)
+    }
+}

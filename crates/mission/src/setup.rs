@@ -1,0 +1,183 @@
+//! Wiring a mission from a scenario: its configuration space, planner and
+//! path, the pilot's rule bases, the navigator's settings and the known map
+//! the robot is given; and the scenario a run asks for.
+
+use std::path::Path;
+
+use anyhow::{bail, Context};
+use fuzzynav_geom::Vec2;
+use fuzzynav_nav::{NavigatorConfig, Pilot};
+use fuzzynav_plan::PlanSpace;
+use fuzzynav_world::Scenario;
+
+/// The configuration space of the scenario's known map
+/// ([`fuzzynav_plan::cspace::ConfigSpace`]: every known obstacle grown by
+/// the robot radius plus the planner's margin, merged where the robot could
+/// not pass between them, inside the arena shrunk by the same growth), in
+/// the form the planners search.
+pub fn plan_space(scenario: &Scenario) -> anyhow::Result<PlanSpace> {
+    let cs = fuzzynav_plan::cspace::ConfigSpace::from_scenario(scenario).with_context(|| {
+        format!(
+            "cannot build the configuration space of `{}`",
+            scenario.name
+        )
+    })?;
+    let polygons = cs.obstacles().iter().map(|g| g.polygon.clone()).collect();
+    let labels = cs
+        .obstacles()
+        .iter()
+        .map(|g| {
+            if g.is_merged() {
+                format!("merged known obstacles `{}` (grown)", g.label())
+            } else {
+                format!("known obstacle `{}` (grown)", g.label())
+            }
+        })
+        .collect();
+    Ok(PlanSpace::new(polygons, labels, cs.free_bounds()))
+}
+
+/// Plan start → way-points → goal with the scenario's planner.
+pub fn plan_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<(String, Vec<Vec2>)> {
+    let planner = scenario_planner(scenario)?;
+    let mut points = vec![scenario.start().position()];
+    for (i, &goal) in scenario.waypoints.iter().enumerate() {
+        let from = *points.last().expect("never empty");
+        let leg = planner.plan_in(space, from, goal).with_context(|| {
+            if scenario.waypoints.len() == 1 {
+                format!("no path to the goal of scenario `{}`", scenario.name)
+            } else {
+                format!(
+                    "no path to way-point {} of scenario `{}`",
+                    i + 1,
+                    scenario.name
+                )
+            }
+        })?;
+        points.extend(leg.waypoints.into_iter().skip(1));
+    }
+    points.dedup();
+    if points.len() < 2 {
+        bail!(
+            "scenario `{}`: the robot already stands on its goal",
+            scenario.name
+        );
+    }
+    Ok((planner.name().to_string(), points))
+}
+
+/// The scenario's planner with its settings, as [`plan_path`] builds it
+/// (for re-planning).
+pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_plan::Planner>> {
+    use fuzzynav_plan::planner::PlannerKind;
+    let settings = &scenario.planner;
+    let kind = settings.name;
+    let mut params: Vec<(String, f64)> = settings
+        .options
+        .iter()
+        .map(|(k, v)| (k.clone(), *v))
+        .collect();
+    let has = |k: &str, params: &Vec<(String, f64)>| params.iter().any(|(n, _)| n == k);
+    match kind {
+        PlannerKind::Warren if !has("epsilon", &params) => {
+            params.push(("epsilon".into(), settings.epsilon));
+        }
+        PlannerKind::Grid | PlannerKind::Theta if !has("resolution", &params) => {
+            params.push(("resolution".into(), settings.resolution));
+        }
+        _ => {}
+    }
+    fuzzynav_plan::planner::build_planner(kind, &params)
+        .with_context(|| format!("cannot build the {} planner", kind.name()))
+}
+
+/// The built-in default scenario: thesis fig. 24, an unmapped box on the
+/// planned path.
+pub const DEFAULT_SCENARIO: &str = include_str!("../../../scenarios/fig24_unmapped_box.toml");
+
+/// The scenario a run asks for: a file, a campaign scene, or the default.
+/// Returns the scenario and the name to report it by.
+pub fn load_scenario(
+    file: Option<&Path>,
+    campaign_seed: Option<u64>,
+) -> anyhow::Result<(Scenario, String)> {
+    match (file, campaign_seed) {
+        (Some(path), _) => {
+            let s = Scenario::load(path).map_err(|e| anyhow::anyhow!("{e}"))?;
+            let name = s.name.clone();
+            Ok((s, name))
+        }
+        (None, Some(seed)) => {
+            let s = crate::campaign::scene(seed)?;
+            Ok((s, format!("campaign scene {seed}")))
+        }
+        (None, None) => {
+            let s = Scenario::from_toml_str(DEFAULT_SCENARIO, "built-in fig24_unmapped_box.toml")
+                .map_err(|e| anyhow::anyhow!("{e}"))?;
+            let name = s.name.clone();
+            Ok((s, name))
+        }
+    }
+}
+
+/// The pilot: the built-in thesis controllers, or the three rule bases in
+/// `dir`.
+pub fn load_pilot(dir: Option<&Path>) -> anyhow::Result<Pilot> {
+    match dir {
+        None => Ok(Pilot::thesis()),
+        Some(d) => {
+            if !d.is_dir() {
+                bail!(
+                    "--controller {}: not a folder (it must hold tracing.fcl, avoidance.fcl and weight.fcl)",
+                    d.display()
+                );
+            }
+            Pilot::load_dir(d).map_err(|e| anyhow::anyhow!("{e}"))
+        }
+    }
+}
+
+/// What the robot is given of the world: the known obstacles and, if the
+/// arena is walled, its walls (the thesis downloads the map with the path).
+pub fn known_map(scenario: &Scenario) -> fuzzynav_nav::guard::KnownMap {
+    let walls = scenario.arena.walls.then(|| scenario.arena.bounds());
+    fuzzynav_nav::guard::KnownMap::new(scenario.known.iter().map(|o| &o.shape), walls)
+}
+
+/// The navigator's settings for this scenario's robot: the Tag robot's
+/// defaults, with dead reckoning using the robot's own track width (a
+/// robot knows its build; the simulator drives with the same width).
+pub fn navigator_config(scenario: &Scenario) -> NavigatorConfig {
+    let mut config = NavigatorConfig::default();
+    config.odometry.track_separation = scenario.robot.track_width;
+    if let Some(g) = &mut config.guard {
+        g.footprint = scenario.robot.footprint.bounding_box();
+        if let Some(ir) = scenario
+            .robot
+            .pods
+            .iter()
+            .map(|p| p.infrared_range)
+            .filter(|&r| r > 0.0)
+            .reduce(f64::min)
+        {
+            g.infrared_range = ir;
+        }
+    }
+    config
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dead_reckoning_uses_the_scenarios_track_width() {
+        let (mut scenario, _) = load_scenario(None, None).unwrap();
+        assert_eq!(
+            navigator_config(&scenario).odometry.track_separation,
+            fuzzynav_hal::constants::TRACK_SEPARATION
+        );
+        scenario.robot.track_width = 0.3;
+        assert_eq!(navigator_config(&scenario).odometry.track_separation, 0.3);
+    }
+}

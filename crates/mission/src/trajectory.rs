@@ -1,0 +1,88 @@
+//! The per-cycle record of a mission and its CSV form
+//! (`trajectory.csv`).
+
+use std::path::Path;
+
+use fuzzynav_geom::Pose;
+use fuzzynav_nav::CycleReport;
+
+/// One control cycle, as recorded.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrajectoryRow {
+    /// The navigator's report for the cycle.
+    pub report: CycleReport,
+    /// Ground truth at the start of the cycle (from the simulator).
+    pub truth: Pose,
+    /// Distance of the true position from the planned path, metres.
+    pub deviation: f64,
+    /// Distance of the estimated position from the planned path, metres.
+    pub estimated_deviation: f64,
+    /// Clearance of the robot's footprint from the true world, metres.
+    pub clearance: f64,
+    /// Collisions counted so far.
+    pub collisions: usize,
+}
+
+/// CSV header of the trajectory file; units in the names.
+pub const TRAJECTORY_HEADER: &str = "cycle,t_s,true_x_m,true_y_m,true_theta_rad,est_x_m,est_y_m,est_theta_rad,\
+segment,a_deg,d_cm,df,dl,dr,df2,k,st,vt,sa,va,s,v,left_dac,right_dac,mode,deviation_m,est_deviation_m,clearance_m,collisions,guarded,reflex";
+
+/// A track's DAC count for the trajectory: the forward channel's, or the
+/// reverse channel's negated while that one drives (the footprint guard
+/// backs off that way when `GuardConfig::back_off` is on).
+fn dac(forward: u8, reverse: u8) -> i32 {
+    if reverse > forward {
+        -i32::from(reverse)
+    } else {
+        i32::from(forward)
+    }
+}
+
+/// Write the trajectory as CSV (one row per cycle; `guarded` is 1 where the
+/// footprint guard replaced the pilot's command, `reflex` 1 where the
+/// infrared reflex changed its steering; `s`, `v` are the pilot's own).
+pub fn write_trajectory(rows: &[TrajectoryRow], path: &Path) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
+    writeln!(out, "{TRAJECTORY_HEADER}")?;
+    for r in rows {
+        let c = &r.report;
+        let p = &c.pilot;
+        writeln!(
+            out,
+            "{},{:.1},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{:.2},{:.2},{},{},{},{},{:.4},{:.3},{:.3},{:.3},{:.3},{:.3},{:.3},{},{},{},{:.4},{:.4},{:.4},{},{},{}",
+            c.cycle,
+            c.time.as_secs_f64(),
+            r.truth.x,
+            r.truth.y,
+            r.truth.theta,
+            c.pose.x,
+            c.pose.y,
+            c.pose.theta,
+            c.segment,
+            c.path.a_deg,
+            c.path.d_cm,
+            c.sonar.df,
+            c.sonar.dl,
+            c.sonar.dr,
+            c.sonar.df2,
+            p.k,
+            p.st,
+            p.vt,
+            p.sa,
+            p.va,
+            p.s,
+            p.v,
+            dac(c.motors.left_forward, c.motors.left_reverse),
+            dac(c.motors.right_forward, c.motors.right_reverse),
+            c.mode,
+            r.deviation,
+            r.estimated_deviation,
+            r.clearance,
+            r.collisions,
+            u8::from(c.guarded),
+            u8::from(c.reflex)
+        )?;
+    }
+    out.flush()
+}
