@@ -85,6 +85,24 @@ pub fn union(polygons: &[Polygon]) -> Result<Vec<Polygon>, GeomError> {
     outers(contours.overlay(&empty, OverlayRule::Union, FillRule::NonZero))
 }
 
+/// The union of polygons with its holes: each merged region's outer
+/// boundary and the holes it encloses (regions walled in on every side).
+pub fn union_with_holes(polygons: &[Polygon]) -> Result<Vec<(Polygon, Vec<Polygon>)>, GeomError> {
+    let contours: Vec<Vec<[f64; 2]>> = polygons.iter().map(contour).collect();
+    let empty: Vec<Vec<[f64; 2]>> = Vec::new();
+    let to_polygon =
+        |c: Vec<[f64; 2]>| Polygon::new(c.into_iter().map(Vec2::from).collect::<Vec<_>>());
+    let mut out = Vec::new();
+    for shape in contours.overlay(&empty, OverlayRule::Union, FillRule::NonZero) {
+        let mut rings = shape.into_iter();
+        let Some(outer) = rings.next() else { continue };
+        // A hole too thin to be a valid polygon walls nothing in: skip it.
+        let holes = rings.filter_map(|c| to_polygon(c).ok()).collect();
+        out.push((to_polygon(outer)?, holes));
+    }
+    Ok(out)
+}
+
 /// Morphological closing by `gap / 2`: grow the union by half the gap,
 /// then shrink it back. Pieces closer than `gap` join into one polygon
 /// bridged across the gap (thesis fig. 9); each piece's own outline is kept
@@ -156,6 +174,28 @@ mod tests {
                 "vertex {v:?} at {d}"
             );
         }
+    }
+
+    #[test]
+    fn union_keeps_the_holes_a_ring_encloses() {
+        // Four bars framing a 1 × 1 hole.
+        let bars = [
+            Polygon::from_rect(&Rect::new(Vec2::new(0.0, 0.0), Vec2::new(3.0, 1.0)).unwrap())
+                .unwrap(),
+            Polygon::from_rect(&Rect::new(Vec2::new(0.0, 2.0), Vec2::new(3.0, 3.0)).unwrap())
+                .unwrap(),
+            Polygon::from_rect(&Rect::new(Vec2::new(0.0, 0.0), Vec2::new(1.0, 3.0)).unwrap())
+                .unwrap(),
+            Polygon::from_rect(&Rect::new(Vec2::new(2.0, 0.0), Vec2::new(3.0, 3.0)).unwrap())
+                .unwrap(),
+        ];
+        let u = union_with_holes(&bars).unwrap();
+        assert_eq!(u.len(), 1);
+        assert!((u[0].0.area() - 9.0).abs() < 1e-6);
+        assert_eq!(u[0].1.len(), 1);
+        assert!((u[0].1[0].area().abs() - 1.0).abs() < 1e-6);
+        assert!(u[0].1[0].contains_point(Vec2::new(1.5, 1.5)));
+        assert_eq!(union(&bars).unwrap().len(), 1);
     }
 
     #[test]

@@ -58,6 +58,7 @@ fn bench(c: &mut Criterion) {
         robot_radius: 0.2,
         margin: 0.05,
         merge_gap: 0.1,
+        adaptive: true,
         chord_error: 0.005,
         circle_growth: CircleGrowth::Round,
     };

@@ -17,20 +17,10 @@ impl PlanSpace {
     /// bounds.
     pub fn from_cspace(cs: &ConfigSpace) -> PlanSpace {
         let polys = cs.obstacles().iter().map(|o| o.polygon.clone()).collect();
-        let labels = cs
-            .obstacles()
-            .iter()
-            .map(|o| {
-                if o.is_merged() {
-                    format!("merged obstacle `{}`", o.label())
-                } else {
-                    format!("obstacle `{}`", o.label())
-                }
-            })
-            .collect();
+        let labels = cs.obstacles().iter().map(|o| o.describe()).collect();
         let mut space = PlanSpace::new(polys, labels, cs.free_bounds());
-        // Merging leaves grown obstacles more than the gap apart.
-        space.separated = cs.settings().merge_gap > 0.0;
+        space.separated = cs.obstacles_apart();
+        space.pockets = cs.obstacles().iter().map(|o| o.pockets.clone()).collect();
         space
     }
 }
@@ -43,7 +33,8 @@ pub fn space_from_scenario(s: &Scenario) -> Result<(ConfigSpace, PlanSpace), CSp
 }
 
 /// The configuration space of bare workspace polygons in a walled arena,
-/// grown by `growth` (no margin) and merged where closer than `merge_gap`.
+/// grown by `growth` (no margin) and merged where closer than `merge_gap`
+/// (the thesis's construction; no adaptive margin).
 pub fn space_from_obstacles(
     obstacles: &[Polygon],
     arena: Rect,
@@ -69,6 +60,9 @@ pub fn space_from_obstacles(
         merge_gap,
         chord_error: 0.005,
         circle_growth: CircleGrowth::Round,
+        // Bare polygons grown by a given amount with no margin: the
+        // thesis's construction, so `merge_gap` merges as it always did.
+        adaptive: false,
     };
     let cs = ConfigSpace::new(&known, &arena, &settings)?;
     let ps = PlanSpace::from_cspace(&cs);

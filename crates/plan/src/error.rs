@@ -23,6 +23,18 @@ pub enum PlanError {
         /// The obstacle it is in.
         obstacle: String,
     },
+    /// Start or goal is free but walled in: it lies in a pocket that a
+    /// merged obstacle encloses on every side, so no path leaves or
+    /// reaches it.
+    #[error("{what} ({:.3}, {:.3}) is walled in: it is free, but {obstacle} encloses it on every side", .at.x, .at.y)]
+    WalledIn {
+        /// `"start"` or `"goal"`.
+        what: &'static str,
+        /// The point.
+        at: Vec2,
+        /// The obstacle round it.
+        obstacle: String,
+    },
     /// Start or goal is outside the region the robot's centre may occupy.
     #[error("{what} ({:.3}, {:.3}) lies outside the arena (shrunk by the robot's radius)", .at.x, .at.y)]
     OutsideArena {

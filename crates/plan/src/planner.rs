@@ -101,8 +101,8 @@ pub trait Planner: Send + Sync {
     }
 }
 
-/// Reject a start or goal that is not finite, outside the arena, or inside
-/// an obstacle (naming it).
+/// Reject a start or goal that is not finite, outside the arena, inside
+/// an obstacle (naming it), or walled in by one ([`PlanError::WalledIn`]).
 pub fn check_endpoints(space: &PlanSpace, start: Vec2, goal: Vec2) -> Result<(), PlanError> {
     for (what, p) in [("start", start), ("goal", goal)] {
         if !p.is_finite() {
@@ -111,12 +111,21 @@ pub fn check_endpoints(space: &PlanSpace, start: Vec2, goal: Vec2) -> Result<(),
         if !space.in_bounds(p) {
             return Err(PlanError::OutsideArena { what, at: p });
         }
-        if let Some(o) = space.obstacle_at(p) {
-            let obstacle = space.label(o).to_string();
-            return Err(if what == "start" {
-                PlanError::StartInObstacle { at: p, obstacle }
-            } else {
-                PlanError::GoalInObstacle { at: p, obstacle }
+        if space.obstacle_at(p).is_some() {
+            return Err(match space.locate_solid(p) {
+                Err(o) => PlanError::WalledIn {
+                    what,
+                    at: p,
+                    obstacle: space.label(o).to_string(),
+                },
+                Ok(o) => {
+                    let obstacle = space.label(o.unwrap_or(0)).to_string();
+                    if what == "start" {
+                        PlanError::StartInObstacle { at: p, obstacle }
+                    } else {
+                        PlanError::GoalInObstacle { at: p, obstacle }
+                    }
+                }
             });
         }
     }

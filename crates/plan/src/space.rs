@@ -15,6 +15,9 @@ pub struct PlanSpace {
     obstacles: Vec<Polygon>,
     boxes: Vec<Rect>,
     labels: Vec<String>,
+    /// Per obstacle, the free pockets it walls in (see
+    /// [`crate::cspace::GrownObstacle::pockets`]).
+    pub(crate) pockets: Vec<Vec<Polygon>>,
     bounds: Rect,
     index: EdgeIndex,
     /// Whether no two obstacles touch or overlap (see
@@ -244,6 +247,7 @@ impl PlanSpace {
         }
         let index = EdgeIndex::new(&obstacles);
         PlanSpace {
+            pockets: vec![Vec::new(); obstacles.len()],
             obstacles,
             boxes,
             labels,
@@ -288,6 +292,31 @@ impl PlanSpace {
         (0..self.obstacles.len()).find(|&i| {
             self.boxes[i].contains(p) && self.obstacles[i].locate(p) == PointLocation::Inside
         })
+    }
+
+    /// Where `p` lies among the obstacles, pockets aside: `Ok(None)` when
+    /// it is in no obstacle, `Ok(Some(i))` when it is inside obstacle `i`
+    /// proper, `Err(i)` when every obstacle holding it holds it in one of
+    /// its walled-in free pockets (`i` the first of them).
+    pub fn locate_solid(&self, p: Vec2) -> Result<Option<usize>, usize> {
+        let mut enclosing = None;
+        for i in 0..self.obstacles.len() {
+            if !(self.boxes[i].contains(p) && self.obstacles[i].locate(p) == PointLocation::Inside)
+            {
+                continue;
+            }
+            let in_pocket = self.pockets[i]
+                .iter()
+                .any(|h| h.locate(p) != PointLocation::Outside);
+            if !in_pocket {
+                return Ok(Some(i));
+            }
+            enclosing.get_or_insert(i);
+        }
+        match enclosing {
+            Some(i) => Err(i),
+            None => Ok(None),
+        }
     }
 
     /// Whether `p` is a valid robot position (in bounds, in no obstacle).

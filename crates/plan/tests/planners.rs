@@ -387,7 +387,48 @@ fn every_planner_plans_in_a_scenario_configuration_space() {
     let e = planner(PlannerKind::Grid)
         .plan(&cs, v(4.2, 3.0), b)
         .unwrap_err();
-    assert!(e.to_string().contains("cabinet+desk"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("inside merged obstacle of 2 (`cabinet`, `desk`)"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_large_merged_obstacle_is_named_by_its_size_and_first_members() {
+    use fuzzynav_plan::cspace::ConfigSpace;
+    use fuzzynav_world::Scenario;
+    // A wall of 40 touching pillars, merged into one obstacle.
+    let mut text = String::from(
+        "goal = [9.0, 4.0]\n[arena]\nwidth = 10.0\nheight = 6.0\n[robot]\nstart = { x = 1.0, y = 1.0 }\n",
+    );
+    for k in 0..40 {
+        text.push_str(&format!(
+            "[[known]]\nid = \"c{k}\"\ncircle = {{ center = [{}, 3.0], radius = 0.1 }}\n",
+            1.0 + 0.2 * k as f64
+        ));
+    }
+    let s = Scenario::from_toml_str(&text, "wall.toml").unwrap();
+    let cs = ConfigSpace::from_scenario(&s).unwrap();
+    assert_eq!(cs.obstacles().len(), 1);
+    let e = planner(PlannerKind::Visibility)
+        .plan(&cs, v(3.0, 3.15), s.goal())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.ends_with(
+            "is not in free space: it lies inside merged obstacle of 40 (`c0`, `c1`, `c10`, …)"
+        ),
+        "{e}"
+    );
+    let e = planner(PlannerKind::Warren)
+        .plan(&cs, s.start().position(), v(5.0, 2.95))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("merged obstacle of 40 (") && !e.contains("c11"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -591,4 +632,45 @@ fn only_merged_configuration_spaces_count_as_apart() {
         .1;
     assert!(merged.obstacles_separated());
     assert_eq!(merged.obstacles().len(), 1);
+}
+
+#[test]
+fn a_start_walled_in_by_merged_obstacles_is_free_but_has_no_way_out() {
+    use fuzzynav_plan::cspace::ConfigSpace;
+    use fuzzynav_plan::PlanError;
+    use fuzzynav_world::Scenario;
+    // A ring of 32 pillars, too close for the robot to pass, round the start.
+    let mut text = String::from(
+        "goal = [9.0, 3.0]\n[arena]\nwidth = 10.0\nheight = 6.0\n[robot]\nstart = { x = 5.0, y = 3.0 }\n",
+    );
+    for k in 0..32 {
+        let a = k as f64 * std::f64::consts::TAU / 32.0;
+        text.push_str(&format!(
+            "[[known]]\nid = \"p{k}\"\ncircle = {{ center = [{}, {}], radius = 0.1 }}\n",
+            5.0 + a.cos(),
+            3.0 + a.sin()
+        ));
+    }
+    let s = Scenario::from_toml_str(&text, "ring.toml").unwrap();
+    let cs = ConfigSpace::from_scenario(&s).unwrap();
+    assert_eq!(cs.obstacles().len(), 1);
+    assert_eq!(cs.obstacles()[0].pockets.len(), 1);
+    for kind in [PlannerKind::Visibility, PlannerKind::Warren] {
+        let e = planner(kind)
+            .plan(&cs, s.start().position(), s.goal())
+            .unwrap_err();
+        assert!(
+            matches!(e, PlanError::WalledIn { what: "start", .. }),
+            "{e}"
+        );
+        assert_eq!(
+            e.to_string(),
+            "start (5.000, 3.000) is walled in: it is free, but merged obstacle of 32 (`p0`, `p1`, `p10`, …) encloses it on every side"
+        );
+    }
+    // Inside the ring's own outline it is an obstacle as ever.
+    let e = planner(PlannerKind::Visibility)
+        .plan(&cs, v(6.0, 3.0), s.goal())
+        .unwrap_err();
+    assert!(matches!(e, PlanError::StartInObstacle { .. }), "{e}");
 }

@@ -54,6 +54,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod barn;
 mod error;
 mod model;
 pub mod number;

@@ -186,6 +186,30 @@ pub struct Robot {
 }
 
 impl Robot {
+    /// The thesis's Tag robot at `start`, with every default a scenario
+    /// file gets when `[robot]` gives only the start: the footprint, track
+    /// width, top speed and pods of [`crate::pods`], the turning rate the
+    /// tracks allow (2 · speed / track width), and the footprint's
+    /// enclosing radius.
+    pub fn tag(start: Pose) -> Robot {
+        let footprint = crate::pods::tag_footprint();
+        let radius = footprint
+            .vertices()
+            .iter()
+            .map(|v| v.length())
+            .fold(0.0, f64::max);
+        let pods = crate::pods::tag_pods(&footprint);
+        Robot {
+            start,
+            footprint,
+            track_width: crate::pods::TAG_TRACK_WIDTH,
+            max_speed: crate::pods::TAG_MAX_SPEED,
+            max_turn_rate: 2.0 * crate::pods::TAG_MAX_SPEED / crate::pods::TAG_TRACK_WIDTH,
+            radius,
+            pods,
+        }
+    }
+
     /// The footprint placed at `pose` in the world.
     pub fn footprint_at(&self, pose: &Pose) -> Polygon {
         self.footprint
@@ -292,8 +316,20 @@ pub struct PlannerSettings {
     pub margin: f64,
     /// Warren's ε: how far beyond an obstacle intermediate goals are pushed, m.
     pub epsilon: f64,
-    /// Grown obstacles closer than this are merged into one (thesis fig. 9), m.
+    /// With [`PlannerSettings::adaptive_margin`]: the free width the
+    /// margin gives way to keep between grown obstacles where a passage
+    /// needs it; without: grown obstacles closer than this are merged into
+    /// one (thesis fig. 9), m.
     pub merge_gap: f64,
+    /// Whether the margin adapts to the room there is (the default): every
+    /// obstacle is grown by the robot radius plus up to `margin`, less
+    /// where a passage the robot fits through (or a start or way-point
+    /// with the robot's clearance) would otherwise close, and only
+    /// obstacles the robot cannot pass between are merged. `false` is the
+    /// thesis's construction: the full margin everywhere and grown
+    /// obstacles closer than `merge_gap` merged (`planner.adaptive_margin`
+    /// in files; see `docs/planners.md`).
+    pub adaptive_margin: bool,
     /// Cell size of grid-based planners, m.
     pub resolution: f64,
     /// Largest distance the polygonal approximation of a rounded corner
@@ -313,6 +349,7 @@ impl PlannerSettings {
             margin: DEFAULT_MARGIN,
             epsilon: DEFAULT_EPSILON,
             merge_gap: DEFAULT_EPSILON,
+            adaptive_margin: true,
             resolution: 0.05,
             chord_error: 0.005,
             circle_growth: CircleGrowth::Round,
@@ -364,9 +401,21 @@ impl Scenario {
         self.robot.start
     }
 
-    /// How far obstacles are grown: robot radius plus safety margin.
+    /// How far obstacles are grown at most: robot radius plus safety
+    /// margin (with an adaptive margin, less near narrow passages).
     pub fn growth(&self) -> f64 {
         self.robot.radius + self.planner.margin
+    }
+
+    /// The clearance a start or way-point needs from known obstacles and
+    /// walls: the robot radius with an adaptive margin (the margin gives
+    /// way round such points), radius plus margin without.
+    pub fn required_clearance(&self) -> f64 {
+        if self.planner.adaptive_margin {
+            self.robot.radius
+        } else {
+            self.growth()
+        }
     }
 
     /// Every static obstacle in the world (known, then unmapped).

@@ -160,6 +160,7 @@ pub(crate) struct RawPlanner {
     pub margin: Option<f64>,
     pub epsilon: Option<f64>,
     pub merge_gap: Option<f64>,
+    pub adaptive_margin: Option<bool>,
     pub resolution: Option<f64>,
     pub chord_error: Option<f64>,
     pub circle_growth: Option<String>,

@@ -159,8 +159,15 @@ impl Validator<'_, '_> {
         let waypoints = self.waypoints(&raw);
 
         let (arena, robot, planner) = (arena?, robot?, planner?);
-        let growth = robot.radius + planner.margin;
+        // With an adaptive margin the margin gives way round starts and
+        // way-points: they need the robot's clearance only.
+        let (growth, growth_name) = if planner.adaptive_margin {
+            (robot.radius, "the robot radius")
+        } else {
+            (robot.radius + planner.margin, "robot radius + margin")
+        };
         let places = Places {
+            growth_name,
             arena: &arena,
             known: &known,
             unmapped: &unmapped,
@@ -775,6 +782,9 @@ impl Validator<'_, '_> {
             }
             s.merge_gap = g;
         }
+        if let Some(a) = p.adaptive_margin {
+            s.adaptive_margin = a;
+        }
         if let Some(r) = p.resolution {
             ok &= self.positive(
                 "planner.resolution",
@@ -858,12 +868,17 @@ impl Validator<'_, '_> {
         if pl.arena.walls && pl.arena.distance_to_wall(p) < pl.growth {
             self.problem(
                 path,
-                format!("start is {:.3} m from the arena wall, inside the grown wall (robot radius + margin = {:.3} m)", num(pl.arena.distance_to_wall(p)), num(pl.growth)),
+                format!(
+                    "start is {:.3} m from the arena wall, inside the grown wall ({} = {:.3} m)",
+                    num(pl.arena.distance_to_wall(p)),
+                    pl.growth_name,
+                    num(pl.growth)
+                ),
                 "move the start away from the wall",
             );
         }
         for o in pl.known {
-            self.near_known(path, "start", p, o, pl.growth);
+            self.near_known(path, "start", p, o, pl.growth, pl.growth_name);
         }
         for o in pl.unmapped {
             let d = o.shape.distance_to_point(p);
@@ -891,7 +906,15 @@ impl Validator<'_, '_> {
         }
     }
 
-    fn near_known(&mut self, path: &str, what: &str, p: Vec2, o: &Obstacle, growth: f64) {
+    fn near_known(
+        &mut self,
+        path: &str,
+        what: &str,
+        p: Vec2,
+        o: &Obstacle,
+        growth: f64,
+        growth_name: &str,
+    ) {
         let d = o.shape.distance_to_point(p);
         if d == 0.0 {
             self.problem(
@@ -902,7 +925,7 @@ impl Validator<'_, '_> {
         } else if d < growth {
             self.problem(
                 path,
-                format!("{what} lies inside the grown obstacle `{}`: {:.3} m from it, closer than robot radius + margin ({:.3} m)", o.id, num(d), num(growth)),
+                format!("{what} lies inside the grown obstacle `{}`: {:.3} m from it, closer than {growth_name} ({:.3} m)", o.id, num(d), num(growth)),
                 &format!("move the {what} away, or lower planner.margin"),
             );
         }
@@ -927,12 +950,17 @@ impl Validator<'_, '_> {
         if pl.arena.walls && pl.arena.distance_to_wall(p) < pl.growth {
             self.problem(
                 path,
-                format!("{what} is {:.3} m from the arena wall, inside the grown wall (robot radius + margin = {:.3} m)", num(pl.arena.distance_to_wall(p)), num(pl.growth)),
+                format!(
+                    "{what} is {:.3} m from the arena wall, inside the grown wall ({} = {:.3} m)",
+                    num(pl.arena.distance_to_wall(p)),
+                    pl.growth_name,
+                    num(pl.growth)
+                ),
                 &format!("move the {what} away from the wall"),
             );
         }
         for o in pl.known {
-            self.near_known(path, what, p, o, pl.growth);
+            self.near_known(path, what, p, o, pl.growth, pl.growth_name);
         }
         for o in pl.unmapped {
             if o.shape.contains_point(p) {
@@ -952,5 +980,7 @@ struct Places<'a> {
     unmapped: &'a [Obstacle],
     moving: &'a [MovingObstacle],
     growth: f64,
+    /// What `growth` is, for messages.
+    growth_name: &'static str,
     radius: f64,
 }

@@ -4,9 +4,14 @@ use super::{CSpaceError, CSpaceSettings, GrownObstacle};
 use fuzzynav_geom::{grow, Circle, Polygon, Shape, ShapeQuery};
 use fuzzynav_world::{CircleGrowth, Obstacle};
 
-/// Grow one obstacle by `settings.growth()`.
-pub(super) fn grow_one(o: &Obstacle, s: &CSpaceSettings) -> Result<Vec<Polygon>, CSpaceError> {
-    let d = s.growth();
+/// Grow one obstacle by `d` with chord error `chord` (the circle growth
+/// from the settings).
+pub(super) fn grow_one(
+    o: &Obstacle,
+    d: f64,
+    chord: f64,
+    s: &CSpaceSettings,
+) -> Result<Vec<Polygon>, CSpaceError> {
     let err = |source| CSpaceError::Geometry {
         id: o.id.clone(),
         source,
@@ -15,11 +20,11 @@ pub(super) fn grow_one(o: &Obstacle, s: &CSpaceSettings) -> Result<Vec<Polygon>,
         Shape::Circle(c) => match s.circle_growth {
             CircleGrowth::Round => {
                 let big = Circle::new(c.center, c.radius + d).map_err(err)?;
-                Ok(vec![big.to_polygon(s.chord_error)])
+                Ok(vec![big.to_polygon(chord)])
             }
             CircleGrowth::EightPoint => Ok(vec![c.eight_point_extent(d).map_err(err)?]),
         },
-        other => grow::offset(&other.to_polygon(s.chord_error), d, s.chord_error).map_err(err),
+        other => grow::offset(&other.to_polygon(chord), d, chord).map_err(err),
     }
 }
 
@@ -103,9 +108,13 @@ pub(super) fn merge(
                 .collect();
             sources.sort();
             sources.dedup();
+            let growth = g
+                .iter()
+                .map(|&i| pieces[i].growth)
+                .fold(f64::INFINITY, f64::min);
             let merged = grow::closing(&polys, gap, s.chord_error).map_err(|source| {
                 CSpaceError::Geometry {
-                    id: sources.join("+"),
+                    id: super::short_list(&sources),
                     source,
                 }
             })?;
@@ -113,6 +122,8 @@ pub(super) fn merge(
                 next.push(GrownObstacle {
                     polygon: merged.into_iter().next().expect("one"),
                     sources,
+                    growth,
+                    pockets: Vec::new(),
                 });
             } else {
                 // Numerically not joined: keep the parts, each with the
@@ -126,6 +137,8 @@ pub(super) fn merge(
                     next.push(GrownObstacle {
                         polygon: m,
                         sources: if own.is_empty() { sources.clone() } else { own },
+                        growth,
+                        pockets: Vec::new(),
                     });
                 }
             }
@@ -137,4 +150,102 @@ pub(super) fn merge(
         pieces = next;
     }
     Ok(pieces)
+}
+
+/// Merge the grown obstacles of the adaptive construction: the groups of
+/// obstacles the robot cannot pass between (`blocked` pairs of obstacle
+/// indices, plus `close` pairs whose outlines touch) become the union of
+/// their outlines — no closing, so no gap between two members that the
+/// robot fits through is filled. `pieces[k]` belongs to obstacle `owner[k]`.
+/// Also says whether the results are known to be apart (no two touch).
+pub(super) fn merge_touching(
+    pieces: Vec<GrownObstacle>,
+    owner: &[usize],
+    obstacles: usize,
+    blocked: &[(usize, usize)],
+    close: &[(usize, usize)],
+) -> Result<(Vec<GrownObstacle>, bool), CSpaceError> {
+    let mut apart = true;
+    let mut parent: Vec<usize> = (0..obstacles).collect();
+    let join = |parent: &mut Vec<usize>, a: usize, b: usize| {
+        let (ra, rb) = (find(parent, a), find(parent, b));
+        if ra != rb {
+            parent[rb.max(ra)] = ra.min(rb);
+        }
+    };
+    for &(i, j) in blocked {
+        join(&mut parent, i, j);
+    }
+    let mut by_obstacle: Vec<Vec<usize>> = vec![Vec::new(); obstacles];
+    for (k, &o) in owner.iter().enumerate() {
+        by_obstacle[o].push(k);
+    }
+    for &(i, j) in close {
+        if find(&mut parent, i) == find(&mut parent, j) {
+            continue;
+        }
+        let touch = by_obstacle[i].iter().any(|&a| {
+            by_obstacle[j].iter().any(|&b| {
+                polygon_distance(&pieces[a].polygon, &pieces[b].polygon) <= super::margin::TOUCH
+            })
+        });
+        if touch {
+            join(&mut parent, i, j);
+        }
+    }
+    // Pieces of one obstacle stay together.
+    let mut groups: Vec<Vec<usize>> = vec![Vec::new(); obstacles];
+    for (k, &o) in owner.iter().enumerate() {
+        let root = find(&mut parent, o);
+        groups[root].push(k);
+    }
+    let mut out = Vec::with_capacity(pieces.len());
+    for g in groups.into_iter().filter(|g| !g.is_empty()) {
+        if g.len() == 1 {
+            out.push(pieces[g[0]].clone());
+            continue;
+        }
+        let polys: Vec<Polygon> = g.iter().map(|&k| pieces[k].polygon.clone()).collect();
+        let mut sources: Vec<String> = g
+            .iter()
+            .flat_map(|&k| pieces[k].sources.iter().cloned())
+            .collect();
+        sources.sort();
+        sources.dedup();
+        let growth = g
+            .iter()
+            .map(|&k| pieces[k].growth)
+            .fold(f64::INFINITY, f64::min);
+        let merged = grow::union_with_holes(&polys).map_err(|source| CSpaceError::Geometry {
+            id: super::short_list(&sources),
+            source,
+        })?;
+        if merged.len() == 1 {
+            let (polygon, pockets) = merged.into_iter().next().expect("one");
+            out.push(GrownObstacle {
+                polygon,
+                sources,
+                growth,
+                pockets,
+            });
+        } else {
+            // Numerically not joined (outlines meeting at a point): keep
+            // the parts, each with the sources whose outline it holds.
+            apart = false;
+            for (m, pockets) in merged {
+                let own: Vec<String> = g
+                    .iter()
+                    .filter(|&&k| m.contains_point(pieces[k].polygon.vertices()[0]))
+                    .flat_map(|&k| pieces[k].sources.iter().cloned())
+                    .collect();
+                out.push(GrownObstacle {
+                    polygon: m,
+                    sources: if own.is_empty() { sources.clone() } else { own },
+                    growth,
+                    pockets,
+                });
+            }
+        }
+    }
+    Ok((out, apart))
 }

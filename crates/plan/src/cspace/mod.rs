@@ -1,25 +1,50 @@
 //! The configuration space: the known obstacles grown by the robot's
-//! radius plus a safety margin, merged where the robot could not pass
-//! between them, and the arena walls — so the robot can be planned for as
+//! radius plus a safety margin (less where a passage needs the room),
+//! merged where the robot could not pass between them, and the arena walls — so the robot can be planned for as
 //! a point (thesis ch. 3 §3.2, ch. 5 §3, fig. 9).
 //!
 //! # What is built
 //!
-//! * **Growth.** Every known obstacle is grown by `d = radius + margin`: a
-//!   true offset (Minkowski sum with a disc) whose rounded corners are
-//!   polygon segments placed so that the grown obstacle contains every
-//!   point within `d` of the obstacle and none farther than
-//!   `d + chord_error` ([`fuzzynav_geom::grow`]). Circles can instead use
-//!   the thesis's eight-point extent (appendix C, `calc_circle_extent`), an
-//!   octagon with its corners on the grown circle — it cuts inside the true
-//!   offset by up to 7.6 % of the grown radius, as the thesis's did.
-//! * **Merging.** Grown obstacles that overlap or are within `merge_gap` of
-//!   each other are joined into one (a morphological closing by half the
-//!   gap, which bridges the gap and fills notches narrower than it),
-//!   repeatedly until no two are that close. Each result lists the ids of
-//!   the source obstacles it came from ([`GrownObstacle::sources`]).
-//! * **Walls.** With `arena.walls`, the walls grown by `d` leave the
-//!   rectangle [`ConfigSpace::free_bounds`] for the robot's centre. Walls are
+//! * **Growth.** Every known obstacle is grown by the robot radius `r` plus
+//!   a margin of at most `m`: a true offset (Minkowski sum with a disc)
+//!   whose rounded corners are polygon segments placed so that the grown
+//!   obstacle contains every point within the growth of the obstacle and
+//!   none farther than that plus the chord error
+//!   ([`fuzzynav_geom::grow`]). Circles can instead use the thesis's
+//!   eight-point extent (appendix C, `calc_circle_extent`), an octagon with
+//!   its corners on the grown circle — it cuts inside the true offset by up
+//!   to 7.6 % of the grown radius, as the thesis's did.
+//! * **Adaptive margin** (the default, [`CSpaceSettings::adaptive`]). The
+//!   radius is never given up; the margin is. For each pair of obstacles
+//!   (and obstacle and wall) the *spare room* is their gap less the
+//!   robot's diameter and the outlines' chord errors; where it is positive
+//!   but too small for full margins, both keep
+//!   `min(m, (spare − band) / 2)` with the band left free
+//!   `max(spare / 2, min(merge_gap, spare))`, and each obstacle keeps the
+//!   smallest margin its pairs allow ([`GrownObstacle::growth`]). Points to
+//!   keep free (start, way-points: [`ConfigSpace::with_free_points`]) with
+//!   the robot's clearance limit the margins round them the same way.
+//!   Why this never closes a passage the robot fits through: any free
+//!   point of the bare robot (radius only) retracts onto the obstacles'
+//!   Voronoi diagram without losing clearance, and a Voronoi point `δ > r`
+//!   from obstacles `i` and `j` has `gap(i, j) ≤ 2δ`, so each margin there
+//!   is at most `(δ − r) / 2`: the point stays free. Chord errors are made
+//!   finer (down to 10 µm) near tight passages so the polygons' corners do
+//!   not eat the band. See `docs/planners.md` for the measurements.
+//! * **Merging.** Adaptive: obstacles the robot cannot pass between (bare
+//!   growths overlapping) or whose grown outlines touch are joined into
+//!   the union of their outlines, keeping the free holes the union walls
+//!   in as [`GrownObstacle::pockets`]. Thesis construction (`adaptive =
+//!   false`): full margin everywhere, and grown obstacles that overlap or
+//!   are within `merge_gap` of each other are joined into one (a
+//!   morphological closing by half the gap, which bridges the gap and
+//!   fills notches narrower than it), repeatedly until no two are that
+//!   close. Each result lists the ids of the source obstacles it came from
+//!   ([`GrownObstacle::sources`]).
+//! * **Walls.** With `arena.walls`, the walls grown by the radius plus
+//!   their own margin (adapting like an obstacle's,
+//!   [`ConfigSpace::wall_growth`]) leave the rectangle
+//!   [`ConfigSpace::free_bounds`] for the robot's centre. Walls are
 //!   not merged with obstacles: an obstacle bridged to two walls would turn
 //!   the arena into a polygon with a hole; the free-space queries are exact
 //!   either way, and [`ConfigSpace::nearest_obstacle`] reports walls.
@@ -29,8 +54,8 @@
 //! Grown obstacles are **open** sets: a point on a grown outline is free,
 //! and a segment may touch or slide along an outline (shortest paths do)
 //! but never pass through an interior. The free bounds are closed. Since
-//! the outline is already `radius + margin` from the real obstacle,
-//! touching it is safe.
+//! the outline is at least the radius from the real obstacle, touching it
+//! is safe.
 //!
 //! Point and segment queries use a uniform grid holding the obstacle edges
 //! per cell, so a segment query costs in proportion to the cells the
@@ -76,6 +101,7 @@
 
 mod build;
 mod index;
+mod margin;
 #[cfg(test)]
 mod tests;
 
@@ -96,6 +122,11 @@ pub struct CSpaceSettings {
     pub chord_error: f64,
     /// True offset or the thesis's octagon for circles.
     pub circle_growth: CircleGrowth,
+    /// Whether the margin adapts to the room there is (the default; see
+    /// the module docs). `false`: the thesis's construction, the full
+    /// margin everywhere and grown obstacles closer than `merge_gap`
+    /// merged.
+    pub adaptive: bool,
 }
 
 impl CSpaceSettings {
@@ -107,10 +138,13 @@ impl CSpaceSettings {
             merge_gap: s.planner.merge_gap,
             chord_error: s.planner.chord_error,
             circle_growth: s.planner.circle_growth,
+            adaptive: s.planner.adaptive_margin,
         }
     }
 
-    /// How far obstacles are grown: radius + margin.
+    /// How far obstacles are grown at most: radius + margin (with an
+    /// adaptive margin, obstacles beside narrow passages are grown less,
+    /// down to the radius).
     pub fn growth(&self) -> f64 {
         self.robot_radius + self.margin
     }
@@ -141,6 +175,43 @@ pub struct GrownObstacle {
     /// Ids of the known obstacles it was grown from, sorted; more than
     /// one when obstacles were merged.
     pub sources: Vec<String>,
+    /// How far its sources were grown (robot radius plus the margin they
+    /// kept; the smallest among them when merged), metres.
+    pub growth: f64,
+    /// Free regions the merged outline walls in on every side (holes of
+    /// the union). They are unreachable from outside, so the outline is
+    /// solid for planning; they are kept so a start or goal in one is
+    /// reported as walled in, not as inside an obstacle. Empty in the
+    /// thesis's construction.
+    pub pockets: Vec<Polygon>,
+}
+
+/// How many source ids a label lists before it abbreviates.
+pub const LABEL_IDS: usize = 3;
+
+/// `a, b, c` for up to [`LABEL_IDS`] ids, `a, b, c, …` beyond.
+fn id_list(ids: &[String], sep: &str) -> String {
+    let mut out = ids
+        .iter()
+        .take(LABEL_IDS)
+        .map(String::as_str)
+        .collect::<Vec<_>>()
+        .join(sep);
+    if ids.len() > LABEL_IDS {
+        out.push_str(sep);
+        out.push('…');
+    }
+    out
+}
+
+/// A short name for a group of ids: `a+b+c`, or `412 obstacles (c0, c1,
+/// c10, …)` for more than [`LABEL_IDS`].
+pub(crate) fn short_list(ids: &[String]) -> String {
+    if ids.len() <= LABEL_IDS {
+        ids.join("+")
+    } else {
+        format!("{} obstacles ({})", ids.len(), id_list(ids, ", "))
+    }
 }
 
 impl GrownObstacle {
@@ -149,9 +220,41 @@ impl GrownObstacle {
         self.sources.len() > 1
     }
 
-    /// A label for messages: the source ids joined by `+`.
+    /// A label: the source ids joined by `+` (`desk+cabinet`); for more
+    /// than [`LABEL_IDS`] sources the first few and the count
+    /// (`c0+c1+c10+… (412 obstacles)`), so messages stay readable however
+    /// much was merged.
     pub fn label(&self) -> String {
-        self.sources.join("+")
+        if self.sources.len() <= LABEL_IDS {
+            self.sources.join("+")
+        } else {
+            format!(
+                "{} ({} obstacles)",
+                id_list(&self.sources, "+"),
+                self.sources.len()
+            )
+        }
+    }
+
+    /// How messages name it: ``obstacle `crate` ``, ``merged obstacle of 2
+    /// (`desk`, `cabinet`)``, or `merged obstacle of 412 (`c0`, `c1`, `c10`,
+    /// …)` — never more than [`LABEL_IDS`] ids.
+    pub fn describe(&self) -> String {
+        match self.sources.as_slice() {
+            [one] => format!("obstacle `{one}`"),
+            ids => {
+                let quoted: Vec<String> = ids
+                    .iter()
+                    .take(LABEL_IDS + 1)
+                    .map(|i| format!("`{i}`"))
+                    .collect();
+                let mut list = quoted[..quoted.len().min(LABEL_IDS)].join(", ");
+                if ids.len() > LABEL_IDS {
+                    list.push_str(", …");
+                }
+                format!("merged obstacle of {} ({list})", ids.len())
+            }
+        }
     }
 }
 
@@ -194,6 +297,8 @@ pub struct ConfigSpace {
     obstacles: Vec<GrownObstacle>,
     arena: Rect,
     walls: bool,
+    wall_growth: [f64; 4],
+    separated: bool,
     free: Rect,
     settings: CSpaceSettings,
     chord_error: f64,
@@ -201,9 +306,19 @@ pub struct ConfigSpace {
 }
 
 impl ConfigSpace {
-    /// The configuration space of a scenario's known obstacles and arena.
+    /// The configuration space of a scenario's known obstacles and arena;
+    /// with an adaptive margin its start and way-points are kept free
+    /// where they have the robot's clearance
+    /// ([`ConfigSpace::with_free_points`]).
     pub fn from_scenario(s: &Scenario) -> Result<ConfigSpace, CSpaceError> {
-        ConfigSpace::new(&s.known, &s.arena, &CSpaceSettings::from_scenario(s))
+        let mut points = vec![s.start().position()];
+        points.extend_from_slice(&s.waypoints);
+        ConfigSpace::with_free_points(
+            &s.known,
+            &s.arena,
+            &CSpaceSettings::from_scenario(s),
+            &points,
+        )
     }
 
     /// Grow and merge `known` inside `arena`.
@@ -211,6 +326,20 @@ impl ConfigSpace {
         known: &[Obstacle],
         arena: &Arena,
         settings: &CSpaceSettings,
+    ) -> Result<ConfigSpace, CSpaceError> {
+        ConfigSpace::with_free_points(known, arena, settings, &[])
+    }
+
+    /// Grow and merge `known` inside `arena`, and with an adaptive margin
+    /// let the margin give way round `free_points` (a start, way-points, a
+    /// goal): each that is at least the robot radius from every obstacle
+    /// and wall is free, with a path out to the rest of the free space.
+    /// Without an adaptive margin the points are ignored.
+    pub fn with_free_points(
+        known: &[Obstacle],
+        arena: &Arena,
+        settings: &CSpaceSettings,
+        free_points: &[Vec2],
     ) -> Result<ConfigSpace, CSpaceError> {
         let d = settings.growth();
         let finite = [
@@ -231,20 +360,50 @@ impl ConfigSpace {
         if !(arena.width > 0.0 && arena.height > 0.0) {
             return Err(CSpaceError::Settings("the arena has no area".into()));
         }
-        let mut pieces = Vec::new();
-        for o in known {
-            for polygon in build::grow_one(o, settings)? {
-                pieces.push(GrownObstacle {
-                    polygon,
-                    sources: vec![o.id.clone()],
-                });
-            }
-        }
-        let obstacles = build::merge(pieces, settings)?;
         let bounds = arena.bounds();
+        let r = settings.robot_radius;
+        let (obstacles, walls, separated) = if settings.adaptive {
+            let mg = margin::adaptive(known, arena, settings, free_points);
+            let mut pieces = Vec::new();
+            let mut owner = Vec::new();
+            for (i, o) in known.iter().enumerate() {
+                let g = r + mg.obstacle[i];
+                for polygon in build::grow_one(o, g, mg.chord[i], settings)? {
+                    pieces.push(GrownObstacle {
+                        polygon,
+                        sources: vec![o.id.clone()],
+                        growth: g,
+                        pockets: Vec::new(),
+                    });
+                    owner.push(i);
+                }
+            }
+            let (merged, apart) =
+                build::merge_touching(pieces, &owner, known.len(), &mg.blocked, &mg.close)?;
+            (merged, mg.walls.map(|m| r + m), apart)
+        } else {
+            let mut pieces = Vec::new();
+            for o in known {
+                for polygon in build::grow_one(o, d, settings.chord_error, settings)? {
+                    pieces.push(GrownObstacle {
+                        polygon,
+                        sources: vec![o.id.clone()],
+                        growth: d,
+                        pockets: Vec::new(),
+                    });
+                }
+            }
+            // Merging leaves grown obstacles more than the gap apart.
+            (
+                build::merge(pieces, settings)?,
+                [d; 4],
+                settings.merge_gap > 0.0,
+            )
+        };
         let free = if arena.walls {
-            let g = Vec2::new(d, d);
-            Rect::from_corners(bounds.min + g, (bounds.max - g).max(bounds.min + g))
+            let [south, east, north, west] = walls;
+            let lo = bounds.min + Vec2::new(west, south);
+            Rect::from_corners(lo, (bounds.max - Vec2::new(east, north)).max(lo))
         } else {
             bounds
         };
@@ -253,6 +412,8 @@ impl ConfigSpace {
             obstacles,
             arena: bounds,
             walls: arena.walls,
+            wall_growth: if arena.walls { walls } else { [0.0; 4] },
+            separated,
             free,
             settings: settings.clone(),
             chord_error: fuzzynav_geom::grow::effective_chord_error(d, settings.chord_error),
@@ -308,14 +469,28 @@ impl ConfigSpace {
         ]
     }
 
+    /// Whether no two grown obstacles touch or overlap (merging joined
+    /// every pair that did), so the planners may prune by it
+    /// ([`crate::PlanSpace::obstacles_separated`]).
+    pub fn obstacles_apart(&self) -> bool {
+        self.separated
+    }
+
     /// The settings it was built with.
     pub fn settings(&self) -> &CSpaceSettings {
         &self.settings
     }
 
-    /// How far obstacles were grown (robot radius + margin).
+    /// How far obstacles were grown at most (robot radius + margin); see
+    /// [`GrownObstacle::growth`] for each one's.
     pub fn growth(&self) -> f64 {
         self.settings.growth()
+    }
+
+    /// How far each wall was grown (robot radius plus the margin it kept),
+    /// south, east, north, west; zeros without walls.
+    pub fn wall_growth(&self) -> [f64; 4] {
+        self.wall_growth
     }
 
     /// The chord error achieved (the requested one, unless smaller than
@@ -368,8 +543,9 @@ impl ConfigSpace {
 
     /// How far the robot's centre at `p` can move in any direction before
     /// it reaches a grown obstacle or grown wall, metres (0 when `p` is not
-    /// free). The robot's surface is then about `clearance + margin` from
-    /// the nearest known obstacle.
+    /// free). The robot's surface is then about `clearance` plus the margin
+    /// that obstacle kept from it ([`GrownObstacle::growth`] less the
+    /// radius).
     pub fn clearance(&self, p: Vec2) -> f64 {
         if !self.is_point_free(p) {
             return 0.0;

@@ -19,6 +19,14 @@ fn settings(radius: f64, margin: f64, gap: f64) -> CSpaceSettings {
         merge_gap: gap,
         chord_error: 0.002,
         circle_growth: CircleGrowth::Round,
+        adaptive: true,
+    }
+}
+
+fn uniform(radius: f64, margin: f64, gap: f64) -> CSpaceSettings {
+    CSpaceSettings {
+        adaptive: false,
+        ..settings(radius, margin, gap)
     }
 }
 
@@ -46,18 +54,105 @@ fn obstacles_farther_apart_than_the_gap_stay_separate() {
     let cs = ConfigSpace::new(&known, &arena(6.0, 4.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
     assert_eq!(cs.obstacles().len(), 2);
     assert!(cs.is_segment_free(Vec2::new(2.5, 0.5), Vec2::new(2.5, 3.5)));
-    // 0.58 apart raw → 0.08 grown < gap 0.1: merged (thesis fig. 9).
+    // 0.58 apart raw → 0.08 grown < gap 0.1: merged (thesis fig. 9), in
+    // the thesis's construction (the adaptive one keeps it open: below).
     let known = [
         rect_obstacle("a", 1.0, 1.0, 2.0, 2.0),
         rect_obstacle("b", 2.58, 1.0, 3.58, 2.0),
     ];
-    let cs = ConfigSpace::new(&known, &arena(6.0, 4.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
+    let cs = ConfigSpace::new(&known, &arena(6.0, 4.0, true), &uniform(0.2, 0.05, 0.1)).unwrap();
     assert_eq!(cs.obstacles().len(), 1);
     assert!(cs.obstacles()[0].is_merged());
     assert_eq!(cs.obstacles()[0].label(), "a+b");
     // The gap between them is now blocked.
     assert!(!cs.is_point_free(Vec2::new(2.29, 1.5)));
     assert!(!cs.is_segment_free(Vec2::new(2.29, 0.5), Vec2::new(2.29, 3.5)));
+}
+
+#[test]
+fn the_margin_gives_way_where_the_robot_fits_and_only_there() {
+    // 0.58 apart: the robot (0.4 wide) fits with 0.18 to spare; full
+    // margins and the merge gap would need 0.2. The margins give way so a
+    // band of at least half the spare room stays free between them.
+    let known = [
+        rect_obstacle("a", 1.0, 1.0, 2.0, 2.0),
+        rect_obstacle("b", 2.58, 1.0, 3.58, 2.0),
+        rect_obstacle("far", 1.0, 3.0, 2.0, 3.5),
+    ];
+    let cs = ConfigSpace::new(&known, &arena(6.0, 5.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
+    assert_eq!(cs.obstacles().len(), 3);
+    assert!(cs.obstacles_apart());
+    assert!(cs.is_segment_free(Vec2::new(2.29, 0.5), Vec2::new(2.29, 2.6)));
+    let g: Vec<f64> = cs.obstacles().iter().map(|o| o.growth).collect();
+    assert!(g[0] < 0.25 && g[0] >= 0.2 && g[0] == g[1], "{g:?}");
+    // Full margin kept by the obstacle with room round it, and the walls.
+    assert_eq!(g[2], 0.25);
+    assert_eq!(cs.wall_growth(), [0.25; 4]);
+    // 0.38 apart: the robot does not fit, so they are merged.
+    let known = [
+        rect_obstacle("a", 1.0, 1.0, 2.0, 2.0),
+        rect_obstacle("b", 2.38, 1.0, 3.38, 2.0),
+    ];
+    let cs = ConfigSpace::new(&known, &arena(6.0, 4.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
+    assert_eq!(cs.obstacles().len(), 1);
+    assert_eq!(cs.obstacles()[0].label(), "a+b");
+    // Beside a wall: 0.45 from it, the wall and the box share the room.
+    let known = [rect_obstacle("a", 0.45, 1.0, 1.5, 2.0)];
+    let cs = ConfigSpace::new(&known, &arena(4.0, 4.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
+    assert!(cs.wall_growth()[3] < 0.25 && cs.wall_growth()[0] == 0.25);
+    assert!(cs.is_segment_free(Vec2::new(0.225, 0.5), Vec2::new(0.225, 3.5)));
+}
+
+#[test]
+fn a_point_with_the_robots_clearance_is_kept_free() {
+    let known = [circle_obstacle("pillar", 2.0, 2.0, 0.3)];
+    // 0.21 m from the pillar: inside radius + margin (0.25), outside the radius.
+    let p = Vec2::new(2.0, 2.51);
+    let cs = ConfigSpace::new(&known, &arena(4.0, 4.0, true), &settings(0.2, 0.05, 0.1)).unwrap();
+    assert!(!cs.is_point_free(p));
+    let cs = ConfigSpace::with_free_points(
+        &known,
+        &arena(4.0, 4.0, true),
+        &settings(0.2, 0.05, 0.1),
+        &[p, Vec2::new(0.21, 0.21), Vec2::new(2.0, 2.45)],
+    )
+    .unwrap();
+    assert!(cs.is_point_free(p));
+    assert!(cs.is_point_free(Vec2::new(0.21, 0.21)), "near two walls");
+    assert!(cs.is_segment_free(p, Vec2::new(2.0, 3.5)));
+    // A point closer than the radius is not helped: the robot overlaps.
+    assert!(!cs.is_point_free(Vec2::new(2.0, 2.45)));
+    // The thesis's construction ignores the points.
+    let u = ConfigSpace::with_free_points(
+        &known,
+        &arena(4.0, 4.0, true),
+        &uniform(0.2, 0.05, 0.1),
+        &[p],
+    )
+    .unwrap();
+    assert!(!u.is_point_free(p));
+}
+
+#[test]
+fn labels_and_descriptions_stay_short() {
+    let o = |ids: &[&str]| GrownObstacle {
+        polygon: fuzzynav_geom::Polygon::regular(Vec2::ZERO, 1.0, 3, 0.0).unwrap(),
+        sources: ids.iter().map(|s| s.to_string()).collect(),
+        growth: 0.25,
+        pockets: Vec::new(),
+    };
+    assert_eq!(o(&["crate"]).describe(), "obstacle `crate`");
+    assert_eq!(o(&["a", "b"]).label(), "a+b");
+    assert_eq!(o(&["a", "b"]).describe(), "merged obstacle of 2 (`a`, `b`)");
+    let many: Vec<String> = (0..412).map(|i| format!("c{i}")).collect();
+    let mut ids: Vec<&str> = many.iter().map(String::as_str).collect();
+    ids.sort();
+    let big = o(&ids);
+    assert_eq!(big.label(), "c0+c1+c10+… (412 obstacles)");
+    assert_eq!(
+        big.describe(),
+        "merged obstacle of 412 (`c0`, `c1`, `c10`, …)"
+    );
 }
 
 #[test]
@@ -215,20 +310,58 @@ proptest! {
         let _ = free_count;
     }
 
-    /// Every known obstacle's points within the growth distance are
-    /// covered by the configuration space.
+    /// Every known obstacle's points within its growth are covered by the
+    /// configuration space: within the robot radius always, within radius
+    /// plus margin in the thesis's construction.
     #[test]
-    fn grown_obstacles_cover_the_growth_band(known in scene(), samples in prop::collection::vec((0.0..1.0f64, 0.0..1.0f64), 100)) {
-        let s = settings(0.2, 0.05, 0.1);
+    fn grown_obstacles_cover_the_growth_band(known in scene(), adaptive: bool, samples in prop::collection::vec((0.0..1.0f64, 0.0..1.0f64), 100)) {
+        let s = CSpaceSettings { adaptive, ..settings(0.2, 0.05, 0.1) };
         let cs = ConfigSpace::new(&known, &arena(10.0, 10.0, false), &s).unwrap();
         for (u, v) in samples {
             let p = Vec2::new(u * 10.0, v * 10.0);
-            let d = known.iter().map(|o| o.shape.distance_to_point(p)).fold(f64::INFINITY, f64::min);
-            if d < s.growth() {
-                prop_assert!(!cs.is_point_free(p), "{:?} is {} from an obstacle but free", p, d);
+            for o in &known {
+                let d = o.shape.distance_to_point(p);
+                let grown = cs.obstacles().iter().find(|g| g.sources.contains(&o.id)).unwrap();
+                prop_assert!(grown.growth >= 0.2 && grown.growth <= s.growth());
+                if d < grown.growth || d < 0.2 {
+                    prop_assert!(!cs.is_point_free(p), "{:?} is {} from {} but free", p, d, o.id);
+                }
+                if !adaptive {
+                    prop_assert_eq!(grown.growth, s.growth());
+                }
             }
+            let d = known.iter().map(|o| o.shape.distance_to_point(p)).fold(f64::INFINITY, f64::min);
             if d > s.growth() + cs.chord_error() + 1e-9 && cs.is_point_free(p) {
                 prop_assert!(cs.clearance(p) > 0.0);
+            }
+        }
+    }
+
+    /// The adaptive margin never closes a passage the robot fits through:
+    /// whatever the bare robot (radius only, no margin) can drive between
+    /// two points, it can drive with the margin too — and the points
+    /// themselves stay free.
+    #[test]
+    fn the_adaptive_margin_keeps_every_passage_the_robot_fits(
+        known in scene(),
+        walls: bool,
+        pts in prop::collection::vec((0.3..9.7f64, 0.3..9.7f64), 8),
+    ) {
+        use crate::planner::{build_planner, PlannerKind};
+        let a = arena(10.0, 10.0, walls);
+        let bare = ConfigSpace::new(&known, &a, &uniform(0.2, 0.0, 0.0)).unwrap();
+        let pts: Vec<Vec2> = pts
+            .into_iter()
+            .map(|(x, y)| Vec2::new(x, y))
+            .filter(|&p| bare.clearance(p) > 1e-6)
+            .collect();
+        let cs = ConfigSpace::with_free_points(&known, &a, &settings(0.2, 0.05, 0.1), &pts).unwrap();
+        let vis = build_planner(PlannerKind::Visibility, &[]).unwrap();
+        for w in pts.windows(2) {
+            prop_assert!(cs.is_point_free(w[0]), "{:?} with clearance is not free", w[0]);
+            if vis.plan(&bare, w[0], w[1]).is_ok() {
+                let p = vis.plan(&cs, w[0], w[1]);
+                prop_assert!(p.is_ok(), "{:?} → {:?}: {:?}", w[0], w[1], p.err());
             }
         }
     }

@@ -1,0 +1,84 @@
+//! Every shared BARN world (`$FUZZYNAV_CONFORMANCE/barn/worlds`, default
+//! `../shared/conformance`) converted and planned with default settings:
+//! the visibility planner must find a path in at least 99 % of them at the
+//! Tag robot's scale (0.605) and in all of them at scale 1 — the adaptive
+//! margin keeps every passage the robot fits through open. Warren's method
+//! (incomplete, thesis ch. 5 §3) is run on the same spaces and may fail
+//! only in its own known ways, never for want of free space. Skips (with a
+//! message) when the data is not there, so a bare clone still passes.
+
+use fuzzynav_plan::cspace::ConfigSpace;
+use fuzzynav_plan::planner::{build_planner, PlannerKind};
+use fuzzynav_world::barn::{BarnOptions, BarnWorld, TAG_SCALE};
+use std::path::PathBuf;
+
+fn worlds() -> Option<Vec<PathBuf>> {
+    let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| {
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../../shared/conformance"
+            ))
+        });
+    let dir = root.join("barn").join("worlds");
+    let Ok(entries) = std::fs::read_dir(&dir) else {
+        eprintln!(
+            "skipped: no BARN worlds at {} (set FUZZYNAV_CONFORMANCE)",
+            dir.display()
+        );
+        return None;
+    };
+    let mut files: Vec<PathBuf> = entries
+        .map(|e| e.expect("readable folder").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "json"))
+        .collect();
+    files.sort();
+    Some(files)
+}
+
+#[test]
+fn every_barn_world_plans_at_both_scales_with_default_settings() {
+    let Some(files) = worlds() else { return };
+    assert!(files.len() >= 250, "only {} BARN worlds", files.len());
+    let vis = build_planner(PlannerKind::Visibility, &[]).unwrap();
+    let warren = build_planner(PlannerKind::Warren, &[]).unwrap();
+    let n = files.len();
+    for scale in [1.0, TAG_SCALE] {
+        let opts = BarnOptions {
+            scale,
+            ..BarnOptions::default()
+        };
+        let (mut planned, mut by_warren) = (0, 0);
+        let mut failures = Vec::new();
+        for f in &files {
+            let w = BarnWorld::load(f, &opts).expect("a valid BARN world");
+            let s = &w.scenario;
+            let cs = ConfigSpace::from_scenario(s).expect("configuration space");
+            let (a, b) = (s.start().position(), s.goal());
+            match vis.plan(&cs, a, b) {
+                Ok(p) => {
+                    assert!(p.length >= a.distance(b) - 1e-9);
+                    planned += 1;
+                }
+                Err(e) => failures.push(format!("world {}: {e}", w.index)),
+            }
+            match warren.plan(&cs, a, b) {
+                Ok(_) => by_warren += 1,
+                Err(e) => {
+                    let e = e.to_string();
+                    assert!(!e.contains("not in free space"), "world {}: {e}", w.index);
+                }
+            }
+        }
+        eprintln!("scale {scale}: visibility {planned} / {n}, warren {by_warren} / {n}");
+        if scale == 1.0 {
+            assert_eq!(planned, n, "scale 1: {failures:#?}");
+        } else {
+            assert!(
+                planned * 100 >= n * 99,
+                "scale {scale}: only {planned} / {n}: {failures:#?}"
+            );
+        }
+    }
+}
