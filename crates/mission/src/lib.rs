@@ -35,6 +35,7 @@
 
 #![deny(missing_docs)]
 
+pub mod barn;
 pub mod bench;
 pub mod campaign;
 mod figure;

@@ -12,9 +12,10 @@ use fuzzynav_world::Scenario;
 
 /// The configuration space of the scenario's known map
 /// ([`fuzzynav_plan::cspace::ConfigSpace`]: every known obstacle grown by
-/// the robot radius plus the planner's margin, merged where the robot could
-/// not pass between them, inside the arena shrunk by the same growth), in
-/// the form the planners search.
+/// the robot radius plus the planner's margin — the margin giving way where
+/// a passage the robot fits through needs it — merged only where the robot
+/// cannot pass between them, inside the arena shrunk by the same growth),
+/// in the form the planners search.
 pub fn plan_space(scenario: &Scenario) -> anyhow::Result<PlanSpace> {
     let cs = fuzzynav_plan::cspace::ConfigSpace::from_scenario(scenario).with_context(|| {
         format!(
@@ -22,19 +23,9 @@ pub fn plan_space(scenario: &Scenario) -> anyhow::Result<PlanSpace> {
             scenario.name
         )
     })?;
-    let polygons = cs.obstacles().iter().map(|g| g.polygon.clone()).collect();
-    let labels = cs
-        .obstacles()
-        .iter()
-        .map(|g| {
-            if g.is_merged() {
-                format!("merged known obstacles `{}` (grown)", g.label())
-            } else {
-                format!("known obstacle `{}` (grown)", g.label())
-            }
-        })
-        .collect();
-    Ok(PlanSpace::new(polygons, labels, cs.free_bounds()))
+    // Labels name a merged obstacle by its size and first few members
+    // ("merged obstacle of 412 (`c0`, `c1`, `c10`, …)").
+    Ok(PlanSpace::from_cspace(&cs))
 }
 
 /// Plan start → way-points → goal with the scenario's planner.

@@ -30,6 +30,9 @@ pub enum BenchCommand {
     Planners(PlannersArgs),
     /// Link throughput, protocols v1 and v2, over the simulated 1200 bit/s radio.
     Link(super::bench_link::LinkArgs),
+    /// The BARN benchmark: every world of a folder driven and scored as
+    /// the BARN Challenge does (success, collision, timeout, metric).
+    Barn(super::bench_barn::BarnArgs),
 }
 
 /// Arguments of `bench grid`.
@@ -63,6 +66,7 @@ pub fn run(command: BenchCommand) -> anyhow::Result<()> {
         BenchCommand::Anyangle(a) => run_anyangle(a),
         BenchCommand::Planners(a) => run_planners(a),
         BenchCommand::Link(a) => super::bench_link::run_link(a),
+        BenchCommand::Barn(a) => super::bench_barn::run_barn(a),
     }
 }
 

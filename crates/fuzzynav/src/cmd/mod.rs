@@ -1,6 +1,7 @@
 //! One module per subcommand (or group of subcommands).
 
 pub mod bench;
+pub mod bench_barn;
 pub mod bench_link;
 pub mod campaign;
 pub mod figures;

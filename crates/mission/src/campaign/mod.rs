@@ -4,5 +4,5 @@
 mod runner;
 mod scene;
 
-pub use runner::{run_scene, Campaign, Report, SceneResult, Stats, MAX_JOBS};
+pub use runner::{run_scene, thread_pool, Campaign, Report, SceneResult, Stats, MAX_JOBS};
 pub use scene::{scene, KNOWN_GAP, UNMAPPED_PASSAGE};

@@ -210,6 +210,20 @@ pub fn run_scene(seed: u64, pilot: &Pilot, guard: bool) -> SceneResult {
 /// Most worker threads a campaign may ask for (each is a whole simulation).
 pub const MAX_JOBS: usize = 1024;
 
+/// A pool of `jobs` worker threads (`None`: one per core), never more than
+/// `tasks` (more threads than tasks would only start idle threads).
+pub fn thread_pool(jobs: Option<usize>, tasks: usize) -> anyhow::Result<rayon::ThreadPool> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(j) = jobs {
+        anyhow::ensure!(
+            (1..=MAX_JOBS).contains(&j),
+            "--jobs must be between 1 and {MAX_JOBS} (got {j})"
+        );
+        b = b.num_threads(j.min(tasks.max(1)));
+    }
+    b.build().context("cannot start the worker threads")
+}
+
 /// A campaign: `scenes` random scenes from seed `seed` (scene `i` uses scene
 /// seed `seed + i`), driven by one pilot.
 #[derive(Debug, Clone)]
@@ -268,16 +282,10 @@ impl Campaign {
     /// and report; `each` as in [`Campaign::run_range`].
     pub fn run(&self, each: impl Fn(&SceneResult) + Sync + Send) -> anyhow::Result<Report> {
         anyhow::ensure!(self.scenes > 0, "a campaign needs at least 1 scene");
-        let mut b = rayon::ThreadPoolBuilder::new();
-        if let Some(j) = self.jobs {
-            anyhow::ensure!(
-                (1..=MAX_JOBS).contains(&j),
-                "--jobs must be between 1 and {MAX_JOBS} (got {j})"
-            );
-            // More threads than scenes would only start idle threads.
-            b = b.num_threads(j.min(usize::try_from(self.scenes).unwrap_or(usize::MAX)));
-        }
-        let pool = b.build().context("cannot start the worker threads")?;
+        let pool = thread_pool(
+            self.jobs,
+            usize::try_from(self.scenes).unwrap_or(usize::MAX),
+        )?;
         let started = std::time::Instant::now();
         let results = pool.install(|| self.run_range(0..self.scenes, each));
         Ok(Report::from_results(

@@ -1,0 +1,440 @@
+//! The BARN benchmark (Perille et al. 2020) driven end to end: every world
+//! of a folder converted to a scenario ([`fuzzynav_world::barn`]), run
+//! with the fuzzy pilot, and scored as the BARN Challenge scores a run.
+//!
+//! **Scoring.** A run succeeds when the robot ends within the (scaled)
+//! success radius of the goal with no collision, within the (scaled) time
+//! limit; its metric is `success · T_opt / clip(T, 2·T_opt, 8·T_opt)` with
+//! `T_opt = reference_length / v_max`, at most 0.5. Times scale as the
+//! README says: the challenge's 100 s becomes `100 · s · 2 / v_max`
+//! seconds for our robot (`v_max` = the Tag's top speed), so a world at
+//! scale `s` gives the Tag the time the Jackal had.
+//!
+//! **Maps.** With [`BarnMap::Known`] the cylinders are on the map and the
+//! path is planned round them; with [`BarnMap::Unknown`] the robot plans
+//! on an empty arena and re-plans from its sonar local map
+//! ([`Mission::enable_replanning`]) — the challenge's setting.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context};
+use fuzzynav_hal::constants::MAX_SPEED;
+use fuzzynav_nav::Pilot;
+use fuzzynav_world::barn::{BarnMap, BarnOptions, BarnWorld};
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::{Mission, MissionOptions, Outcome};
+
+/// The challenge's time limit at scale 1 for the Jackal (2 m/s), seconds.
+pub const CHALLENGE_TIME_LIMIT: f64 = 100.0;
+/// The Jackal's top speed, m/s: times scale by `s · JACKAL_SPEED / v_max`.
+pub const JACKAL_SPEED: f64 = 2.0;
+
+/// How to run the benchmark.
+#[derive(Debug, Clone)]
+pub struct BarnBench {
+    /// Folder of `world_NNN.json` files.
+    pub dir: PathBuf,
+    /// Scale of every length (1: as published; 0.605: the Tag's width in
+    /// the Jackal's proportion to the gaps).
+    pub scale: f64,
+    /// Cylinders on the map, or found by sonar alone.
+    pub map: BarnMap,
+    /// Runs per world (simulator seeds `seed + run`).
+    pub runs: u32,
+    /// Seed of the first run.
+    pub seed: u64,
+    /// The pilot.
+    pub pilot: Pilot,
+    /// Keep the trajectories of failed runs (for the contact sheet).
+    pub keep_failures: bool,
+    /// Only the first this many worlds (in file-name order).
+    pub limit: Option<usize>,
+}
+
+/// How one run ended, in the challenge's terms.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BarnStatus {
+    /// Ended within the success radius, no collision, in time.
+    Success,
+    /// Touched a cylinder (or anything else).
+    Collision,
+    /// Not at the goal when the time ran out (or given up as stuck).
+    Timeout,
+    /// No path could be planned on the map.
+    NoPath,
+}
+
+impl BarnStatus {
+    /// The status as a word.
+    pub fn name(self) -> &'static str {
+        match self {
+            BarnStatus::Success => "success",
+            BarnStatus::Collision => "collision",
+            BarnStatus::Timeout => "timeout",
+            BarnStatus::NoPath => "no-path",
+        }
+    }
+}
+
+/// One run of one world.
+#[derive(Debug, Clone, Serialize)]
+pub struct BarnRun {
+    /// BARN's world index.
+    pub world: u32,
+    /// Run number (0-based).
+    pub run: u32,
+    /// The challenge's outcome.
+    pub status: BarnStatus,
+    /// The mission's own outcome (reached, stuck, collided, …).
+    pub outcome: String,
+    /// One sentence on what happened.
+    pub cause: String,
+    /// Simulated time, seconds.
+    pub time_s: f64,
+    /// `T_opt`, seconds.
+    pub optimal_time_s: f64,
+    /// The challenge's metric (0 … 0.5).
+    pub metric: f64,
+    /// True distance from the goal at the end, metres.
+    pub goal_error_m: f64,
+    /// Re-plannings made (unknown map).
+    pub replans: usize,
+    /// The run figure (SVG) of a failed run, when asked for.
+    #[serde(skip)]
+    pub figure: Option<String>,
+}
+
+/// The challenge's metric of one run.
+pub fn metric(success: bool, time_s: f64, optimal_time_s: f64) -> f64 {
+    if !success || optimal_time_s.is_nan() || optimal_time_s <= 0.0 {
+        return 0.0;
+    }
+    optimal_time_s / time_s.clamp(2.0 * optimal_time_s, 8.0 * optimal_time_s)
+}
+
+/// The time limit of a world at scale `scale` for the Tag robot, seconds.
+pub fn time_limit(scale: f64) -> f64 {
+    CHALLENGE_TIME_LIMIT * scale * JACKAL_SPEED / MAX_SPEED
+}
+
+/// The world files of `dir`, sorted by name.
+pub fn world_files(dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
+    let entries = std::fs::read_dir(dir)
+        .with_context(|| format!("cannot read the BARN folder {}", dir.display()))?;
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "json"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        bail!(
+            "{}: no BARN world files (world_NNN.json) in this folder",
+            dir.display()
+        );
+    }
+    Ok(files)
+}
+
+/// Run `world` once with simulator seed `seed`.
+pub fn run_world(world: &BarnWorld, run: u32, seed: u64, bench: &BarnBench) -> BarnRun {
+    let optimal_time_s = world.reference_length / MAX_SPEED;
+    let limit = time_limit(world.scale);
+    let result = |status, outcome: &str, cause: String, time_s, goal_error_m, replans| BarnRun {
+        world: world.index,
+        run,
+        status,
+        outcome: outcome.to_string(),
+        cause,
+        time_s,
+        optimal_time_s,
+        metric: metric(status == BarnStatus::Success, time_s, optimal_time_s),
+        goal_error_m,
+        replans,
+        figure: None,
+    };
+    let options = MissionOptions {
+        seed: Some(seed),
+        max_time_s: Some(limit),
+        // The challenge waits out its whole limit; so does a robot that
+        // may still find its way.
+        stuck_after_s: limit,
+        record: bench.keep_failures,
+        guard: true,
+    };
+    let name = format!("BARN world {} (scale {})", world.index, world.scale);
+    let mut m = match Mission::new(&world.scenario, &name, bench.pilot.clone(), options) {
+        Ok(m) => m,
+        Err(e) => {
+            return result(
+                BarnStatus::NoPath,
+                "no-path",
+                format!("{e:#}"),
+                0.0,
+                f64::NAN,
+                0,
+            )
+        }
+    };
+    if bench.map == BarnMap::Unknown {
+        if let Err(e) = m.enable_replanning() {
+            return result(
+                BarnStatus::NoPath,
+                "no-path",
+                format!("{e:#}"),
+                0.0,
+                f64::NAN,
+                0,
+            );
+        }
+    }
+    while !m.finished() {
+        // The challenge counts a run that ends near the goal, whether or
+        // not the robot itself believes it has arrived.
+        if m.step().is_err() {
+            break;
+        }
+    }
+    let s = m.summary();
+    let status = match (&s.outcome, s.collisions) {
+        (Outcome::Collided { .. }, _) | (_, 1..) => BarnStatus::Collision,
+        _ if s.goal_error_m <= world.success_radius => BarnStatus::Success,
+        _ => BarnStatus::Timeout,
+    };
+    let mut r = result(
+        status,
+        s.outcome.name(),
+        s.outcome.describe(),
+        s.time_s,
+        s.goal_error_m,
+        m.replan_events().len(),
+    );
+    if bench.keep_failures && status != BarnStatus::Success {
+        r.figure = Some(crate::run_svg(&m));
+    }
+    r
+}
+
+/// Tallies of a set of runs.
+#[derive(Debug, Clone, Serialize)]
+pub struct BarnSummary {
+    /// Worlds run.
+    pub worlds: usize,
+    /// Runs in all.
+    pub runs: usize,
+    /// Scale.
+    pub scale: f64,
+    /// "known" or "unknown".
+    pub map: &'static str,
+    /// Share of runs that succeeded.
+    pub success: f64,
+    /// Share that collided.
+    pub collision: f64,
+    /// Share that timed out (or were given up).
+    pub timeout: f64,
+    /// Share with no path on the map.
+    pub no_path: f64,
+    /// Mean time of the successful runs, seconds.
+    pub mean_time_s: f64,
+    /// The challenge's score: the mean over worlds of the mean metric.
+    pub metric: f64,
+    /// The time limit used, seconds.
+    pub time_limit_s: f64,
+}
+
+impl BarnSummary {
+    /// Summarise `runs` of the benchmark `bench`.
+    pub fn of(runs: &[BarnRun], bench: &BarnBench) -> BarnSummary {
+        let n = runs.len().max(1) as f64;
+        let share = |s: BarnStatus| runs.iter().filter(|r| r.status == s).count() as f64 / n;
+        let ok: Vec<f64> = runs
+            .iter()
+            .filter(|r| r.status == BarnStatus::Success)
+            .map(|r| r.time_s)
+            .collect();
+        let mut worlds: Vec<u32> = runs.iter().map(|r| r.world).collect();
+        worlds.sort_unstable();
+        worlds.dedup();
+        let per_world: Vec<f64> = worlds
+            .iter()
+            .map(|w| {
+                let m: Vec<f64> = runs
+                    .iter()
+                    .filter(|r| r.world == *w)
+                    .map(|r| r.metric)
+                    .collect();
+                m.iter().sum::<f64>() / m.len() as f64
+            })
+            .collect();
+        BarnSummary {
+            worlds: worlds.len(),
+            runs: runs.len(),
+            scale: bench.scale,
+            map: match bench.map {
+                BarnMap::Known => "known",
+                BarnMap::Unknown => "unknown",
+            },
+            success: share(BarnStatus::Success),
+            collision: share(BarnStatus::Collision),
+            timeout: share(BarnStatus::Timeout),
+            no_path: share(BarnStatus::NoPath),
+            mean_time_s: if ok.is_empty() {
+                f64::NAN
+            } else {
+                ok.iter().sum::<f64>() / ok.len() as f64
+            },
+            metric: if per_world.is_empty() {
+                0.0
+            } else {
+                per_world.iter().sum::<f64>() / per_world.len() as f64
+            },
+            time_limit_s: time_limit(bench.scale),
+        }
+    }
+}
+
+impl BarnBench {
+    /// Convert every world of [`BarnBench::dir`] (failing on the first bad
+    /// file, before anything runs), then run them all on the calling rayon
+    /// pool, calling `each` as runs end; results in world and run order.
+    pub fn run(&self, each: &(dyn Fn(&BarnRun) + Sync)) -> anyhow::Result<Vec<BarnRun>> {
+        if !(self.scale.is_finite() && self.scale > 0.0 && self.scale <= 10.0) {
+            bail!("--scale must be in (0, 10], got {}", self.scale);
+        }
+        if self.runs == 0 {
+            bail!("--runs must be at least 1");
+        }
+        let options = BarnOptions {
+            scale: self.scale,
+            map: self.map,
+        };
+        let mut files = world_files(&self.dir)?;
+        files.truncate(self.limit.unwrap_or(usize::MAX));
+        let worlds = files
+            .iter()
+            .map(|f| BarnWorld::load(f, &options).map_err(anyhow::Error::from))
+            .collect::<anyhow::Result<Vec<_>>>()?;
+        let jobs: Vec<(usize, u32)> = (0..worlds.len())
+            .flat_map(|w| (0..self.runs).map(move |r| (w, r)))
+            .collect();
+        Ok(jobs
+            .into_par_iter()
+            .map(|(w, r)| {
+                let run = run_world(&worlds[w], r, self.seed.wrapping_add(u64::from(r)), self);
+                each(&run);
+                run
+            })
+            .collect())
+    }
+}
+
+/// Write one CSV row per run.
+pub fn write_csv(runs: &[BarnRun], path: &Path) -> anyhow::Result<()> {
+    let mut out = String::from(
+        "world,run,status,outcome,time_s,optimal_time_s,metric,goal_error_m,replans,cause\n",
+    );
+    for r in runs {
+        out += &format!(
+            "{},{},{},{},{:.1},{:.2},{:.4},{:.3},{},\"{}\"\n",
+            r.world,
+            r.run,
+            r.status.name(),
+            r.outcome,
+            r.time_s,
+            r.optimal_time_s,
+            r.metric,
+            r.goal_error_m,
+            r.replans,
+            r.cause.replace('"', "'")
+        );
+    }
+    std::fs::write(path, out).with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// The failed runs' figures side by side (at most `max` of them), as SVG.
+pub fn contact_sheet(runs: &[BarnRun], max: usize) -> Option<String> {
+    let panels: Vec<String> = runs
+        .iter()
+        .filter_map(|r| r.figure.clone())
+        .take(max)
+        .collect();
+    (!panels.is_empty()).then(|| fuzzynav_figure::plan::side_by_side(&panels, 5))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_metric_is_the_challenges() {
+        // T_opt = 10 s: fastest credited time 20 s (0.5), slowest 80 s.
+        assert_eq!(metric(true, 5.0, 10.0), 0.5);
+        assert_eq!(metric(true, 40.0, 10.0), 0.25);
+        assert_eq!(metric(true, 500.0, 10.0), 0.125);
+        assert_eq!(metric(false, 20.0, 10.0), 0.0);
+    }
+
+    #[test]
+    fn times_scale_with_the_world_and_the_robot() {
+        // At scale 1 the Tag (0.28 m/s) gets 100 s × 2 / 0.28.
+        assert!((time_limit(1.0) - 714.285_714).abs() < 1e-3);
+        assert!((time_limit(0.5) - time_limit(1.0) / 2.0).abs() < 1e-9);
+    }
+
+    fn tiny_world(dir: &Path) {
+        // A pen of cylinders open to the north, one cylinder on the way.
+        let mut cyl = Vec::new();
+        for i in 0..8 {
+            cyl.push(format!("[{:.3}, 0.0]", -3.0 + 0.15 * i as f64));
+        }
+        cyl.push("[-2.0, 6.0]".to_string());
+        let json = format!(
+            r#"{{"world": 3, "radius": 0.075, "cylinders": [{}],
+               "start": [-2, 3, 90], "goal": [-2, 13],
+               "reference_path": [[-2, 3], [-2, 13]], "reference_length_m": 10.0}}"#,
+            cyl.join(", ")
+        );
+        std::fs::create_dir_all(dir).unwrap();
+        std::fs::write(dir.join("world_003.json"), json).unwrap();
+    }
+
+    fn bench(dir: PathBuf, map: BarnMap) -> BarnBench {
+        BarnBench {
+            dir,
+            scale: 0.5,
+            map,
+            runs: 1,
+            seed: 1,
+            pilot: Pilot::thesis(),
+            keep_failures: true,
+            limit: None,
+        }
+    }
+
+    #[test]
+    fn an_open_world_is_driven_and_scored() {
+        let dir = std::env::temp_dir().join(format!("fuzzynav-barn-{}", std::process::id()));
+        tiny_world(&dir);
+        let b = bench(dir.clone(), BarnMap::Known);
+        let runs = b.run(&|_| {}).unwrap();
+        assert_eq!(runs.len(), 1);
+        let r = &runs[0];
+        assert_eq!(r.status, BarnStatus::Success, "{}", r.cause);
+        assert!(r.metric > 0.0 && r.metric <= 0.5);
+        let s = BarnSummary::of(&runs, &b);
+        assert_eq!(s.success, 1.0);
+        assert_eq!(s.worlds, 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_folder_without_worlds_is_one_clear_error() {
+        let dir = std::env::temp_dir().join(format!("fuzzynav-barn-empty-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let e = bench(dir.clone(), BarnMap::Known).run(&|_| {}).unwrap_err();
+        assert!(e.to_string().contains("no BARN world files"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
