@@ -168,6 +168,9 @@ pub enum Swatch {
     Cross,
 }
 
+/// Most known obstacles whose ids a scene figure writes beside them.
+pub const MAX_LABELLED: usize = 36;
+
 /// Most grid lines [`SceneFigure::add_grid`] draws across the larger side.
 pub const MAX_GRID_LINES: usize = 1000;
 
@@ -686,9 +689,14 @@ impl SceneFigure {
             f.add_legend("grown obstacle", &g, Swatch::Line);
         }
         let known = styles::known();
+        // Past a few dozen obstacles (a BARN field of 400 cylinders) their
+        // ids only make an unreadable smear.
+        let labelled = s.known.len() <= MAX_LABELLED;
         for o in &s.known {
             f.add_shape(Layer::Known, &o.shape, &known);
-            f.add_text(o.shape.centroid(), &o.id, 10.0, (-10.0, 4.0), "#333");
+            if labelled {
+                f.add_text(o.shape.centroid(), &o.id, 10.0, (-10.0, 4.0), "#333");
+            }
         }
         if !s.known.is_empty() {
             f.add_legend("mapped obstacle", &known, Swatch::Area);
@@ -748,6 +756,27 @@ fn trim_num(v: f64) -> String {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_field_of_many_obstacles_is_drawn_without_their_ids() {
+        let few = "goal = [4.0, 1.0]\n[arena]\nwidth = 5.0\nheight = 2.0\n\
+                   [robot]\nstart = { x = 1.0, y = 1.0, heading = 0 }\n\
+                   [[known]]\nid = \"crate7\"\ncircle = { center = [2.5, 0.3], radius = 0.1 }\n";
+        let s = Scenario::from_toml_str(few, "few.toml").unwrap();
+        assert!(SceneFigure::of_scenario(&s, None)
+            .to_svg()
+            .contains(">crate7<"));
+        let mut many = few.to_string();
+        for i in 0..MAX_LABELLED {
+            many += &format!(
+                "[[known]]\nid = \"c{i}\"\ncircle = {{ center = [{:.2}, 1.8], radius = 0.05 }}\n",
+                0.2 + 0.12 * i as f64
+            );
+        }
+        let s = Scenario::from_toml_str(&many, "many.toml").unwrap();
+        let svg = SceneFigure::of_scenario(&s, None).to_svg();
+        assert!(!svg.contains(">crate7<") && !svg.contains(">c3<"));
+    }
+
     use super::*;
 
     #[test]

@@ -49,8 +49,9 @@ pub struct BarnBench {
     pub pilot: Pilot,
     /// Keep the trajectories of failed runs (for the contact sheet).
     pub keep_failures: bool,
-    /// Only the first this many worlds (in file-name order).
-    pub limit: Option<usize>,
+    /// Only this many worlds, evenly spaced through the folder's file-name
+    /// order (easy and hard alike: BARN orders worlds by difficulty).
+    pub sample: Option<usize>,
 }
 
 /// How one run ended, in the challenge's terms.
@@ -136,6 +137,24 @@ pub fn world_files(dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
         );
     }
     Ok(files)
+}
+
+/// `n` of `files`, evenly spaced (the first always among them); all of
+/// them when `n` is `None` or not smaller.
+pub fn sample<T>(files: Vec<T>, n: Option<usize>) -> Vec<T> {
+    match n {
+        Some(n) if n < files.len() => {
+            let len = files.len();
+            let picks: Vec<usize> = (0..n).map(|i| i * len / n).collect();
+            files
+                .into_iter()
+                .enumerate()
+                .filter(|(i, _)| picks.binary_search(i).is_ok())
+                .map(|(_, f)| f)
+                .collect()
+        }
+        _ => files,
+    }
 }
 
 /// Run `world` once with simulator seed `seed`.
@@ -306,12 +325,14 @@ impl BarnBench {
         if self.runs == 0 {
             bail!("--runs must be at least 1");
         }
+        if self.sample == Some(0) {
+            bail!("--sample must be at least 1");
+        }
         let options = BarnOptions {
             scale: self.scale,
             map: self.map,
         };
-        let mut files = world_files(&self.dir)?;
-        files.truncate(self.limit.unwrap_or(usize::MAX));
+        let files = sample(world_files(&self.dir)?, self.sample);
         let worlds = files
             .iter()
             .map(|f| BarnWorld::load(f, &options).map_err(anyhow::Error::from))
@@ -377,6 +398,17 @@ mod tests {
     }
 
     #[test]
+    fn a_sample_spreads_over_the_whole_folder() {
+        let all: Vec<u32> = (0..250).collect();
+        let s = sample(all.clone(), Some(30));
+        assert_eq!(s.len(), 30);
+        assert_eq!(s[0], 0);
+        assert!(*s.last().unwrap() >= 240, "{s:?}");
+        assert_eq!(sample(all.clone(), None), all);
+        assert_eq!(sample(all.clone(), Some(300)), all);
+    }
+
+    #[test]
     fn times_scale_with_the_world_and_the_robot() {
         // At scale 1 the Tag (0.28 m/s) gets 100 s × 2 / 0.28.
         assert!((time_limit(1.0) - 714.285_714).abs() < 1e-3);
@@ -409,7 +441,7 @@ mod tests {
             seed: 1,
             pilot: Pilot::thesis(),
             keep_failures: true,
-            limit: None,
+            sample: None,
         }
     }
 

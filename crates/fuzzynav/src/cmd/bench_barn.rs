@@ -38,9 +38,10 @@ pub struct BarnArgs {
     /// Worker threads (default: one per core).
     #[arg(long)]
     pub jobs: Option<usize>,
-    /// Only the first N worlds (in file-name order).
-    #[arg(long)]
-    pub limit: Option<usize>,
+    /// Only N worlds, evenly spaced through the folder (BARN orders its
+    /// worlds by difficulty, so a sample holds easy and hard ones).
+    #[arg(long, value_name = "N")]
+    pub sample: Option<usize>,
     /// Print one JSON object (summary and runs) instead of text.
     #[arg(long)]
     pub json: bool,
@@ -69,7 +70,7 @@ pub fn run_barn(a: BarnArgs) -> anyhow::Result<()> {
         seed: a.seed,
         pilot: fuzzynav_mission::load_pilot(a.controller.as_deref())?,
         keep_failures: a.out.is_some(),
-        limit: a.limit,
+        sample: a.sample,
     };
     let pool = fuzzynav_mission::campaign::thread_pool(a.jobs, usize::MAX)?;
     let done = AtomicU64::new(0);
