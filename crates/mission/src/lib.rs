@@ -14,8 +14,8 @@
 //! - [`Mission`]: one mission ([`MissionOptions`] for what is not in the
 //!   scenario); [`Summary`] and [`Outcome`] judge it; [`TrajectoryRow`] is
 //!   one recorded cycle ([`write_trajectory`] for the CSV).
-//! - [`campaign`]: the random scene generator and the parallel, seeded,
-//!   mergeable campaign runner.
+//! - [`campaign`]: the random scene classes (generators) and the parallel,
+//!   seeded, mergeable campaign runner.
 //! - set-up helpers shared by the front ends: [`load_scenario`],
 //!   [`load_pilot`], [`plan_space`], [`plan_path`], [`navigator_config`].
 //!
@@ -50,7 +50,7 @@ pub use measure::{
     arc_length_at, clearance, direction_at, distance_to_path, path_length, point_at,
 };
 pub use mission::{default_time_limit, Mission, MissionOptions};
-pub use outcome::{Outcome, GOAL_TOLERANCE};
+pub use outcome::{obstacle_kind, Outcome, GOAL_TOLERANCE};
 pub use setup::{
     known_map, load_pilot, load_scenario, navigator_config, plan_path, plan_space,
     scenario_planner, DEFAULT_SCENARIO,

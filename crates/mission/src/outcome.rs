@@ -134,6 +134,26 @@ pub(crate) fn robot_part(bb: Rect, pose: Pose, point: Vec2) -> String {
 /// truth.
 pub const GOAL_TOLERANCE: f64 = 0.3;
 
+/// The kind of obstacle a collision names, from the name
+/// [`Outcome::Collided`]'s `obstacle` holds: "known", "unmapped",
+/// "moving" or "wall" ("other" for a name of no kind, which the simulator
+/// never gives).
+pub fn obstacle_kind(obstacle: &str) -> &'static str {
+    for kind in ["known", "unmapped", "moving"] {
+        if obstacle
+            .strip_prefix(kind)
+            .is_some_and(|rest| rest.starts_with(" obstacle"))
+        {
+            return kind;
+        }
+    }
+    if obstacle.starts_with("the arena wall") {
+        "wall"
+    } else {
+        "other"
+    }
+}
+
 /// "unmapped obstacle `box`", "the wall", … for an obstacle the simulator names.
 pub(crate) fn obstacle_name(scenario: &Scenario, id: &fuzzynav_sim::ObstacleId) -> String {
     use fuzzynav_sim::ObstacleKind;
@@ -173,5 +193,23 @@ mod tests {
         assert_eq!(at(0.13, 0.15), "front-right corner");
         assert_eq!(at(-0.12, -0.14), "rear-left corner");
         assert_eq!(at(0.12, -0.14), "rear-right corner");
+    }
+
+    #[test]
+    fn every_obstacle_name_has_its_kind() {
+        use fuzzynav_sim::{ObstacleId, ObstacleKind};
+        let (scenario, _) = crate::load_scenario(None, None).unwrap();
+        for (kind, name) in [
+            (ObstacleKind::Known, "known"),
+            (ObstacleKind::Unmapped, "unmapped"),
+            (ObstacleKind::Wall, "wall"),
+            (ObstacleKind::Moving, "moving"),
+        ] {
+            for index in [0, 99] {
+                let n = obstacle_name(&scenario, &ObstacleId { kind, index });
+                assert_eq!(obstacle_kind(&n), name, "{n}");
+            }
+        }
+        assert_eq!(obstacle_kind("a cat"), "other");
     }
 }

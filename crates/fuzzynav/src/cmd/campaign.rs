@@ -1,12 +1,14 @@
-//! `fuzzynav campaign`: many random rooms, each driven to the end, in
-//! parallel (`fuzzynav_mission::campaign`); success rate, collisions, time
-//! and deviation statistics, and every failure named with the seed that
-//! replays it (`fuzzynav run --campaign-seed S`).
+//! `fuzzynav campaign`: many random scenes of one class or several (default
+//! `rooms`), each driven to the end, in parallel
+//! (`fuzzynav_mission::campaign`); success rate, collisions, time and
+//! deviation statistics, every failure named with the seed that replays it
+//! (`fuzzynav run --campaign-seed S --class C`), and with `--class` a table
+//! of how each class's scenes ended.
 
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicU64, Ordering};
 
-use fuzzynav_mission::campaign::{Campaign, Report, Stats};
+use fuzzynav_mission::campaign::{Campaign, ClassTable, Report, SceneClass, Stats};
 
 /// Arguments of this subcommand.
 #[derive(clap::Args)]
@@ -17,6 +19,11 @@ pub struct CampaignArgs {
     /// Campaign seed: scene i uses scene seed `S + i`.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Scene class: rooms (the default), open, corridors, shapes, clutter,
+    /// moving, barn; a comma-separated list, or `all`. With it, a table of
+    /// how each class's scenes ended follows the reports.
+    #[arg(long, value_name = "NAME|all")]
+    pub class: Option<String>,
     /// Worker threads (default: one per core).
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -39,7 +46,12 @@ pub struct CampaignArgs {
 /// Run the subcommand.
 pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
     anyhow::ensure!(args.n > 0, "--n must be at least 1");
-    let campaign = Campaign {
+    let classes = match &args.class {
+        Some(c) => SceneClass::parse_list(c).map_err(|e| anyhow::anyhow!("--class: {e}"))?,
+        None => vec![SceneClass::default()],
+    };
+    let mut campaign = Campaign {
+        class: classes[0],
         seed: args.seed,
         scenes: args.n,
         pilot: fuzzynav_mission::load_pilot(args.controller.as_deref())?,
@@ -49,7 +61,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
     let bar = if args.quiet || args.json {
         indicatif::ProgressBar::hidden()
     } else {
-        let bar = indicatif::ProgressBar::new(args.n);
+        let bar = indicatif::ProgressBar::new(args.n * classes.len() as u64);
         bar.set_style(
             indicatif::ProgressStyle::with_template(
                 "{bar:40} {pos}/{len} scenes, {msg} failed, {elapsed} (eta {eta})",
@@ -59,20 +71,76 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
         bar
     };
     let failures = AtomicU64::new(0);
-    let report = campaign.run(|r| {
-        if !r.reached {
-            let f = failures.fetch_add(1, Ordering::Relaxed) + 1;
-            bar.set_message(f.to_string());
-        }
-        bar.inc(1);
-    })?;
+    let mut reports = Vec::new();
+    for &class in &classes {
+        campaign.class = class;
+        reports.push(campaign.run(|r| {
+            if !r.reached {
+                let f = failures.fetch_add(1, Ordering::Relaxed) + 1;
+                bar.set_message(f.to_string());
+            }
+            bar.inc(1);
+        })?);
+    }
     bar.finish_and_clear();
-    if args.json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
-    } else {
-        print_report(&report);
+    let tables: Vec<ClassTable> = reports.iter().map(ClassTable::of).collect();
+    match (args.class.is_some(), args.json) {
+        (false, true) => println!("{}", serde_json::to_string_pretty(&reports[0])?),
+        (false, false) => print_report(&reports[0]),
+        (true, true) => {
+            let json = serde_json::json!({ "classes": tables, "reports": reports });
+            println!("{}", serde_json::to_string_pretty(&json)?);
+        }
+        (true, false) => {
+            for r in &reports {
+                println!("class {}:", r.class);
+                print_report(r);
+                println!();
+            }
+            print_tables(&tables);
+        }
     }
     Ok(())
+}
+
+fn print_tables(tables: &[ClassTable]) {
+    println!(
+        "{:<10} {:>6} {:>15} {:>6} {:>8} {:>6} {:>5} {:>6} {:>8} {:>7} {:>6} {:>8}",
+        "class",
+        "scenes",
+        "reached",
+        "known",
+        "unmapped",
+        "moving",
+        "wall",
+        "stuck",
+        "off-goal",
+        "timeout",
+        "other",
+        "wall s"
+    );
+    println!(
+        "{:<10} {:>6} {:>15} {:-^29} {:>6} {:>8} {:>7}",
+        "", "", "", " collided ", "", "", ""
+    );
+    for t in tables {
+        let pct = 100.0 * t.reached as f64 / t.scenes.max(1) as f64;
+        println!(
+            "{:<10} {:>6} {:>15} {:>6} {:>8} {:>6} {:>5} {:>6} {:>8} {:>7} {:>6} {:>8.1}",
+            t.class.name(),
+            t.scenes,
+            format!("{} ({pct:.1} %)", t.reached),
+            t.collided_known,
+            t.collided_unmapped,
+            t.collided_moving,
+            t.collided_wall,
+            t.stuck,
+            t.off_goal,
+            t.timeout,
+            t.other,
+            t.wall_s
+        );
+    }
 }
 
 fn print_report(r: &Report) {
@@ -113,7 +181,12 @@ fn print_report(r: &Report) {
         if !r.collisions_by_part.is_empty() {
             println!("  collisions, touched at   {}", list(&r.collisions_by_part));
         }
-        println!("failures (replay with `fuzzynav run --campaign-seed SEED`):");
+        let class = if r.class.is_default() {
+            String::new()
+        } else {
+            format!(" --class {}", r.class)
+        };
+        println!("failures (replay with `fuzzynav run --campaign-seed SEED{class}`):");
         for f in &r.failures {
             println!("  seed {:>8}  {:<10} {}", f.seed, f.outcome, f.cause);
         }

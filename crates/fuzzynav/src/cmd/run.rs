@@ -26,6 +26,10 @@ pub struct RunArgs {
     /// Replay the random scene `fuzzynav campaign` generated from this seed.
     #[arg(long, value_name = "S", conflicts_with = "scenario")]
     pub campaign_seed: Option<u64>,
+    /// The scene class of `--campaign-seed` (default rooms; see
+    /// `fuzzynav campaign --class`).
+    #[arg(long, value_name = "NAME", requires = "campaign_seed")]
+    pub class: Option<String>,
     /// Simulator seed (default: the scenario's own).
     #[arg(long)]
     pub seed: Option<u64>,
@@ -45,7 +49,12 @@ pub struct RunArgs {
 
 /// Run the subcommand.
 pub fn run(args: RunArgs) -> anyhow::Result<()> {
-    let (scenario, name) = mission::load_scenario(args.scenario.as_deref(), args.campaign_seed)?;
+    let class = match &args.class {
+        Some(c) => c.parse()?,
+        None => mission::campaign::SceneClass::default(),
+    };
+    let campaign = args.campaign_seed.map(|s| (class, s));
+    let (scenario, name) = mission::load_scenario(args.scenario.as_deref(), campaign)?;
     let pilot = mission::load_pilot(args.controller.as_deref())?;
     let options = MissionOptions {
         seed: args.seed,

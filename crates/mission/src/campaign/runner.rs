@@ -11,12 +11,17 @@ use fuzzynav_nav::Pilot;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use super::SceneClass;
 use crate::{Mission, MissionOptions, Outcome};
 
 /// The result of one scene.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SceneResult {
-    /// Scene seed (replay with `fuzzynav run --campaign-seed`).
+    /// Scene class. Left out of the JSON for the default class, `rooms`,
+    /// so its results read (and hash) as before classes existed.
+    #[serde(default, skip_serializing_if = "SceneClass::is_default")]
+    pub class: SceneClass,
+    /// Scene seed (replay with `fuzzynav run --campaign-seed S --class C`).
     pub seed: u64,
     /// Reached the goal with no collision.
     pub reached: bool,
@@ -39,6 +44,19 @@ pub struct SceneResult {
     /// For a collision: the part of the robot that touched ("front-left
     /// corner", "rear", …).
     pub part: Option<String>,
+}
+
+impl SceneResult {
+    /// For a collision, the kind of obstacle hit: "known", "unmapped",
+    /// "moving" or "wall" (read from [`SceneResult::cause`], which names
+    /// it as [`Outcome::describe`] does).
+    pub fn collided_with(&self) -> Option<&'static str> {
+        if self.outcome != "collided" {
+            return None;
+        }
+        let what = self.cause.strip_prefix("collided with ").unwrap_or("");
+        Some(crate::obstacle_kind(what))
+    }
 }
 
 /// Summary statistics of a series.
@@ -74,6 +92,9 @@ impl Stats {
 /// The campaign report.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Report {
+    /// Scene class (left out of the JSON for the default class, `rooms`).
+    #[serde(skip_serializing_if = "SceneClass::is_default")]
+    pub class: SceneClass,
     /// Scenes run.
     pub scenes: u64,
     /// Campaign seed.
@@ -109,14 +130,17 @@ pub struct Report {
 impl Report {
     /// The report of a campaign of seed `seed` from its per-scene results,
     /// in any order (shards merged by concatenation give the same report).
+    /// The class is the results' (the default for none).
     pub fn from_results(seed: u64, mut results: Vec<SceneResult>, wall_s: f64) -> Report {
-        results.sort_by_key(|r| r.seed);
+        results.sort_by_key(|r| (r.class, r.seed));
+        let class = results.first().map(|r| r.class).unwrap_or_default();
         let ok: Vec<&SceneResult> = results.iter().filter(|r| r.reached).collect();
         let pick = |f: fn(&SceneResult) -> f64| Stats::of(ok.iter().map(|r| f(r)).collect());
         let failures: Vec<SceneResult> = results.iter().filter(|r| !r.reached).cloned().collect();
         let (failures_by_outcome, collisions_by_part) = tally(&failures);
         let n = results.len() as u64;
         Report {
+            class,
             scenes: n,
             seed,
             reached: ok.len() as u64,
@@ -154,9 +178,16 @@ fn tally(failures: &[SceneResult]) -> (BTreeMap<String, u64>, BTreeMap<String, u
     (by_outcome, by_part)
 }
 
-/// Run one scene of a campaign (also what `run --campaign-seed` replays).
+/// Run one scene of the default class, `rooms` ([`run_scene_of`]).
 pub fn run_scene(seed: u64, pilot: &Pilot, guard: bool) -> SceneResult {
+    run_scene_of(SceneClass::Rooms, seed, pilot, guard)
+}
+
+/// Run scene `seed` of `class` (also what `run --campaign-seed S --class
+/// C` replays).
+pub fn run_scene_of(class: SceneClass, seed: u64, pilot: &Pilot, guard: bool) -> SceneResult {
     let failed = |outcome: &str, cause: String| SceneResult {
+        class,
         seed,
         reached: false,
         outcome: outcome.to_string(),
@@ -169,11 +200,11 @@ pub fn run_scene(seed: u64, pilot: &Pilot, guard: bool) -> SceneResult {
         goal_error_m: f64::NAN,
         part: None,
     };
-    let scenario = match super::scene(seed) {
+    let scenario = match super::scene_of(class, seed) {
         Ok(s) => s,
         Err(e) => return failed("invalid-scene", format!("{e:#}")),
     };
-    let name = format!("campaign-{seed}");
+    let name = scenario.name.clone();
     let options = MissionOptions {
         record: false,
         guard,
@@ -190,6 +221,7 @@ pub fn run_scene(seed: u64, pilot: &Pilot, guard: bool) -> SceneResult {
     }
     let s = m.summary();
     SceneResult {
+        class,
         seed,
         reached: s.reached,
         outcome: s.outcome.name().to_string(),
@@ -210,10 +242,12 @@ pub fn run_scene(seed: u64, pilot: &Pilot, guard: bool) -> SceneResult {
 /// Most worker threads a campaign may ask for (each is a whole simulation).
 pub const MAX_JOBS: usize = 1024;
 
-/// A campaign: `scenes` random scenes from seed `seed` (scene `i` uses scene
-/// seed `seed + i`), driven by one pilot.
+/// A campaign: `scenes` random scenes of one class from seed `seed` (scene
+/// `i` uses scene seed `seed + i`), driven by one pilot.
 #[derive(Debug, Clone)]
 pub struct Campaign {
+    /// The class of every scene.
+    pub class: SceneClass,
     /// Campaign seed.
     pub seed: u64,
     /// Number of scenes.
@@ -228,10 +262,11 @@ pub struct Campaign {
 }
 
 impl Campaign {
-    /// A campaign of `scenes` scenes from `seed` with the thesis's pilot,
-    /// guard on, one thread per core.
+    /// A campaign of `scenes` `rooms` scenes from `seed` with the thesis's
+    /// pilot, guard on, one thread per core.
     pub fn new(seed: u64, scenes: u64) -> Campaign {
         Campaign {
+            class: SceneClass::Rooms,
             seed,
             scenes,
             pilot: Pilot::thesis(),
@@ -257,7 +292,7 @@ impl Campaign {
         range
             .into_par_iter()
             .map(|i| {
-                let r = run_scene(self.scene_seed(i), &self.pilot, self.guard);
+                let r = run_scene_of(self.class, self.scene_seed(i), &self.pilot, self.guard);
                 each(&r);
                 r
             })
@@ -288,12 +323,77 @@ impl Campaign {
     }
 }
 
+/// One row of the per-class table: how a class's scenes ended.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClassTable {
+    /// The class.
+    pub class: SceneClass,
+    /// Scenes run.
+    pub scenes: u64,
+    /// Reached the goal with no collision.
+    pub reached: u64,
+    /// Collided with a known obstacle.
+    pub collided_known: u64,
+    /// Collided with an unmapped obstacle.
+    pub collided_unmapped: u64,
+    /// Collided with a moving obstacle.
+    pub collided_moving: u64,
+    /// Collided with an arena wall.
+    pub collided_wall: u64,
+    /// Made no progress for too long.
+    pub stuck: u64,
+    /// Arrived by its own estimate, truly off the goal.
+    pub off_goal: u64,
+    /// Ran out of time.
+    pub timeout: u64,
+    /// Anything else (no path, an invalid scene, an error): never, for
+    /// generated scenes, unless something is broken.
+    pub other: u64,
+    /// Wall-clock time, seconds.
+    pub wall_s: f64,
+}
+
+impl ClassTable {
+    /// The row of `report`.
+    pub fn of(report: &Report) -> ClassTable {
+        let mut t = ClassTable {
+            class: report.class,
+            scenes: report.scenes,
+            reached: report.reached,
+            collided_known: 0,
+            collided_unmapped: 0,
+            collided_moving: 0,
+            collided_wall: 0,
+            stuck: 0,
+            off_goal: 0,
+            timeout: 0,
+            other: 0,
+            wall_s: report.wall_s,
+        };
+        for f in &report.failures {
+            let n = match (f.outcome.as_str(), f.collided_with()) {
+                (_, Some("known")) => &mut t.collided_known,
+                (_, Some("unmapped")) => &mut t.collided_unmapped,
+                (_, Some("moving")) => &mut t.collided_moving,
+                (_, Some("wall")) => &mut t.collided_wall,
+                ("stuck", _) => &mut t.stuck,
+                ("off-goal", _) => &mut t.off_goal,
+                ("timeout", _) => &mut t.timeout,
+                _ => &mut t.other,
+            };
+            *n += 1;
+        }
+        t
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn r(seed: u64, outcome: &str, part: Option<&str>) -> SceneResult {
         SceneResult {
+            class: SceneClass::Rooms,
             seed,
             reached: outcome == "reached",
             outcome: outcome.into(),
@@ -321,6 +421,54 @@ mod tests {
         assert_eq!(parts["rear"], 2);
         assert_eq!(parts["front-left corner"], 1);
         assert_eq!(parts.len(), 2);
+    }
+
+    #[test]
+    fn the_table_counts_collisions_by_the_kind_hit() {
+        let hit = |seed, what: &str| SceneResult {
+            cause: format!("collided with {what} at t = 1.0 s near (1.00, 1.00) m (front)"),
+            ..r(seed, "collided", Some("front"))
+        };
+        let results = vec![
+            r(1, "reached", None),
+            hit(2, "unmapped obstacle `u0`"),
+            hit(3, "known obstacle `k1`"),
+            hit(4, "moving obstacle `m0`"),
+            hit(5, "the arena wall (wall[2])"),
+            hit(6, "unmapped obstacle `u3`"),
+            r(7, "stuck", None),
+            r(8, "off-goal", None),
+            r(9, "timeout", None),
+            r(10, "no-path", None),
+        ];
+        let t = ClassTable::of(&Report::from_results(1, results, 0.0));
+        assert_eq!(t.scenes, 10);
+        assert_eq!(t.reached, 1);
+        assert_eq!(
+            [
+                t.collided_known,
+                t.collided_unmapped,
+                t.collided_moving,
+                t.collided_wall
+            ],
+            [1, 2, 1, 1]
+        );
+        assert_eq!([t.stuck, t.off_goal, t.timeout, t.other], [1, 1, 1, 1]);
+    }
+
+    #[test]
+    fn default_class_results_serialize_as_before_classes() {
+        let rooms = r(1, "reached", None);
+        let json = serde_json::to_string(&rooms).unwrap();
+        assert!(!json.contains("class"), "{json}");
+        let barn = SceneResult {
+            class: SceneClass::Barn,
+            ..rooms
+        };
+        let json = serde_json::to_string(&barn).unwrap();
+        assert!(json.starts_with(r#"{"class":"barn","#), "{json}");
+        let back: SceneResult = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, barn);
     }
 
     #[test]

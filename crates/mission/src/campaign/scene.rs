@@ -28,8 +28,9 @@ pub fn scene(seed: u64) -> anyhow::Result<fuzzynav_world::Scenario> {
     anyhow::bail!("campaign seed {seed}: no valid scene in 200 attempts")
 }
 
+/// One obstacle of a generated scene, as it is written into the scenario.
 #[derive(Clone)]
-enum Piece {
+pub(super) enum Piece {
     Rect {
         c: [f64; 2],
         size: [f64; 2],
@@ -42,7 +43,7 @@ enum Piece {
 }
 
 impl Piece {
-    fn toml(&self) -> String {
+    pub(super) fn toml(&self) -> String {
         match self {
             Piece::Rect { c, size, angle } => format!(
                 "rectangle = {{ center = [{:.3}, {:.3}], size = [{:.3}, {:.3}], angle = {:.1} }}",
@@ -56,7 +57,7 @@ impl Piece {
             }
         }
     }
-    fn shape(&self) -> fuzzynav_geom::Shape {
+    pub(super) fn shape(&self) -> fuzzynav_geom::Shape {
         use fuzzynav_geom::{Circle, Polygon, Shape, Vec2};
         match self {
             Piece::Circle { c, r } => {
@@ -75,7 +76,7 @@ impl Piece {
     }
 }
 
-fn shape_gap(a: &fuzzynav_geom::Shape, b: &fuzzynav_geom::Shape) -> f64 {
+pub(super) fn shape_gap(a: &fuzzynav_geom::Shape, b: &fuzzynav_geom::Shape) -> f64 {
     use fuzzynav_geom::ShapeQuery;
     let pa = a.to_polygon(1e-3);
     let pb = b.to_polygon(1e-3);
@@ -92,12 +93,12 @@ fn shape_gap(a: &fuzzynav_geom::Shape, b: &fuzzynav_geom::Shape) -> f64 {
     ab.min(ba)
 }
 
-fn wall_gap(shape: &fuzzynav_geom::Shape, w: f64, h: f64) -> f64 {
+pub(super) fn wall_gap(shape: &fuzzynav_geom::Shape, w: f64, h: f64) -> f64 {
     let bb = fuzzynav_geom::ShapeQuery::bounding_box(shape);
     bb.min.x.min(bb.min.y).min(w - bb.max.x).min(h - bb.max.y)
 }
 
-fn random_piece(rng: &mut impl rand::Rng, c: [f64; 2], small: bool) -> Piece {
+pub(super) fn random_piece(rng: &mut impl rand::Rng, c: [f64; 2], small: bool) -> Piece {
     if rng.gen_bool(0.35) {
         let r = if small {
             rng.gen_range(0.1..0.25)
