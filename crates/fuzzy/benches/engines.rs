@@ -7,8 +7,10 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use fuzzynav_fuzzy::{fld, fll, Defuzzifier, Engine, Resolution};
 use std::path::PathBuf;
 
-fn conformance_dir() -> PathBuf {
-    fuzzynav_fuzzy::conformance::folder("fuzzylite").unwrap_or_else(|e| panic!("{e}"))
+/// The engines' folder; `None` (nothing to measure, with a note) when the
+/// data is absent and not required.
+fn conformance_dir() -> Option<PathBuf> {
+    fuzzynav_fuzzy::conformance::for_test("fuzzylite")
 }
 
 /// The engine with exact integration, if all its integral outputs are
@@ -34,7 +36,9 @@ fn exact(mut e: Engine) -> Option<Engine> {
 }
 
 fn bench(c: &mut Criterion) {
-    let dir = conformance_dir();
+    let Some(dir) = conformance_dir() else {
+        return;
+    };
     let files = fuzzynav_fuzzy::conformance::files(&dir, "fll").unwrap();
     let filter = std::env::var("FUZZY_BENCH_FILTER").ok();
     for path in files {

@@ -20,7 +20,6 @@ pub fn root() -> PathBuf {
 }
 
 /// `root()/sub`, or a message saying it is missing and how to point at it.
-/// Tests fail on the message, never skip.
 pub fn folder(sub: &str) -> Result<PathBuf, String> {
     let dir = root().join(sub);
     if dir.is_dir() {
@@ -30,6 +29,27 @@ pub fn folder(sub: &str) -> Result<PathBuf, String> {
             "conformance data missing: {} does not exist (set {ENV} to the folder holding {sub}/)",
             dir.display()
         ))
+    }
+}
+
+/// Whether missing data fails a test: when [`ENV`] names the folder
+/// explicitly (`.ci/run` does), the data is required; without it (a clone
+/// with nothing beside it) tests that need the data skip with a note.
+pub fn required() -> bool {
+    std::env::var_os(ENV).is_some()
+}
+
+/// `root()/sub` for a test: `Some` when it exists; `None` (after a note on
+/// stderr) when it does not and the data is not [`required`]; a panic
+/// naming the folder when it is required.
+pub fn for_test(sub: &str) -> Option<PathBuf> {
+    match folder(sub) {
+        Ok(dir) => Some(dir),
+        Err(e) if required() => panic!("{e}"),
+        Err(e) => {
+            eprintln!("skipped: {e}");
+            None
+        }
     }
 }
 

@@ -1460,7 +1460,9 @@ mod tests {
 
     #[test]
     fn conformance_engines_fast_equals_reference() {
-        let dir = crate::conformance::folder("fuzzylite").unwrap_or_else(|e| panic!("{e}"));
+        let Some(dir) = crate::conformance::for_test("fuzzylite") else {
+            return;
+        };
         let files = crate::conformance::files(&dir, "fll").unwrap();
         assert!(files.len() > 20, "too few engines in {}", dir.display());
         for (i, path) in files.iter().enumerate() {

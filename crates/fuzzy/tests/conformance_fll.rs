@@ -30,6 +30,9 @@ fn engines() -> Vec<(PathBuf, PathBuf)> {
 
 #[test]
 fn every_engine_reproduces_its_dataset() {
+    if fuzzynav_fuzzy::conformance::for_test("fuzzylite").is_none() {
+        return;
+    }
     let mut failures = Vec::new();
     let mut checked = 0;
     for (fll_path, fld_path) in engines() {
@@ -66,6 +69,9 @@ fn every_engine_reproduces_its_dataset() {
 
 #[test]
 fn fll_round_trip_gives_identical_outputs() {
+    if fuzzynav_fuzzy::conformance::for_test("fuzzylite").is_none() {
+        return;
+    }
     for (fll_path, fld_path) in engines() {
         let mut original = fll::read_file(&fll_path).unwrap_or_else(|e| panic!("{e}"));
         let text = fll::write(&original);
@@ -100,6 +106,9 @@ fn fll_round_trip_gives_identical_outputs() {
 /// every conformance engine whose outputs are piecewise linear.
 #[test]
 fn exact_integration_matches_fine_sampling_on_real_engines() {
+    if fuzzynav_fuzzy::conformance::for_test("fuzzylite").is_none() {
+        return;
+    }
     use fuzzynav_fuzzy::{Defuzzifier, Resolution};
     let mut compared = 0;
     for (fll_path, fld_path) in engines() {

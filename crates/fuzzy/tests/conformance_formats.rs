@@ -1,5 +1,6 @@
 //! Interchange conformance, all from `$FUZZYNAV_CONFORMANCE` (default
-//! `<workspace>/../shared/conformance`; a missing folder fails the test):
+//! `<workspace>/../shared/conformance`; a missing folder skips the test, or
+//! fails it when `FUZZYNAV_CONFORMANCE` is set):
 //!
 //! 1. fuzzylite: every engine's `.fis` and `.fcl` (as exported by fuzzylite
 //!    6.0) loads and reproduces the engine's `.fld` within 1e-6·max(1, |ref|),
@@ -45,11 +46,13 @@ const FIS_CANNOT_HOLD: &[(&str, &str)] = &[
     ),
 ];
 
-fn conformance_root() -> PathBuf {
+/// The conformance folder, or `None` (the test skips) when its data is
+/// absent and not required (see `conformance::for_test`).
+fn conformance_root() -> Option<PathBuf> {
     for sub in ["fuzzylite", "jfuzzylogic"] {
-        conformance::folder(sub).unwrap_or_else(|e| panic!("{e}"));
+        conformance::for_test(sub)?;
     }
-    conformance::root()
+    Some(conformance::root())
 }
 
 /// Evaluate every row (in order, state carried as fuzzylite did); returns outputs per row.
@@ -467,7 +470,9 @@ fn jfl_round_trips(root: &Path, failures: &mut Vec<String>) {
 
 #[test]
 fn conformance_formats() {
-    let root = conformance_root();
+    let Some(root) = conformance_root() else {
+        return;
+    };
     let mut failures = Vec::new();
     fuzzylite_exported_formats(&root, &mut failures);
     round_trips(&root, &mut failures);

@@ -58,7 +58,9 @@ fn allocations_during(engine: &mut Engine, rows: &[Vec<f64>]) -> usize {
 
 #[test]
 fn evaluation_does_not_allocate() {
-    let root = fuzzynav_fuzzy::conformance::folder("fuzzylite").unwrap_or_else(|e| panic!("{e}"));
+    let Some(root) = fuzzynav_fuzzy::conformance::for_test("fuzzylite") else {
+        return;
+    };
     let files = fuzzynav_fuzzy::conformance::files(&root, "fll").unwrap();
     assert!(files.len() >= 20);
     for path in files {

@@ -21,13 +21,11 @@ fn cases() -> u32 {
 fn corpus() -> &'static [(Format, String)] {
     static CORPUS: OnceLock<Vec<(Format, String)>> = OnceLock::new();
     CORPUS.get_or_init(|| {
+        // No data and not required: an empty corpus, the test skips.
+        if fuzzynav_fuzzy::conformance::for_test("fuzzylite").is_none() {
+            return Vec::new();
+        }
         let root = fuzzynav_fuzzy::conformance::root();
-        assert!(
-            root.is_dir(),
-            "conformance data missing: {} (set {})",
-            root.display(),
-            fuzzynav_fuzzy::conformance::ENV
-        );
         let mut out = Vec::new();
         let mut stack = vec![root];
         while let Some(dir) = stack.pop() {
@@ -197,6 +195,9 @@ proptest! {
     #[test]
     fn mutated_real_files_never_panic(file in any::<prop::sample::Index>(), edits in proptest::collection::vec(edit(), 1..6)) {
         let corpus = corpus();
+        if corpus.is_empty() {
+            return Ok(());
+        }
         let (format, original) = &corpus[file.index(corpus.len())];
         let mut text = original.clone();
         for e in &edits {

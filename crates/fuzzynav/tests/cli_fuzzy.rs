@@ -1,25 +1,22 @@
 //! `fuzzynav fuzzy ...` end to end: the binary run as a user runs it, on
 //! the conformance engines (`$FUZZYNAV_CONFORMANCE`, default
-//! `<workspace>/../shared/conformance`; missing → the tests fail).
+//! `<workspace>/../shared/conformance`; missing → those tests skip, or fail
+//! when `FUZZYNAV_CONFORMANCE` is set).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// The conformance folder (`$FUZZYNAV_CONFORMANCE`, else `shared/` beside
+/// the workspace); tests that need it call [`no_data`] first.
 fn conformance() -> PathBuf {
-    let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/conformance"
-            ))
-        });
-    assert!(
-        root.join("fuzzylite").is_dir(),
-        "conformance data missing: {} (set FUZZYNAV_CONFORMANCE)",
-        root.join("fuzzylite").display()
-    );
-    root
+    fuzzynav_fuzzy::conformance::root()
+}
+
+/// True (after a note) when the fuzzylite engines are absent and not
+/// required: the test then skips. Required (`FUZZYNAV_CONFORMANCE` set, as
+/// in CI) and absent: the test fails naming the folder.
+fn no_data() -> bool {
+    fuzzynav_fuzzy::conformance::for_test("fuzzylite").is_none()
 }
 
 fn tipper(ext: &str) -> PathBuf {
@@ -68,6 +65,9 @@ fn library_tip(file: &Path, service: f64, food: f64) -> f64 {
 
 #[test]
 fn eval_prints_the_outputs_in_every_format() {
+    if no_data() {
+        return;
+    }
     for ext in ["fll", "fis", "fcl"] {
         let file = tipper(ext);
         let out = fuzzynav(&[
@@ -94,6 +94,9 @@ fn eval_prints_the_outputs_in_every_format() {
 
 #[test]
 fn eval_names_a_missing_or_unknown_input() {
+    if no_data() {
+        return;
+    }
     let file = tipper("fll");
     let out = fuzzynav(&["fuzzy", "eval", path(&file), "--set", "service=3"]);
     assert!(!out.status.success());
@@ -118,6 +121,9 @@ fn eval_names_a_missing_or_unknown_input() {
 
 #[test]
 fn check_passes_and_fails_by_tolerance() {
+    if no_data() {
+        return;
+    }
     let fld = tipper("fld");
     let out = fuzzynav(&["fuzzy", "check", path(&tipper("fll")), path(&fld)]);
     assert!(
@@ -195,6 +201,9 @@ fn check_works_on_an_engine_outside_the_conformance_folder() {
 
 #[test]
 fn convert_round_trip_keeps_the_outputs() {
+    if no_data() {
+        return;
+    }
     let dir = scratch("convert");
     let fcl = dir.join("tipper.fcl");
     let fis = dir.join("tipper.fis");
@@ -232,6 +241,9 @@ fn convert_round_trip_keeps_the_outputs() {
 
 #[test]
 fn convert_refuses_what_the_format_cannot_hold_and_writes_nothing() {
+    if no_data() {
+        return;
+    }
     let dir = scratch("refuse");
     let chained = conformance().join("fuzzylite/mamdani/SimpleDimmerChained.fll");
     let target = dir.join("chained.fis");
@@ -256,6 +268,9 @@ fn convert_refuses_what_the_format_cannot_hold_and_writes_nothing() {
 
 #[test]
 fn plot_writes_valid_svg_and_png() {
+    if no_data() {
+        return;
+    }
     let dir = scratch("plot");
     let stem = dir.join("tipper");
     let out = fuzzynav(&[
@@ -314,6 +329,9 @@ fn plot_writes_valid_svg_and_png() {
 
 #[test]
 fn a_bad_file_gives_one_error_with_line_and_column() {
+    if no_data() {
+        return;
+    }
     let dir = scratch("bad");
     let file = dir.join("bad.fcl");
     std::fs::write(

@@ -12,16 +12,15 @@ fn root() -> PathBuf {
     PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
 }
 
+/// The conformance folder; tests that need it call [`no_data`] first.
 fn conformance() -> PathBuf {
-    let dir = std::env::var_os("FUZZYNAV_CONFORMANCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("../shared/conformance"));
-    assert!(
-        dir.join("movingai").is_dir(),
-        "conformance data missing at {} (set FUZZYNAV_CONFORMANCE)",
-        dir.display()
-    );
-    dir
+    fuzzynav_fuzzy::conformance::root()
+}
+
+/// True (after a note) when the Moving AI data is absent and not required
+/// (`FUZZYNAV_CONFORMANCE` unset): the test then skips.
+fn no_data() -> bool {
+    fuzzynav_fuzzy::conformance::for_test("movingai").is_none()
 }
 
 fn run(cmd: &mut Command) -> (Output, String, String) {
@@ -115,6 +114,9 @@ fn bad_input_fails_with_one_message_and_writes_nothing() {
 
 #[test]
 fn bench_grid_reports_zero_mismatches_on_moving_ai() {
+    if no_data() {
+        return;
+    }
     let d = conformance().join("movingai");
     let (out, so, se) = run(bin()
         .args(["bench", "grid"])
@@ -130,6 +132,9 @@ fn bench_grid_reports_zero_mismatches_on_moving_ai() {
 
 #[test]
 fn bench_grid_fails_on_a_wrong_optimal_length_and_names_bad_lines() {
+    if no_data() {
+        return;
+    }
     let d = conformance().join("movingai");
     let scen = tmp("wrong.scen");
     std::fs::write(
@@ -154,6 +159,9 @@ fn bench_grid_fails_on_a_wrong_optimal_length_and_names_bad_lines() {
 
 #[test]
 fn bench_anyangle_matches_the_reference_lengths() {
+    if no_data() {
+        return;
+    }
     let d = conformance();
     let (out, so, se) = run(bin()
         .args(["bench", "anyangle"])

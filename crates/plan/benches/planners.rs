@@ -117,6 +117,10 @@ fn pathfinding_astar(grid: &OccupancyGrid, p: &Problem) -> Option<f64> {
 
 fn grid_astar(c: &mut Criterion) {
     let dir = conformance().join("movingai");
+    if !dir.is_dir() && std::env::var_os("FUZZYNAV_CONFORMANCE").is_none() {
+        eprintln!("skipped: no Moving AI data at {}", dir.display());
+        return;
+    }
     let grid = load_map(&dir.join("random512-10-0.map"))
         .expect("conformance map (set FUZZYNAV_CONFORMANCE)");
     let all = load_scen(&dir.join("random512-10-0.map.scen")).expect("conformance scen");

@@ -13,16 +13,17 @@ use fuzzynav_world::barn::{BarnOptions, BarnWorld, TAG_SCALE};
 use std::path::PathBuf;
 
 fn worlds() -> Option<Vec<PathBuf>> {
-    let root = std::env::var_os("FUZZYNAV_CONFORMANCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/conformance"
-            ))
-        });
+    let set = std::env::var_os("FUZZYNAV_CONFORMANCE");
+    let root = set.clone().map(PathBuf::from).unwrap_or_else(|| {
+        PathBuf::from(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/conformance"
+        ))
+    });
     let dir = root.join("barn").join("worlds");
     let Ok(entries) = std::fs::read_dir(&dir) else {
+        // With the variable set (as in CI) the data is required.
+        assert!(set.is_none(), "no BARN worlds at {}", dir.display());
         eprintln!(
             "skipped: no BARN worlds at {} (set FUZZYNAV_CONFORMANCE)",
             dir.display()

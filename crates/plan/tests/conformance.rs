@@ -9,26 +9,35 @@ use fuzzynav_plan::grid_search::GridSearch;
 use fuzzynav_plan::movingai::{load_map, load_scen};
 use std::path::PathBuf;
 
-fn conformance_dir() -> PathBuf {
-    let dir = std::env::var_os("FUZZYNAV_CONFORMANCE")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/conformance"
-            ))
-        });
-    assert!(
-        dir.join("movingai").is_dir(),
+/// The conformance folder, or `None` (the test skips, with a note) when it
+/// has no `movingai/` and `FUZZYNAV_CONFORMANCE` is unset; with the
+/// variable set (as in CI) missing data fails the test.
+fn conformance_dir() -> Option<PathBuf> {
+    let set = std::env::var_os("FUZZYNAV_CONFORMANCE");
+    let dir = set.clone().map(PathBuf::from).unwrap_or_else(|| {
+        PathBuf::from(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/conformance"
+        ))
+    });
+    if dir.join("movingai").is_dir() {
+        return Some(dir);
+    }
+    let msg = format!(
         "conformance data missing: {} has no movingai/ folder (set FUZZYNAV_CONFORMANCE)",
         dir.display()
     );
-    dir
+    assert!(set.is_none(), "{msg}");
+    eprintln!("skipped: {msg}");
+    None
 }
 
 #[test]
 fn grid_astar_reproduces_every_moving_ai_optimal_length() {
-    let dir = conformance_dir().join("movingai");
+    let Some(dir) = conformance_dir() else {
+        return;
+    };
+    let dir = dir.join("movingai");
     let mut scens: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -62,7 +71,9 @@ fn grid_astar_reproduces_every_moving_ai_optimal_length() {
 
 #[test]
 fn visibility_radius_zero_reproduces_the_any_angle_lengths() {
-    let dir = conformance_dir();
+    let Some(dir) = conformance_dir() else {
+        return;
+    };
     let tsv = dir.join("anyangle/arena_euclid_vs_octile.tsv");
     let text = std::fs::read_to_string(&tsv).unwrap();
     let grid = load_map(&dir.join("movingai/arena.map")).unwrap();
