@@ -42,6 +42,8 @@ mod figure;
 mod measure;
 mod mission;
 mod outcome;
+mod outputs;
+mod scenario;
 mod setup;
 mod summary;
 mod trajectory;
@@ -52,9 +54,7 @@ pub use measure::{
 };
 pub use mission::{default_time_limit, Mission, MissionOptions};
 pub use outcome::{obstacle_kind, Outcome, GOAL_TOLERANCE};
-pub use setup::{
-    known_map, load_pilot, load_scenario, navigator_config, plan_path, plan_space,
-    scenario_planner, DEFAULT_SCENARIO,
-};
+pub use scenario::{load_scenario, DEFAULT_SCENARIO};
+pub use setup::{known_map, load_pilot, navigator_config, plan_path, plan_space, scenario_planner};
 pub use summary::{format_summary, Summary};
 pub use trajectory::{write_trajectory, TrajectoryRow, TRAJECTORY_HEADER};

@@ -10,8 +10,6 @@
 //! collides, makes no progress for [`MissionOptions::stuck_after_s`], or the
 //! time limit runs out. [`Mission::summary`] judges the run.
 
-use std::path::{Path, PathBuf};
-
 use anyhow::{bail, Context};
 use fuzzynav_geom::{Pose, Vec2};
 use fuzzynav_nav::{Mode, Navigator, Pilot};
@@ -22,7 +20,6 @@ use fuzzynav_world::Scenario;
 use crate::measure::{arc_length_at, clearance, distance_to_path};
 use crate::outcome::{obstacle_name, robot_part};
 use crate::setup::{known_map, navigator_config, plan_path, plan_space, scenario_planner};
-use crate::trajectory::write_trajectory;
 use crate::{Outcome, Summary, TrajectoryRow, GOAL_TOLERANCE};
 
 /// Settings of a mission that are not part of the scenario.
@@ -425,25 +422,5 @@ impl Mission {
             controllers: self.navigator.pilot().source().to_string(),
             seed: self.seed,
         }
-    }
-
-    /// Write the figure (SVG and PNG), `trajectory.csv` and `summary.json`
-    /// into `dir` (which must exist); returns the paths written.
-    pub fn write_outputs(&self, dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
-        let mut written = Vec::new();
-        let svg = crate::figure::run_svg(self);
-        let [svg_path, png_path] =
-            fuzzynav_figure::save::save_svg_and_png(&svg, &dir.join("figure"))?;
-        written.push(svg_path);
-        written.push(png_path);
-        let csv = dir.join("trajectory.csv");
-        write_trajectory(&self.rows, &csv)
-            .with_context(|| format!("cannot write {}", csv.display()))?;
-        written.push(csv);
-        let json = dir.join("summary.json");
-        std::fs::write(&json, serde_json::to_string_pretty(&self.summary())? + "\n")
-            .with_context(|| format!("cannot write {}", json.display()))?;
-        written.push(json);
-        Ok(written)
     }
 }

@@ -82,41 +82,6 @@ pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_
         .with_context(|| format!("cannot build the {} planner", kind.name()))
 }
 
-/// The built-in default scenario: thesis fig. 24, an unmapped box on the
-/// planned path.
-pub const DEFAULT_SCENARIO: &str = include_str!("../../../scenarios/fig24_unmapped_box.toml");
-
-/// The scenario a run asks for: a file, a campaign scene (its class and
-/// scene seed), or the default. Returns the scenario and the name to
-/// report it by.
-pub fn load_scenario(
-    file: Option<&Path>,
-    campaign: Option<(crate::campaign::SceneClass, u64)>,
-) -> anyhow::Result<(Scenario, String)> {
-    use crate::campaign::SceneClass;
-    match (file, campaign) {
-        (Some(path), _) => {
-            let s = Scenario::load(path).map_err(|e| anyhow::anyhow!("{e}"))?;
-            let name = s.name.clone();
-            Ok((s, name))
-        }
-        (None, Some((SceneClass::Rooms, seed))) => {
-            let s = crate::campaign::scene(seed)?;
-            Ok((s, format!("campaign scene {seed}")))
-        }
-        (None, Some((class, seed))) => {
-            let s = crate::campaign::scene_of(class, seed)?;
-            Ok((s, format!("campaign {class} scene {seed}")))
-        }
-        (None, None) => {
-            let s = Scenario::from_toml_str(DEFAULT_SCENARIO, "built-in fig24_unmapped_box.toml")
-                .map_err(|e| anyhow::anyhow!("{e}"))?;
-            let name = s.name.clone();
-            Ok((s, name))
-        }
-    }
-}
-
 /// The pilot: the built-in thesis controllers, or the three rule bases in
 /// `dir`.
 pub fn load_pilot(dir: Option<&Path>) -> anyhow::Result<Pilot> {
@@ -169,7 +134,7 @@ mod tests {
 
     #[test]
     fn dead_reckoning_uses_the_scenarios_track_width() {
-        let (mut scenario, _) = load_scenario(None, None).unwrap();
+        let (mut scenario, _) = crate::load_scenario(None, None).unwrap();
         assert_eq!(
             navigator_config(&scenario).odometry.track_separation,
             fuzzynav_hal::constants::TRACK_SEPARATION
