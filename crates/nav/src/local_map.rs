@@ -289,6 +289,16 @@ impl LocalMap {
         }
     }
 
+    /// Add one hit's evidence ([`LocalMapConfig::hit`]) to the cell at `p`
+    /// (points outside the map are ignored).
+    pub fn mark_occupied(&mut self, p: Vec2) {
+        if let Some((ix, iy)) = self.cell_of(p) {
+            let clamp = self.config.clamp;
+            let l = &mut self.log_odds[iy * self.nx + ix];
+            *l = (*l + self.config.hit).clamp(-clamp, clamp);
+        }
+    }
+
     /// The occupied cells as rectangles: runs along x merged, then equal
     /// runs on consecutive rows stacked, so a wall is one or a few boxes.
     pub fn occupied_rects(&self) -> Vec<Rect> {

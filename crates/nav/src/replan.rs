@@ -37,7 +37,7 @@ use crate::odometry::{wrap_angle, Odometry};
 /// The thesis's pilot drives its tracks forward only, so a robot wedged
 /// against a blockage (every sonar at 255, avoidance asking for V = 0) can
 /// never turn round on its own. After a re-plan whose first leg points
-/// more than [`TURN_UNTIL_RAD`] away from the heading, the re-planning
+/// more than [`ReplanConfig::turn_above_deg`] away from the heading, the re-planning
 /// navigator counter-rotates the tracks (the one manoeuvre the pilot lacks)
 /// until it faces the leg, dead-reckoning as the navigator does, then hands
 /// over to a fresh navigator.
@@ -75,6 +75,139 @@ impl Default for MonitorConfig {
             avoiding_s: 30.0,
         }
     }
+}
+
+/// How re-planning gets out of dead ends and clutter (issue 14 item 4).
+///
+/// Every field is a behaviour beyond the first re-planner; each is on by
+/// default, [`ReplanConfig::first_version`] turns them all off (the
+/// re-planner as it was before, for comparison). Reasons and measured
+/// effects are in `docs/replanning.md`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReplanConfig {
+    /// Turn on the spot before a new path whose first leg points more than
+    /// this many degrees away from the heading (the first version: 90°).
+    pub turn_above_deg: f64,
+    /// The direction of the first leg is taken to the first way-point at
+    /// least this far away, metres (0: the next way-point, as at first).
+    pub turn_look_m: f64,
+    /// A robot standing inside the grown obstacles goes back along its own
+    /// trail, point by point, to the nearest free point (`false`: straight
+    /// to that point, cutting the trail's corners).
+    pub retrace_trail: bool,
+    /// What the robot's sensors reported over the last this many seconds —
+    /// tactile and infrared contacts, saturated sonar readings ("something
+    /// within 0.62 m") — is put on the re-plan's map as felt obstacles, and
+    /// the new path's first leg must clear them with the footprint. `None`:
+    /// only the local map's occupied cells count.
+    pub felt_window_s: Option<f64>,
+    /// Local-map cells that, grown and merged, would close the robot's own
+    /// trail (where it has driven, so what it has seen open) are left out,
+    /// except along the last `trail_recent_m` metres of the trail, where
+    /// the blockage is. `None`: every occupied cell is kept.
+    pub keep_trail_open: Option<f64>,
+    /// When the scenario's planner finds no path on the updated map (Warren's
+    /// method cycles round a big concave merged obstacle), plan again with
+    /// the visibility planner, which takes any polygon.
+    pub fallback_visibility: bool,
+    /// Keep the map-explained echoes ([`NavigatorConfig::map_echoes`]) on
+    /// the navigators of re-planned paths. Off by default: after a turn on
+    /// the spot and a detour the pose estimate has drifted, and a pilot
+    /// shown no echo from the known walls then drives along them.
+    pub map_echoes_after_replan: bool,
+}
+
+impl Default for ReplanConfig {
+    fn default() -> Self {
+        ReplanConfig {
+            turn_above_deg: 45.0,
+            turn_look_m: 0.3,
+            retrace_trail: true,
+            felt_window_s: Some(3.0),
+            keep_trail_open: Some(1.0),
+            fallback_visibility: true,
+            map_echoes_after_replan: false,
+        }
+    }
+}
+
+impl ReplanConfig {
+    /// The re-planner as first written: turn only beyond 90°, straight back
+    /// to a free trail point, no felt obstacles, every cell kept, no
+    /// fallback planner, map-explained echoes kept.
+    pub fn first_version() -> ReplanConfig {
+        ReplanConfig {
+            turn_above_deg: 90.0,
+            turn_look_m: 0.0,
+            retrace_trail: false,
+            felt_window_s: None,
+            keep_trail_open: None,
+            fallback_visibility: false,
+            map_echoes_after_replan: true,
+        }
+    }
+}
+
+/// Range, metres, at which a saturated sonar reading's echo is placed for
+/// the felt obstacles: inside table 1's 255 band (up to 0.62 m), where the
+/// robot would meet it.
+pub const FELT_SONAR_RANGE: f64 = 0.4;
+/// A sonar reading at or above this is saturated (table 1: within 0.62 m).
+pub const SATURATED: u8 = 250;
+
+/// Where the sensors of one cycle felt something, world frame: tactile
+/// contacts at the pod, infrared detections at `infrared_range`,
+/// saturated sonars at [`FELT_SONAR_RANGE`] on the beam's axis and edges.
+pub fn felt_points(
+    pose: fuzzynav_geom::Pose,
+    mounts: &[fuzzynav_hal::PodMount],
+    readings: &[PodReading],
+    infrared_range: f64,
+) -> Vec<Vec2> {
+    let mut out = Vec::new();
+    for (m, r) in mounts.iter().zip(readings) {
+        let origin = pose.transform_point(Vec2::new(m.x, m.y));
+        let dir = pose.theta + m.direction;
+        let at = |range: f64, off: f64| origin + Vec2::from_angle(dir + off) * range;
+        if r.tactile {
+            out.push(at(0.05, 0.0));
+        }
+        if r.infrared {
+            out.push(at(infrared_range.clamp(0.05, FELT_SONAR_RANGE), 0.0));
+        }
+        if r.sonar >= SATURATED {
+            let half = 0.5 * m.beam_width.abs().min(1.0);
+            for off in [-half, 0.0, half] {
+                out.push(at(FELT_SONAR_RANGE, off));
+            }
+        }
+    }
+    out
+}
+
+/// Distance from `p` to the segment `a`–`b`.
+fn segment_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
+    let d = b - a;
+    let len2 = d.dot(d);
+    let u = if len2 > 0.0 {
+        ((p - a).dot(d) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a + d * u).distance(p)
+}
+
+/// Whether the leg `a`–`b`, swept by a robot of `radius`, clears every
+/// felt point (a point within `radius` of `a` itself is where the robot
+/// already stands and is ignored when the leg moves away from it).
+pub fn leg_clears(a: Vec2, b: Vec2, felt: &[Vec2], radius: f64) -> bool {
+    felt.iter().all(|&p| {
+        if segment_distance(p, a, b) >= radius {
+            return true;
+        }
+        // Already touching at the start: fine only if the leg leaves it.
+        p.distance(a) < radius && (b - a).dot(p - a) <= 0.0
+    })
 }
 
 /// Why the monitor called the robot blocked.
@@ -196,6 +329,7 @@ pub struct Replanner {
     settings: CSpaceSettings,
     planner: Box<dyn Planner>,
     goal: Vec2,
+    config: ReplanConfig,
 }
 
 impl std::fmt::Debug for Replanner {
@@ -204,6 +338,7 @@ impl std::fmt::Debug for Replanner {
             .field("known", &self.known.len())
             .field("planner", &self.planner.name())
             .field("goal", &self.goal)
+            .field("config", &self.config)
             .finish()
     }
 }
@@ -224,13 +359,58 @@ impl Replanner {
             settings,
             planner,
             goal,
+            config: ReplanConfig::default(),
         }
+    }
+
+    /// The same re-planner with `config` (default: [`ReplanConfig::default`]).
+    pub fn with_config(mut self, config: ReplanConfig) -> Replanner {
+        self.config = config;
+        self
+    }
+
+    /// The settings in use.
+    pub fn config(&self) -> &ReplanConfig {
+        &self.config
     }
 
     /// The configuration space of the known map plus the local map's
     /// occupied cells (ids `local-0`, `local-1`, …).
     pub fn cspace(&self, map: &LocalMap) -> Result<ConfigSpace, CSpaceError> {
+        self.cspace_with(map, &[], &[])
+    }
+
+    /// Trail points the local map may not close
+    /// ([`ReplanConfig::keep_trail_open`]): all but the last metres.
+    fn protected_trail<'a>(&self, trail: &'a [Vec2]) -> &'a [Vec2] {
+        let Some(recent) = self.config.keep_trail_open else {
+            return &[];
+        };
+        let mut walked = 0.0;
+        let mut end = trail.len();
+        while end > 1 && walked < recent {
+            walked += trail[end - 1].distance(trail[end - 2]);
+            end -= 1;
+        }
+        if walked < recent {
+            return &[];
+        }
+        &trail[..end]
+    }
+
+    /// [`Replanner::cspace`] with the robot's `trail` (oldest first) kept
+    /// open ([`ReplanConfig::keep_trail_open`]) and the `felt` points
+    /// ([`ReplanConfig::felt_window_s`]) added as obstacles (`felt-0`, …).
+    pub fn cspace_with(
+        &self,
+        map: &LocalMap,
+        trail: &[Vec2],
+        felt: &[Vec2],
+    ) -> Result<ConfigSpace, CSpaceError> {
         let mut obstacles = self.known.clone();
+        let protected = self.protected_trail(trail);
+        let open_within = self.settings.growth() + self.settings.merge_gap.max(0.0);
+        let half = 0.5 * map.config().cell;
         // Cells that would swallow the goal once grown are sonar smear (a
         // goal is free by definition), and cells at walled edges add nothing.
         let keep_off = self.settings.growth() + map.config().cell;
@@ -249,7 +429,10 @@ impl Replanner {
                             || r.min.x > inner.max.x
                             || r.max.y < inner.min.y
                             || r.min.y > inner.max.y);
-                    c.distance(self.goal) > keep_off && !by_wall
+                    let closes_trail = protected
+                        .iter()
+                        .any(|&p| r.distance_to_point(p) < open_within);
+                    c.distance(self.goal) > keep_off && !by_wall && !closes_trail
                 })
                 .enumerate()
                 .map(|(i, r)| Obstacle {
@@ -257,7 +440,36 @@ impl Replanner {
                     shape: Shape::Rect(r),
                 }),
         );
+        obstacles.extend(
+            felt.iter()
+                .filter(|p| p.distance(self.goal) > keep_off)
+                .enumerate()
+                .map(|(i, &p)| Obstacle {
+                    id: format!("felt-{i}"),
+                    shape: Shape::Rect(fuzzynav_geom::Rect::from_corners(
+                        p - Vec2::new(half, half),
+                        p + Vec2::new(half, half),
+                    )),
+                }),
+        );
         ConfigSpace::new(&obstacles, &self.arena, &self.settings)
+    }
+
+    /// The scenario's planner from `start`, then (when it fails and
+    /// [`ReplanConfig::fallback_visibility`] is on) the visibility planner.
+    fn plan_leg(&self, cs: &ConfigSpace, start: Vec2) -> Result<Vec<Vec2>, PlanError> {
+        match self.planner.plan(cs, start, self.goal) {
+            Ok(p) => Ok(p.waypoints),
+            Err(e) if self.config.fallback_visibility => {
+                let kind = fuzzynav_plan::planner::PlannerKind::Visibility;
+                let fallback = fuzzynav_plan::planner::build_planner(kind, &[])?;
+                fallback
+                    .plan(cs, start, self.goal)
+                    .map(|p| p.waypoints)
+                    .map_err(|_| e)
+            }
+            Err(e) => Err(e),
+        }
     }
 
     /// A new path from `from` to the goal avoiding the local map's
@@ -269,25 +481,84 @@ impl Replanner {
         from: Vec2,
         trail: &[Vec2],
     ) -> Result<Vec<Vec2>, ReplanError> {
-        let cs = self.cspace(map)?;
-        let mut path = vec![from];
-        let start = if cs.is_point_free(from) {
-            from
-        } else {
-            let back = trail
-                .iter()
-                .rev()
-                .copied()
-                .find(|&p| cs.is_point_free(p))
-                .ok_or(ReplanError::NoFreeStart)?;
-            path.push(back);
-            back
-        };
-        let leg = self.planner.plan(&cs, start, self.goal)?;
-        path.extend(leg.waypoints.into_iter().skip(1));
-        path.dedup();
-        Ok(path)
+        self.replan_felt(map, from, trail, &[])
     }
+
+    /// [`Replanner::replan`] with what the sensors just `felt` (see
+    /// [`felt_points`]): on the map, and the first leg of the new path must
+    /// clear it with the robot's footprint; when it does not, the path
+    /// starts further back along the trail.
+    pub fn replan_felt(
+        &self,
+        map: &LocalMap,
+        from: Vec2,
+        trail: &[Vec2],
+        felt: &[Vec2],
+    ) -> Result<Vec<Vec2>, ReplanError> {
+        let cs = self.cspace_with(map, trail, felt)?;
+        let radius = self.settings.robot_radius;
+        // Candidate starts: here, then the trail's free points, newest first.
+        let mut candidates: Vec<Option<usize>> = Vec::new();
+        if cs.is_point_free(from) {
+            candidates.push(None);
+        }
+        candidates.extend(
+            (0..trail.len())
+                .rev()
+                .filter(|&k| cs.is_point_free(trail[k]) && trail[k].distance(from) > 0.05)
+                .map(Some)
+                .take(8),
+        );
+        if candidates.is_empty() {
+            return Err(ReplanError::NoFreeStart);
+        }
+        let mut first_err = None;
+        let mut first_path = None;
+        for k in &candidates {
+            let mut path = vec![from];
+            if let Some(k) = *k {
+                if self.config.retrace_trail {
+                    path.extend(trail[k..].iter().rev().copied());
+                } else {
+                    path.push(trail[k]);
+                }
+            }
+            path.dedup();
+            let start = *path.last().expect("non-empty");
+            let leg = match self.plan_leg(&cs, start) {
+                Ok(leg) => leg,
+                Err(e) => {
+                    first_err.get_or_insert(e);
+                    continue;
+                }
+            };
+            path.extend(leg.into_iter().skip(1));
+            path.dedup();
+            if path.len() < 2
+                || leg_clears(path[0], path[1], felt, radius)
+                || self.config.felt_window_s.is_none()
+            {
+                return Ok(path);
+            }
+            first_path.get_or_insert(path);
+        }
+        match (first_path, first_err) {
+            (Some(path), _) => Ok(path),
+            (None, Some(e)) => Err(ReplanError::Plan(e)),
+            (None, None) => Err(ReplanError::NoFreeStart),
+        }
+    }
+}
+
+/// The first way-point of `path` (after its start) at least `look_m` away
+/// from the start, or the last one.
+pub fn look_ahead(path: &[Vec2], look_m: f64) -> Option<Vec2> {
+    let start = *path.first()?;
+    path.iter()
+        .skip(1)
+        .copied()
+        .find(|p| p.distance(start) >= look_m)
+        .or_else(|| path.get(1..).and_then(|r| r.last().copied()))
 }
 
 /// One re-planning, for telemetry and figures.
@@ -316,6 +587,7 @@ pub struct Replanning {
     max_replans: usize,
     turning: Option<TurnBack>,
     last: Option<CycleReport>,
+    felt: std::collections::VecDeque<(f64, Vec<Vec2>)>,
 }
 
 impl Replanning {
@@ -340,6 +612,42 @@ impl Replanning {
             max_replans,
             turning: None,
             last: None,
+            felt: std::collections::VecDeque::new(),
+        }
+    }
+
+    /// The settings of dead-end and clutter handling (the re-planner's).
+    pub fn replan_config(&self) -> &ReplanConfig {
+        self.replanner.config()
+    }
+
+    /// The configuration of navigators on re-planned paths.
+    fn fresh_config(&self) -> NavigatorConfig {
+        let mut c = self.config;
+        if !self.replanner.config().map_echoes_after_replan {
+            c.map_echoes = None;
+        }
+        c
+    }
+
+    /// Every point felt within the window, oldest first.
+    fn felt_now(&self) -> Vec<Vec2> {
+        self.felt
+            .iter()
+            .flat_map(|(_, p)| p.iter().copied())
+            .collect()
+    }
+
+    /// Remember this cycle's felt points; forget those older than the window.
+    fn remember_felt(&mut self, t: f64, pose: fuzzynav_geom::Pose, io: &dyn RobotIo) {
+        let Some(window) = self.replanner.config().felt_window_s else {
+            return;
+        };
+        let ir = self.config.guard.map_or(0.35, |g| g.infrared_range);
+        let points = felt_points(pose, io.pod_mounts(), &self.readings, ir);
+        self.felt.push_back((t, points));
+        while self.felt.front().is_some_and(|(t0, _)| t - t0 > window) {
+            self.felt.pop_front();
         }
     }
 
@@ -362,7 +670,8 @@ impl Replanning {
         turn.odometry.update(counts, &turn.command);
         let pose = turn.odometry.pose();
         let t = io.now().as_secs_f64();
-        let target = turn.path.get(1).copied().unwrap_or(pose.position());
+        let look = self.replanner.config().turn_look_m;
+        let target = look_ahead(&turn.path, look).unwrap_or(pose.position());
         let err = wrap_angle((target - pose.position()).angle() - pose.theta);
         if err.abs() < TURN_UNTIL_RAD || t >= turn.until_s {
             let turn = self.turning.take().expect("checked");
@@ -371,7 +680,7 @@ impl Replanning {
             path.dedup();
             io.write_motors(MotorCommand::STOP)?;
             if path.len() >= 2 {
-                *nav = Navigator::new(nav.pilot().clone(), &path, pose, self.config)?
+                *nav = Navigator::new(nav.pilot().clone(), &path, pose, self.fresh_config())?
                     .keeping_guard_of(nav);
             }
             self.monitor.reset(t);
@@ -456,6 +765,7 @@ impl Replanning {
             return Ok(report);
         }
         let t = io.now().as_secs_f64();
+        self.remember_felt(t, report.pose, io);
         let progress = progress_along(nav.path(), here);
         let avoiding = report.mode == Mode::Avoiding;
         let Some(blockage) = self.monitor.observe(t, progress, avoiding) else {
@@ -465,18 +775,23 @@ impl Replanning {
         if self.events.len() >= self.max_replans {
             return Ok(report);
         }
+        let felt = self.felt_now();
+        let fresh_config = self.fresh_config();
         let result = self
             .replanner
-            .replan(&self.map, here, &self.trail)
+            .replan_felt(&self.map, here, &self.trail, &felt)
             .and_then(|path| {
-                let fresh = Navigator::new(nav.pilot().clone(), &path, report.pose, self.config)?
+                let fresh = Navigator::new(nav.pilot().clone(), &path, report.pose, fresh_config)?
                     .keeping_guard_of(nav);
                 Ok((fresh, path))
             });
+        let rc = *self.replanner.config();
         let result = match result {
             Ok((fresh, path)) => {
-                let first = path[1] - path[0];
-                if wrap_angle(first.angle() - report.pose.theta).abs() > std::f64::consts::FRAC_PI_2
+                let target = look_ahead(&path, rc.turn_look_m).unwrap_or(path[1]);
+                let first = target - path[0];
+                if wrap_angle(first.angle() - report.pose.theta).abs()
+                    > rc.turn_above_deg.to_radians()
                 {
                     self.turning = Some(TurnBack {
                         odometry: Odometry::new(report.pose, self.config.odometry),
@@ -640,5 +955,158 @@ mod tests {
         assert!((progress_along(&path, Vec2::new(1.0, 0.3)) - 1.0).abs() < 1e-12);
         assert!((progress_along(&path, Vec2::new(2.4, 1.0)) - 3.0).abs() < 1e-12);
         assert!((progress_along(&path, Vec2::new(-1.0, 0.0))).abs() < 1e-12);
+    }
+
+    fn replanner(known: Vec<Obstacle>) -> Replanner {
+        let settings = CSpaceSettings {
+            robot_radius: 0.2,
+            margin: 0.05,
+            merge_gap: 0.1,
+            chord_error: 0.005,
+            circle_growth: fuzzynav_world::CircleGrowth::Round,
+        };
+        let planner = fuzzynav_plan::planner::build_planner(
+            fuzzynav_plan::planner::PlannerKind::Visibility,
+            &[],
+        )
+        .unwrap();
+        Replanner::new(
+            known,
+            Arena {
+                width: 10.0,
+                height: 6.0,
+                walls: true,
+            },
+            settings,
+            planner,
+            Vec2::new(9.0, 3.0),
+        )
+    }
+
+    fn empty_map() -> LocalMap {
+        LocalMap::new(
+            fuzzynav_geom::Rect::from_corners(Vec2::ZERO, Vec2::new(10.0, 6.0)),
+            crate::local_map::LocalMapConfig::default(),
+        )
+    }
+
+    #[test]
+    fn felt_points_place_contacts_and_saturated_echoes_in_front_of_the_pod() {
+        use fuzzynav_hal::PodMount;
+        let mount = PodMount {
+            x: 0.1,
+            y: 0.0,
+            direction: 0.0,
+            beam_width: 0.4,
+            max_range: 2.0,
+        };
+        let pose = fuzzynav_geom::Pose::new(1.0, 1.0, std::f64::consts::FRAC_PI_2);
+        let quiet = PodReading {
+            sonar: 100,
+            infrared: false,
+            tactile: false,
+        };
+        assert!(felt_points(pose, &[mount], &[quiet], 0.35).is_empty());
+        let loud = PodReading {
+            sonar: 255,
+            ..quiet
+        };
+        let pts = felt_points(pose, &[mount], &[loud], 0.35);
+        assert_eq!(pts.len(), 3);
+        // Pod at (1, 1.1) looking north: the axis point 0.4 m further on.
+        assert!(pts[1].distance(Vec2::new(1.0, 1.5)) < 1e-9, "{pts:?}");
+        let touch = PodReading {
+            tactile: true,
+            ..quiet
+        };
+        let pts = felt_points(pose, &[mount], &[touch], 0.35);
+        assert_eq!(pts.len(), 1);
+        assert!(pts[0].distance(Vec2::new(1.0, 1.15)) < 1e-9);
+    }
+
+    #[test]
+    fn a_leg_through_a_felt_point_does_not_clear_and_one_leaving_it_does() {
+        let a = Vec2::new(0.0, 0.0);
+        let felt = [Vec2::new(0.5, 0.1)];
+        assert!(!leg_clears(a, Vec2::new(1.0, 0.0), &felt, 0.2));
+        assert!(leg_clears(a, Vec2::new(-1.0, 0.0), &felt, 0.2));
+        assert!(leg_clears(a, Vec2::new(0.0, -1.0), &felt, 0.2));
+        // Touching at the start: leaving away is fine, going on is not.
+        let touching = [Vec2::new(0.15, 0.0)];
+        assert!(leg_clears(a, Vec2::new(-1.0, 0.0), &touching, 0.2));
+        assert!(!leg_clears(a, Vec2::new(1.0, 0.2), &touching, 0.2));
+    }
+
+    #[test]
+    fn look_ahead_skips_way_points_closer_than_the_distance() {
+        let path = [
+            Vec2::new(0.0, 0.0),
+            Vec2::new(0.1, 0.0),
+            Vec2::new(0.5, 0.0),
+            Vec2::new(0.5, 2.0),
+        ];
+        assert_eq!(look_ahead(&path, 0.0), Some(Vec2::new(0.1, 0.0)));
+        assert_eq!(look_ahead(&path, 0.3), Some(Vec2::new(0.5, 0.0)));
+        assert_eq!(look_ahead(&path, 9.0), Some(Vec2::new(0.5, 2.0)));
+        assert_eq!(look_ahead(&path[..1], 0.3), None);
+    }
+
+    #[test]
+    fn the_new_path_never_starts_into_what_was_just_felt() {
+        // The robot at (3, 3) heading east, goal at (9, 3) straight ahead;
+        // its sensors just felt something 0.4 m ahead and to the north-east
+        // (a U's bottom and arm). Without the felt points the path goes
+        // straight on; with them its first leg clears them by the radius.
+        let r = replanner(Vec::new());
+        let map = empty_map();
+        let from = Vec2::new(3.0, 3.0);
+        let trail: Vec<Vec2> = (0..=20)
+            .map(|i| Vec2::new(1.0 + 0.1 * f64::from(i), 3.0))
+            .collect();
+        let blind = r.replan(&map, from, &trail).unwrap();
+        assert_eq!(blind.len(), 2, "{blind:?}");
+        let felt = [
+            Vec2::new(3.45, 3.0),
+            Vec2::new(3.42, 3.15),
+            Vec2::new(3.42, 2.85),
+            Vec2::new(3.3, 3.35),
+            Vec2::new(3.3, 2.65),
+        ];
+        let path = r.replan_felt(&map, from, &trail, &felt).unwrap();
+        assert!(leg_clears(path[0], path[1], &felt, 0.2), "{path:?}");
+        // It backs out along the trail first (the robot stands among them).
+        assert!(path[1].x < from.x, "{path:?}");
+        // Off: the felt points are ignored.
+        let off = replanner(Vec::new()).with_config(ReplanConfig::first_version());
+        let path = off.replan_felt(&map, from, &trail, &[]).unwrap();
+        assert_eq!(path.len(), 2);
+    }
+
+    #[test]
+    fn local_cells_that_would_close_the_trail_are_left_out() {
+        // The robot drove east along y = 3 past a smear of sonar cells
+        // 0.25 m north of its track; grown and merged they would cover the
+        // trail. Kept open, the cells near the old trail are dropped; those
+        // near the last metre (the blockage) are kept.
+        let r = replanner(Vec::new());
+        let mut map = empty_map();
+        let trail: Vec<Vec2> = (0..=40)
+            .map(|i| Vec2::new(1.0 + 0.1 * f64::from(i), 3.0))
+            .collect();
+        let occ = |m: &mut LocalMap, x: f64, y: f64| {
+            for _ in 0..6 {
+                m.mark_occupied(Vec2::new(x, y));
+            }
+        };
+        occ(&mut map, 2.0, 3.25);
+        occ(&mut map, 4.9, 3.25);
+        let cs = r.cspace(&map).unwrap();
+        assert!(!cs.is_point_free(Vec2::new(2.0, 3.0)));
+        let cs = r.cspace_with(&map, &trail, &[]).unwrap();
+        assert!(cs.is_point_free(Vec2::new(2.0, 3.0)));
+        assert!(!cs.is_point_free(Vec2::new(4.9, 3.0)));
+        let off = replanner(Vec::new()).with_config(ReplanConfig::first_version());
+        let cs = off.cspace_with(&map, &trail, &[]).unwrap();
+        assert!(!cs.is_point_free(Vec2::new(2.0, 3.0)));
     }
 }
