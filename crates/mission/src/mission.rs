@@ -44,6 +44,14 @@ pub struct MissionOptions {
     /// (`fuzzynav_nav::reflex`), all beyond the thesis. `false` runs the
     /// thesis's pilot alone (`--no-guard`).
     pub guard: bool,
+    /// Beyond the thesis: the sonar local map and re-planning when the
+    /// robot is blocked ([`Mission::enable_replanning`],
+    /// `docs/replanning.md`), applied only together with
+    /// [`MissionOptions::guard`]. Off by default: measured on campaigns it
+    /// does not help (seeds 1 and 1001: +0.2 and 0 points, collisions 1 → 2;
+    /// held-out seed 2001: −0.6 points) and costs about 4× the wall time;
+    /// `run --replan` turns it on.
+    pub replan: bool,
 }
 
 impl Default for MissionOptions {
@@ -54,6 +62,7 @@ impl Default for MissionOptions {
             stuck_after_s: 40.0,
             record: true,
             guard: true,
+            replan: false,
         }
     }
 }
@@ -94,6 +103,9 @@ pub struct Mission {
     last_progress_time: f64,
     /// Beyond the thesis: local map and re-planning (`run --replan`).
     replanning: Option<fuzzynav_nav::replan::Replanning>,
+    /// Successful re-plans taken over so far (a homing leg the navigator
+    /// adds is no re-plan).
+    replans: usize,
 }
 
 impl Mission {
@@ -138,7 +150,8 @@ impl Mission {
             bail!("the time limit must be a positive number of seconds, got {time_limit}");
         }
         let truth = sim.true_pose();
-        Ok(Mission {
+        let replan = options.replan && options.guard;
+        let mut mission = Mission {
             name: name.to_string(),
             scenario: scenario.clone(),
             planner,
@@ -165,7 +178,12 @@ impl Mission {
             best_progress: 0.0,
             last_progress_time: 0.0,
             replanning: None,
-        })
+            replans: 0,
+        };
+        if replan {
+            mission.enable_replanning()?;
+        }
+        Ok(mission)
     }
 
     /// Run one control cycle (nothing happens once the mission is over).
@@ -181,7 +199,12 @@ impl Mission {
         }
         .context("the robot's hardware failed")?;
         let t = self.sim.time();
-        if self.replanning.is_some() && self.navigator.path() != self.path.as_slice() {
+        let replanned = self
+            .replanning
+            .as_ref()
+            .is_some_and(|r| r.events().iter().filter(|e| e.result.is_ok()).count() > self.replans);
+        if replanned {
+            self.replans += 1;
             // Re-planned: deviation and progress are measured on the new path.
             self.path = self.navigator.path().to_vec();
             self.best_progress = arc_length_at(&self.path, self.sim.true_pose().position());
@@ -277,7 +300,9 @@ impl Mission {
 
     /// Beyond the thesis: build a sonar local map as the robot drives and
     /// re-plan (scenario's planner, known map + local map) when the robot
-    /// is blocked; see `docs/replanning.md`. Call before the first step.
+    /// is blocked; see `docs/replanning.md`. Call before the first step
+    /// ([`Mission::new`] calls it when [`MissionOptions::replan`] and
+    /// [`MissionOptions::guard`] are on).
     pub fn enable_replanning(&mut self) -> anyhow::Result<()> {
         use fuzzynav_nav::local_map::{LocalMap, LocalMapConfig};
         use fuzzynav_nav::replan::{MonitorConfig, Replanner, Replanning};
