@@ -163,6 +163,9 @@ pub fn run_world(world: &BarnWorld, run: u32, seed: u64, bench: &BarnBench) -> B
         stuck_after_s: limit,
         record: bench.keep_failures,
         guard: true,
+        // Enabled below for an unknown map, where a failure to set it up
+        // is scored as no path.
+        replan: false,
     };
     let name = format!("BARN world {} (scale {})", world.index, world.scale);
     let mut m = match Mission::new(&world.scenario, &name, bench.pilot.clone(), options) {

@@ -495,6 +495,12 @@ impl Replanner {
         trail: &[Vec2],
         felt: &[Vec2],
     ) -> Result<Vec<Vec2>, ReplanError> {
+        // Without a felt window only the local map's cells count.
+        let felt = if self.config.felt_window_s.is_some() {
+            felt
+        } else {
+            &[]
+        };
         let cs = self.cspace_with(map, trail, felt)?;
         let radius = self.settings.robot_radius;
         // Candidate starts: here, then the trail's free points, newest first.
@@ -964,6 +970,7 @@ mod tests {
             merge_gap: 0.1,
             chord_error: 0.005,
             circle_growth: fuzzynav_world::CircleGrowth::Round,
+            adaptive: true,
         };
         let planner = fuzzynav_plan::planner::build_planner(
             fuzzynav_plan::planner::PlannerKind::Visibility,
@@ -1074,11 +1081,22 @@ mod tests {
         ];
         let path = r.replan_felt(&map, from, &trail, &felt).unwrap();
         assert!(leg_clears(path[0], path[1], &felt, 0.2), "{path:?}");
-        // It backs out along the trail first (the robot stands among them).
+        // 0.4 m off, the felt points grown by 0.25 m leave the robot free:
+        // the path goes round them from where it stands.
+        assert!(path.len() > 2, "{path:?}");
+        // Contacts right at the front (0.15–0.2 m): the robot stands among
+        // the grown felt points and backs out along its trail first.
+        let touching = [
+            Vec2::new(3.2, 3.0),
+            Vec2::new(3.15, 3.15),
+            Vec2::new(3.15, 2.85),
+        ];
+        let path = r.replan_felt(&map, from, &trail, &touching).unwrap();
+        assert!(leg_clears(path[0], path[1], &touching, 0.2), "{path:?}");
         assert!(path[1].x < from.x, "{path:?}");
         // Off: the felt points are ignored.
         let off = replanner(Vec::new()).with_config(ReplanConfig::first_version());
-        let path = off.replan_felt(&map, from, &trail, &[]).unwrap();
+        let path = off.replan_felt(&map, from, &trail, &felt).unwrap();
         assert_eq!(path.len(), 2);
     }
 
