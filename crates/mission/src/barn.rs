@@ -187,29 +187,23 @@ pub fn run_world(world: &BarnWorld, run: u32, seed: u64, bench: &BarnBench) -> B
         replan: false,
     };
     let name = format!("BARN world {} (scale {})", world.index, world.scale);
+    let no_path = |e: anyhow::Error| {
+        result(
+            BarnStatus::NoPath,
+            "no-path",
+            format!("{e:#}"),
+            0.0,
+            f64::NAN,
+            0,
+        )
+    };
     let mut m = match Mission::new(&world.scenario, &name, bench.pilot.clone(), options) {
         Ok(m) => m,
-        Err(e) => {
-            return result(
-                BarnStatus::NoPath,
-                "no-path",
-                format!("{e:#}"),
-                0.0,
-                f64::NAN,
-                0,
-            )
-        }
+        Err(e) => return no_path(e),
     };
     if bench.map == BarnMap::Unknown {
         if let Err(e) = m.enable_replanning() {
-            return result(
-                BarnStatus::NoPath,
-                "no-path",
-                format!("{e:#}"),
-                0.0,
-                f64::NAN,
-                0,
-            );
+            return no_path(e);
         }
     }
     while !m.finished() {
