@@ -51,6 +51,23 @@ pub(super) fn polygon_distance(a: &Polygon, b: &Polygon) -> f64 {
     best
 }
 
+/// What the pieces `g` of a merge group share out: their outlines, their
+/// source ids (sorted, once each) and the smallest growth among them.
+fn merged_parts(pieces: &[GrownObstacle], g: &[usize]) -> (Vec<Polygon>, Vec<String>, f64) {
+    let polys = g.iter().map(|&k| pieces[k].polygon.clone()).collect();
+    let mut sources: Vec<String> = g
+        .iter()
+        .flat_map(|&k| pieces[k].sources.iter().cloned())
+        .collect();
+    sources.sort();
+    sources.dedup();
+    let growth = g
+        .iter()
+        .map(|&k| pieces[k].growth)
+        .fold(f64::INFINITY, f64::min);
+    (polys, sources, growth)
+}
+
 fn find(parent: &mut [usize], mut i: usize) -> usize {
     while parent[i] != i {
         parent[i] = parent[parent[i]];
@@ -101,17 +118,7 @@ pub(super) fn merge(
                 next.push(pieces[g[0]].clone());
                 continue;
             }
-            let polys: Vec<Polygon> = g.iter().map(|&i| pieces[i].polygon.clone()).collect();
-            let mut sources: Vec<String> = g
-                .iter()
-                .flat_map(|&i| pieces[i].sources.iter().cloned())
-                .collect();
-            sources.sort();
-            sources.dedup();
-            let growth = g
-                .iter()
-                .map(|&i| pieces[i].growth)
-                .fold(f64::INFINITY, f64::min);
+            let (polys, sources, growth) = merged_parts(&pieces, &g);
             let merged = grow::closing(&polys, gap, s.chord_error).map_err(|source| {
                 CSpaceError::Geometry {
                     id: super::short_list(&sources),
@@ -205,17 +212,7 @@ pub(super) fn merge_touching(
             out.push(pieces[g[0]].clone());
             continue;
         }
-        let polys: Vec<Polygon> = g.iter().map(|&k| pieces[k].polygon.clone()).collect();
-        let mut sources: Vec<String> = g
-            .iter()
-            .flat_map(|&k| pieces[k].sources.iter().cloned())
-            .collect();
-        sources.sort();
-        sources.dedup();
-        let growth = g
-            .iter()
-            .map(|&k| pieces[k].growth)
-            .fold(f64::INFINITY, f64::min);
+        let (polys, sources, growth) = merged_parts(&pieces, &g);
         let merged = grow::union_with_holes(&polys).map_err(|source| CSpaceError::Geometry {
             id: super::short_list(&sources),
             source,
