@@ -291,6 +291,13 @@ mod tests {
     }
 
     #[test]
+    fn a_corridor_leg_of_exactly_two_unmapped_clearances_is_drawn_without_panicking() {
+        // Seed 1350 drew a 2.6 m leg for its unmapped obstacle: the range of
+        // places 1.3 m clear of both ends was empty, and `gen_range` panicked.
+        assert!(scene_of(SceneClass::Corridors, 1350).is_ok());
+    }
+
+    #[test]
     fn corridors_are_06_to_3_m_wide() {
         for seed in SEEDS {
             let s = scene_of(SceneClass::Corridors, seed).unwrap();

@@ -288,7 +288,8 @@ pub(super) fn corridors(seed: u64, rng: &mut Rng8) -> Option<Scenario> {
             bb.width() / 2.0
         };
         let room = half - e - 0.05;
-        if len >= 2.6 && room > 0.0 {
+        // Strictly longer: 1.3 m clear of both ends leaves a range to draw from.
+        if len > 2.6 && room > 0.0 {
             let s = rng.gen_range(1.3..len - 1.3);
             let off = rng.gen_range(-room..room);
             if half - e + off.abs() >= CORRIDOR_PASSAGE {
