@@ -2,13 +2,13 @@
 //! files next to it, and the page needs no network (no CDN, no build step).
 
 /// `web/index.html`.
-pub const INDEX_HTML: &str = include_str!("../../../web/index.html");
+pub const INDEX_HTML: &str = include_str!("../web/index.html");
 /// `web/app.js`.
-pub const APP_JS: &str = include_str!("../../../web/app.js");
+pub const APP_JS: &str = include_str!("../web/app.js");
 /// `web/style.css`.
-pub const STYLE_CSS: &str = include_str!("../../../web/style.css");
+pub const STYLE_CSS: &str = include_str!("../web/style.css");
 /// `web/favicon.svg`.
-pub const FAVICON_SVG: &str = include_str!("../../../web/favicon.svg");
+pub const FAVICON_SVG: &str = include_str!("../web/favicon.svg");
 
 /// A file by its name under `/`, with its content type.
 pub fn get(name: &str) -> Option<(&'static str, &'static str)> {

@@ -8,7 +8,7 @@ use fuzzynav_world::Scenario;
 
 /// The built-in default scenario: thesis fig. 24, an unmapped box on the
 /// planned path.
-pub const DEFAULT_SCENARIO: &str = include_str!("../../../scenarios/fig24_unmapped_box.toml");
+pub const DEFAULT_SCENARIO: &str = include_str!("../scenarios/fig24_unmapped_box.toml");
 
 /// The scenario a run asks for: a file, a campaign scene (its class and
 /// scene seed), or the default. Returns the scenario and the name to

@@ -24,11 +24,11 @@ use crate::input::SonarInputs;
 use crate::motor::{S_MAX, V_MAX};
 
 /// The thesis's tracing rule base (ch. 5 §4.4), as shipped.
-pub const TRACING_FCL: &str = include_str!("../../../controllers/tracing.fcl");
+pub const TRACING_FCL: &str = include_str!("../controllers/tracing.fcl");
 /// The thesis's avoidance rule base (ch. 5 §4.4), as shipped.
-pub const AVOIDANCE_FCL: &str = include_str!("../../../controllers/avoidance.fcl");
+pub const AVOIDANCE_FCL: &str = include_str!("../controllers/avoidance.fcl");
 /// The thesis's weight (K) rule base (ch. 5 §4.4), as shipped.
-pub const WEIGHT_FCL: &str = include_str!("../../../controllers/weight.fcl");
+pub const WEIGHT_FCL: &str = include_str!("../controllers/weight.fcl");
 
 /// File names a controller folder must hold.
 pub const FILE_NAMES: [&str; 3] = ["tracing.fcl", "avoidance.fcl", "weight.fcl"];

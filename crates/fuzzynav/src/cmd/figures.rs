@@ -12,43 +12,43 @@ use fuzzynav_mission::{Mission, MissionOptions};
 pub const THESIS_SCENARIOS: [(&str, &str); 10] = [
     (
         "fig23_room",
-        include_str!("../../../../scenarios/fig23_room.toml"),
+        include_str!("../../scenarios/fig23_room.toml"),
     ),
     (
         "fig24_unmapped_box",
-        include_str!("../../../../scenarios/fig24_unmapped_box.toml"),
+        include_str!("../../scenarios/fig24_unmapped_box.toml"),
     ),
     (
         "fig25_two_unmapped",
-        include_str!("../../../../scenarios/fig25_two_unmapped.toml"),
+        include_str!("../../scenarios/fig25_two_unmapped.toml"),
     ),
     (
         "fig26_unmapped_box_room",
-        include_str!("../../../../scenarios/fig26_unmapped_box_room.toml"),
+        include_str!("../../scenarios/fig26_unmapped_box_room.toml"),
     ),
     (
         "fig27_unmapped_cylinder",
-        include_str!("../../../../scenarios/fig27_unmapped_cylinder.toml"),
+        include_str!("../../scenarios/fig27_unmapped_cylinder.toml"),
     ),
     (
         "fig28_room",
-        include_str!("../../../../scenarios/fig28_room.toml"),
+        include_str!("../../scenarios/fig28_room.toml"),
     ),
     (
         "fig29_room",
-        include_str!("../../../../scenarios/fig29_room.toml"),
+        include_str!("../../scenarios/fig29_room.toml"),
     ),
     (
         "fig30_room",
-        include_str!("../../../../scenarios/fig30_room.toml"),
+        include_str!("../../scenarios/fig30_room.toml"),
     ),
     (
         "fig31_start_145",
-        include_str!("../../../../scenarios/fig31_start_145.toml"),
+        include_str!("../../scenarios/fig31_start_145.toml"),
     ),
     (
         "fig32_room_start_over_90",
-        include_str!("../../../../scenarios/fig32_room_start_over_90.toml"),
+        include_str!("../../scenarios/fig32_room_start_over_90.toml"),
     ),
 ];
 
