@@ -58,7 +58,7 @@ fn plan_all_draws_every_planner() {
         .arg("plan")
         .arg(root().join("scenarios/example.toml"))
         .arg("--all")
-        .arg("--svg")
+        .arg("--out")
         .arg(&f));
     assert!(out.status.success(), "{se}");
     let svg = std::fs::read_to_string(&f).unwrap();
@@ -93,7 +93,7 @@ fn bad_input_fails_with_one_message_and_writes_nothing() {
     let (out, _, se) = run(bin()
         .arg("plan")
         .arg(root().join("scenarios/example.toml"))
-        .args(["--planner", "dijkstra", "--svg"])
+        .args(["--planner", "dijkstra", "--out"])
         .arg(&f));
     assert!(!out.status.success());
     assert!(se.contains("unknown planner `dijkstra`"), "{se}");
@@ -195,4 +195,75 @@ fn bench_planners_covers_every_planner_and_scene_kind() {
     assert_eq!(vis["success_rate"], 1.0);
     assert_eq!(vis["length_ratio"]["max"], 1.0);
     assert_eq!(vis["success_by_scene"].as_object().unwrap().len(), 6);
+}
+
+/// A room cut in two by a known wall: start on one side, goal on the other.
+fn unreachable_scenario() -> PathBuf {
+    let f = tmp("unreachable.toml");
+    std::fs::write(
+        &f,
+        r#"name = "cut in two"
+goal = [5.0, 2.0]
+[arena]
+width = 6.0
+height = 4.0
+[robot]
+start = { x = 1.0, y = 2.0, heading = 0 }
+[[known]]
+id = "partition"
+rectangle = { center = [3.0, 2.0], size = [0.2, 4.0] }
+"#,
+    )
+    .unwrap();
+    f
+}
+
+#[test]
+fn a_failed_plan_is_said_once_and_fails_the_command() {
+    let f = unreachable_scenario();
+    let (out, so, se) = run(bin().arg("plan").arg(&f).args(["--planner", "visibility"]));
+    assert!(!out.status.success());
+    assert!(
+        !so.contains("no path"),
+        "the error went to stdout too: {so}"
+    );
+    assert_eq!(se.matches("no path").count(), 1, "{se}");
+    // `--all`: one line per planner, and the command fails when none found
+    // a path.
+    let (out, so, se) = run(bin().arg("plan").arg(&f).arg("--all"));
+    assert!(!out.status.success(), "{so}");
+    for name in [
+        "warren",
+        "visibility",
+        "grid",
+        "theta",
+        "potential",
+        "quadtree",
+    ] {
+        assert_eq!(
+            so.matches(&format!("{name}: failed")).count(),
+            1,
+            "{name}: {so}"
+        );
+    }
+    assert!(se.contains("no planner found a path"), "{se}");
+    assert_eq!(se.lines().count(), 1, "{se}");
+}
+
+#[test]
+fn check_refuses_a_goal_no_planner_reaches() {
+    let f = unreachable_scenario();
+    let (out, so, se) = run(bin().arg("check").arg(&f));
+    assert!(!out.status.success(), "{so}");
+    assert!(se.contains("the goal cannot be reached"), "{se}");
+    assert!(!so.contains("ok"), "{so}");
+    // The example is reachable, and `--json` says how.
+    let (out, so, se) = run(bin()
+        .arg("check")
+        .arg(root().join("scenarios/example.toml"))
+        .arg("--json"));
+    assert!(out.status.success(), "{se}");
+    let v: serde_json::Value = serde_json::from_str(&so).unwrap();
+    assert_eq!(v["ok"], true);
+    assert!(v["path"]["length"].as_f64().unwrap() > 6.0, "{so}");
 }

@@ -54,7 +54,7 @@ pub enum WarrenFailure {
     },
     /// An intermediate goal pushed out of one obstacle lands in another (or
     /// outside the arena) in both directions.
-    #[error("the intermediate goal pushed out of {obstacle} lands in {other} both ways (obstacles closer than ε should have been merged)")]
+    #[error("found no way past {obstacle}: pushed out of it to either side, the intermediate goal lands in {other} (the method stops here; a complete planner such as visibility tells whether a path exists)")]
     GoalBlocked {
         /// The obstacle pushed from.
         obstacle: String,

@@ -26,9 +26,10 @@ pub struct PlanArgs {
     /// Plan with every planner and draw them side by side.
     #[arg(long, conflicts_with = "planner")]
     pub all: bool,
-    /// Write a figure (.svg or .png).
-    #[arg(long)]
-    pub svg: Option<PathBuf>,
+    /// Write a figure: SVG or PNG, chosen by the extension (`--svg` is an
+    /// older name of this option).
+    #[arg(long, short, alias = "svg", value_name = "FILE")]
+    pub out: Option<PathBuf>,
     /// Planner parameter, `NAME=VALUE` (repeatable), e.g. `--set smoothing=0.2`.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -91,8 +92,8 @@ fn planner_for(
 /// Run the subcommand.
 pub fn run(args: PlanArgs) -> anyhow::Result<()> {
     let scenario = Scenario::load(&args.scenario)?;
-    if let Some(f) = &args.svg {
-        fuzzynav_figure::save::check_figure(f, "--svg")?;
+    if let Some(f) = &args.out {
+        fuzzynav_figure::save::check_figure(f, "--out")?;
     }
     let sets = parse_sets(&args.set)?;
     let kinds: Vec<PlannerKind> = if args.all {
@@ -125,17 +126,23 @@ pub fn run(args: PlanArgs) -> anyhow::Result<()> {
         })
         .collect();
     print_outcomes(&args, &scenario, &outcomes)?;
-    if let Some(f) = &args.svg {
+    if let Some(f) = &args.out {
         let svg = figure(&scenario, &cspace, &outcomes);
         fuzzynav_figure::save::save(&svg, f)?;
         if !args.json {
             println!("figure written to {}", f.display());
         }
     }
+    // The exit status says whether a path was found: with one planner its
+    // error is the one message (printed on stderr only, by `main`); with
+    // `--all` each planner's line is printed above and the command fails
+    // when none of them found a path.
     if !args.all {
         if let Err(e) = &outcomes[0].result {
             bail!("{e}");
         }
+    } else if outcomes.iter().all(|o| o.result.is_err()) {
+        bail!("no planner found a path (each planner's reason is above)");
     }
     Ok(())
 }
@@ -196,6 +203,9 @@ fn print_outcomes(
                     println!("  {:.3} {:.3}", w.x, w.y);
                 }
             }
+            // One planner: its error is the command's error, printed once
+            // on stderr.
+            Err(_) if !args.all => {}
             Err(e) => println!("{}: failed after {:.3} ms: {e}", o.kind, o.seconds * 1e3),
         }
     }

@@ -6,7 +6,9 @@
 
 use anyhow::{bail, Context};
 use fuzzynav_figure::scene::SceneFigure;
+use fuzzynav_geom::Vec2;
 use fuzzynav_plan::cspace::{ConfigSpace, Nearby};
+use fuzzynav_plan::planner::PlannerKind;
 use fuzzynav_world::number::num;
 use fuzzynav_world::Scenario;
 use std::path::PathBuf;
@@ -20,6 +22,9 @@ const MAX_SCALED_PX: f64 = 20000.0;
 pub struct CheckArgs {
     /// The scenario file (TOML; see docs/scenario.md).
     pub scenario: PathBuf,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Arguments of `draw`.
@@ -72,9 +77,54 @@ fn load(path: &std::path::Path) -> anyhow::Result<(Scenario, ConfigSpace)> {
     Ok((s, cs))
 }
 
+/// The path the scenario's planner finds, or why the goal cannot be
+/// reached: `check` refuses what `run` would refuse. When the scenario's
+/// planner fails, the visibility planner (complete on the polygonal
+/// configuration space) tells "this planner fails" from "no path exists".
+fn reachable(path: &std::path::Path, s: &Scenario) -> anyhow::Result<(String, Vec<Vec2>)> {
+    let space = fuzzynav_mission::plan_space(s)?;
+    let err = match fuzzynav_mission::plan_path(s, &space) {
+        Ok(found) => return Ok(found),
+        Err(e) => e,
+    };
+    let mut vis = s.clone();
+    vis.planner.name = PlannerKind::Visibility;
+    vis.planner.options.clear();
+    match fuzzynav_mission::plan_path(&vis, &space) {
+        Ok((_, pts)) if s.planner.name != PlannerKind::Visibility => bail!(
+            "{}: the scenario's planner ({}) finds no path ({}), although one exists: the visibility planner finds {:.2} m (hint: `[planner] name = \"visibility\"`)",
+            path.display(),
+            s.planner.name,
+            one_line(&err),
+            polyline_length(&pts)
+        ),
+        _ => bail!(
+            "{}: the goal cannot be reached: no path exists in the configuration space ({})",
+            path.display(),
+            one_line(&err)
+        ),
+    }
+}
+
+/// An error and its causes on one line.
+fn one_line(e: &anyhow::Error) -> String {
+    e.chain()
+        .map(|c| c.to_string())
+        .collect::<Vec<_>>()
+        .join(": ")
+}
+
+fn polyline_length(pts: &[Vec2]) -> f64 {
+    pts.windows(2).map(|w| (w[1] - w[0]).length()).sum()
+}
+
 /// Validate a scenario and print a summary.
 pub fn check(args: CheckArgs) -> anyhow::Result<()> {
     let (s, cs) = load(&args.scenario)?;
+    let (planner, path) = reachable(&args.scenario, &s)?;
+    if args.json {
+        return print_check_json(&args, &s, &cs, &planner, &path);
+    }
     let r = &s.robot;
     let fb = r.footprint.bounding_box();
     println!("scenario  {} ({})", s.name, args.scenario.display());
@@ -165,7 +215,53 @@ pub fn check(args: CheckArgs) -> anyhow::Result<()> {
         cs.clearance(s.start().position()),
         cs.clearance(s.goal())
     );
+    println!(
+        "path      {planner}: {} way-points, {:.2} m",
+        path.len(),
+        polyline_length(&path)
+    );
     println!("ok");
+    Ok(())
+}
+
+/// `check --json`: the same facts as the text summary, for scripts.
+fn print_check_json(
+    args: &CheckArgs,
+    s: &Scenario,
+    cs: &ConfigSpace,
+    planner: &str,
+    path: &[Vec2],
+) -> anyhow::Result<()> {
+    let r = &s.robot;
+    let fb = r.footprint.bounding_box();
+    let v = serde_json::json!({
+        "scenario": args.scenario.display().to_string(),
+        "name": s.name,
+        "arena": {"width": s.arena.width, "height": s.arena.height, "walls": s.arena.walls},
+        "obstacles": {"known": s.known.len(), "unmapped": s.unmapped.len(), "moving": s.moving.len()},
+        "robot": {
+            "start": [r.start.x, r.start.y, r.start.theta],
+            "footprint": [fb.width(), fb.height()],
+            "radius": r.radius,
+            "pods": r.pods.iter().map(|p| serde_json::json!({"name": p.name, "direction": p.direction})).collect::<Vec<_>>(),
+        },
+        "goal": [s.goal().x, s.goal().y],
+        "waypoints": s.waypoints.iter().map(|w| [w.x, w.y]).collect::<Vec<_>>(),
+        "cspace": {
+            "growth": cs.growth(),
+            "grown_obstacles": cs.obstacles().len(),
+            "merged": cs.obstacles().iter().filter(|o| o.is_merged()).map(|o| o.label()).collect::<Vec<_>>(),
+            "clearance_start": cs.clearance(s.start().position()),
+            "clearance_goal": cs.clearance(s.goal()),
+        },
+        "path": {
+            "planner": planner,
+            "length": polyline_length(path),
+            "waypoints": path.iter().map(|w| [w.x, w.y]).collect::<Vec<_>>(),
+        },
+        "ok": true,
+    });
+    println!("{}", serde_json::to_string_pretty(&v)?);
     Ok(())
 }
 
