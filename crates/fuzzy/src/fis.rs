@@ -816,6 +816,115 @@ fn shared<T: PartialEq + Copy>(
 
 /// Write `engine` as a `.fis` text, or say what FIS cannot express.
 pub fn write(engine: &Engine) -> Result<String, WriteError> {
+    write_with(engine, true).map(|(text, _)| text)
+}
+
+/// Writes what MATLAB and fuzzylite read, leaving out this crate's
+/// `Resolution` key, and returns with the text one note per feature a
+/// reader loses: fuzzylite's term kinds and keys that MATLAB does not know,
+/// hedge codes, and how each reader integrates the centroid.
+pub fn write_for_peers(engine: &Engine) -> Result<(String, Vec<String>), WriteError> {
+    write_with(engine, false)
+}
+
+/// Term kinds MATLAB's Fuzzy Logic Toolbox reads (the rest of
+/// [`MATLAB_TERMS`] are fuzzylite's additions).
+const MATLAB_ONLY: &[TermKind] = &[
+    TermKind::Triangle,
+    TermKind::Trapezoid,
+    TermKind::Gaussian,
+    TermKind::GaussianProduct,
+    TermKind::Bell,
+    TermKind::Sigmoid,
+    TermKind::SigmoidDifference,
+    TermKind::SigmoidProduct,
+    TermKind::SShape,
+    TermKind::ZShape,
+    TermKind::PiShape,
+    TermKind::Constant,
+    TermKind::Linear,
+];
+
+/// What a peer reader of the FIS written for `engine` loses.
+fn peer_notes(engine: &Engine) -> Vec<String> {
+    let mut notes = Vec::new();
+    let vars = engine
+        .inputs()
+        .iter()
+        .map(|v| (&v.name, &v.terms))
+        .chain(engine.outputs().iter().map(|v| (&v.name, &v.terms)));
+    // One note per term kind, naming its first few terms.
+    let mut by_kind: Vec<(&str, Vec<String>)> = Vec::new();
+    for (name, terms) in vars {
+        for t in terms
+            .iter()
+            .filter(|t| !MATLAB_ONLY.contains(&t.term.kind()))
+        {
+            let kind = t.term.kind();
+            let fis = MATLAB_TERMS
+                .iter()
+                .find(|(_, k)| *k == kind)
+                .map_or(kind.name(), |(n, _)| n);
+            let who = format!("{name}.{}", t.name);
+            match by_kind.iter_mut().find(|(k, _)| *k == fis) {
+                Some((_, list)) => list.push(who),
+                None => by_kind.push((fis, vec![who])),
+            }
+        }
+    }
+    for (fis, terms) in by_kind {
+        let shown: Vec<&str> = terms.iter().take(4).map(String::as_str).collect();
+        let more = if terms.len() > shown.len() {
+            format!(", … ({} terms)", terms.len())
+        } else {
+            String::new()
+        };
+        notes.push(format!(
+            "`{fis}` is a fuzzylite extension that MATLAB cannot read: {}{more}",
+            shown.join(", ")
+        ));
+    }
+    let keys = engine.inputs().iter().any(|v| !v.enabled || v.lock_range)
+        || engine
+            .outputs()
+            .iter()
+            .any(|v| !v.enabled || v.lock_range || v.lock_previous || !v.default_value.is_nan());
+    if keys {
+        notes.push(
+            "`Enabled`, `Default`, `LockPrevious` and `LockRange` are fuzzylite keys that MATLAB does not know (MATLAB returns the middle of the range when no rule fires)".into(),
+        );
+    }
+    for o in engine.outputs() {
+        match o.defuzzifier.and_then(|d| d.resolution()) {
+            Some(Resolution::Exact) => notes.push(format!(
+                "output `{}`: exact integration is a fuzzynav extension; MATLAB samples the centroid at 101 points, fuzzylite at 1000",
+                o.name
+            )),
+            Some(Resolution::Samples(n)) => notes.push(format!(
+                "output `{}`: the resolution of {n} samples is a fuzzynav key, not written; MATLAB samples 101 points, fuzzylite 1000",
+                o.name
+            )),
+            None => {}
+        }
+    }
+    let hedged = engine.rule_blocks().iter().flat_map(|b| &b.rules).any(|r| {
+        let mut props = Vec::new();
+        let _ = flatten(&r.antecedent, &mut props, None);
+        props.iter().any(|(_, p)| !p.hedges.is_empty())
+            || r.conclusions.iter().any(|c| !c.hedges.is_empty())
+    });
+    if hedged {
+        notes.push("hedges are written as fuzzylite's fractional rule codes, which MATLAB reads as plain terms".into());
+    }
+    notes
+}
+
+fn write_with(engine: &Engine, extensions: bool) -> Result<(String, Vec<String>), WriteError> {
+    let mut notes = if extensions {
+        Vec::new()
+    } else {
+        peer_notes(engine)
+    };
     let blocks: Vec<&RuleBlock> = engine.rule_blocks().iter().filter(|b| b.enabled).collect();
     for b in &blocks {
         if b.activation != Default::default() {
@@ -865,6 +974,25 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
         .flat_map(|b| b.rules.iter())
         .filter(|r| r.enabled)
         .collect();
+    let splittable =
+        !sugeno && disjunction == Some(SNorm::Maximum) && aggregation == Some(SNorm::Maximum);
+    let mut lines = Vec::new();
+    for (index, rule) in rules.iter().enumerate() {
+        let (mut split, was_split) = rule_lines(engine, rule, splittable).map_err(|why| {
+            WriteError::new(format!(
+                "rule {} (`{rule}`) cannot be written in FIS: {why}",
+                index + 1
+            ))
+        })?;
+        if was_split {
+            notes.push(format!(
+                "rule {} (`{rule}`) is written as {} FIS rules, one per `or` term (the same outputs: `or` and the aggregation are both the maximum)",
+                index + 1,
+                split.len()
+            ));
+        }
+        lines.append(&mut split);
+    }
 
     let mut out = String::new();
     let _ = writeln!(
@@ -878,7 +1006,7 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
     out.push_str("Version=2.0\n");
     let _ = writeln!(out, "NumInputs={}", engine.inputs().len());
     let _ = writeln!(out, "NumOutputs={}", engine.outputs().len());
-    let _ = writeln!(out, "NumRules={}", rules.len());
+    let _ = writeln!(out, "NumRules={}", lines.len());
     let _ = writeln!(out, "AndMethod='{}'", tnorm_name(conjunction));
     let _ = writeln!(out, "OrMethod='{}'", snorm_name(disjunction));
     let _ = writeln!(out, "ImpMethod='{}'", tnorm_name(implication));
@@ -927,22 +1055,53 @@ pub fn write(engine: &Engine) -> Result<String, WriteError> {
             out.push_str("LockRange=1\n");
         }
         if let Some(Resolution::Samples(n)) = v.defuzzifier.and_then(|d| d.resolution()) {
-            let _ = writeln!(out, "Resolution={n}");
+            if extensions {
+                let _ = writeln!(out, "Resolution={n}");
+            }
         }
     }
 
     out.push_str("\n[Rules]\n");
-    for (index, rule) in rules.iter().enumerate() {
-        let line = rule_line(engine, rule).map_err(|why| {
-            WriteError::new(format!(
-                "rule {} (`{rule}`) cannot be written in FIS: {why}",
-                index + 1
-            ))
-        })?;
-        out.push_str(&line);
+    for line in &lines {
+        out.push_str(line);
         out.push('\n');
     }
-    Ok(out)
+    Ok((out, notes))
+}
+
+/// The FIS lines of one rule. A pure disjunction that names a variable
+/// twice (`if A is NB or A is NM`), which a FIS line cannot hold, is split
+/// into one rule per proposition when that changes no output: `or` and the
+/// aggregation are both the maximum, so max(a, b) clipped is the union of
+/// a and b clipped (for every monotone implication and a weight ≥ 0).
+fn rule_lines(
+    engine: &Engine,
+    rule: &Rule,
+    splittable: bool,
+) -> Result<(Vec<String>, bool), String> {
+    let whole = match rule_line(engine, rule) {
+        Ok(line) => return Ok((vec![line], false)),
+        Err(why) => why,
+    };
+    let mut props = Vec::new();
+    let connective = flatten(&rule.antecedent, &mut props, None);
+    if !(splittable && connective == Ok(Some(false)) && rule.weight >= 0.0) {
+        return Err(whole);
+    }
+    let mut lines = Vec::new();
+    for (negated, p) in props {
+        let leaf = Expression::Proposition(p.clone());
+        let part = Rule {
+            antecedent: if negated {
+                Expression::Not(Box::new(leaf))
+            } else {
+                leaf
+            },
+            ..rule.clone()
+        };
+        lines.push(rule_line(engine, &part)?);
+    }
+    Ok((lines, true))
 }
 
 fn fis_text<'a>(text: &'a str, what: &str) -> Result<&'a str, WriteError> {

@@ -462,12 +462,22 @@ fn term_line(t: &NamedTerm) -> String {
     s
 }
 
-fn defuzzifier_text(d: &Option<Defuzzifier>) -> String {
+/// The resolution fuzzylite 7/8 (and pyfuzzylite) give an integral
+/// defuzzifier when none is written: what an exact defuzzifier becomes in a
+/// file for fuzzylite.
+pub const FUZZYLITE_RESOLUTION: usize = 1000;
+
+fn defuzzifier_text(d: &Option<Defuzzifier>, extensions: bool) -> String {
     match d {
         None => "none".into(),
         Some(d) => match (d.resolution(), d) {
             (Some(Resolution::Samples(n)), _) => format!("{} {n}", d.kind().name()),
-            (Some(Resolution::Exact), _) => format!("{} exact", d.kind().name()),
+            (Some(Resolution::Exact), _) if extensions => {
+                format!("{} exact", d.kind().name())
+            }
+            (Some(Resolution::Exact), _) => {
+                format!("{} {FUZZYLITE_RESOLUTION}", d.kind().name())
+            }
             (None, Defuzzifier::WeightedAverage(w) | Defuzzifier::WeightedSum(w)) => {
                 format!("{} {}", d.kind().name(), w.name())
             }
@@ -492,8 +502,33 @@ fn activation_text(a: &Activation) -> String {
     }
 }
 
-/// Writes an engine as FLL text.
+/// Writes an engine as FLL text, losslessly: an exact integral
+/// defuzzifier is written with this crate's extension `Centroid exact`,
+/// which fuzzylite cannot read (see [`write_for_fuzzylite`]).
 pub fn write(engine: &Engine) -> String {
+    write_with(engine, true)
+}
+
+/// Writes an engine as FLL text that fuzzylite (C++ 6–7, pyfuzzylite 8)
+/// reads: an exact integral defuzzifier becomes fuzzylite's default
+/// [`FUZZYLITE_RESOLUTION`] samples. Returns the text and one note per
+/// feature the file loses.
+pub fn write_for_fuzzylite(engine: &Engine) -> (String, Vec<String>) {
+    let notes = engine
+        .outputs()
+        .iter()
+        .filter(|o| matches!(o.defuzzifier.and_then(|d| d.resolution()), Some(Resolution::Exact)))
+        .map(|o| {
+            format!(
+                "output `{}`: exact integration is a fuzzynav extension; written as {FUZZYLITE_RESOLUTION} samples, fuzzylite's default (outputs move by up to about 1/{FUZZYLITE_RESOLUTION} of the range; `--extensions` keeps `exact`)",
+                o.name
+            )
+        })
+        .collect();
+    (write_with(engine, false), notes)
+}
+
+fn write_with(engine: &Engine, extensions: bool) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "Engine: {}", engine.name());
     if !engine.description().is_empty() {
@@ -534,7 +569,11 @@ pub fn write(engine: &Engine) -> String {
             "  aggregation: {}",
             v.aggregation.map_or("none", |a| a.name())
         );
-        let _ = writeln!(s, "  defuzzifier: {}", defuzzifier_text(&v.defuzzifier));
+        let _ = writeln!(
+            s,
+            "  defuzzifier: {}",
+            defuzzifier_text(&v.defuzzifier, extensions)
+        );
         let _ = writeln!(s, "  default: {}", fmt_number(v.default_value));
         let _ = writeln!(s, "  lock-previous: {}", v.lock_previous);
         for t in &v.terms {

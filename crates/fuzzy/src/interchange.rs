@@ -132,7 +132,27 @@ pub fn load_str(text: &str, format: Format) -> Result<Engine, FormatError> {
     }
 }
 
-/// Write `engine` as text in `format`.
+/// Write `engine` as text in `format` that the format's other readers
+/// (fuzzylite, pyfuzzylite, MATLAB, jFuzzyLogic) read, with one note per
+/// feature the file loses or changes on the way: none of this crate's
+/// extensions is written (for FLL, an exact centroid becomes fuzzylite's
+/// default resolution). [`save_str`] writes losslessly instead.
+pub fn save_str_for_peers(
+    engine: &Engine,
+    format: Format,
+) -> Result<(String, Vec<String>), WriteError> {
+    match format {
+        // FCL's COG is the exact centroid: nothing of ours to leave out.
+        Format::Fcl => crate::fcl::write(engine).map(|t| (t, Vec::new())),
+        Format::Fis => crate::fis::write_for_peers(engine),
+        Format::Fll => Ok(crate::fll::write_for_fuzzylite(engine)),
+    }
+}
+
+/// Write `engine` as text in `format`, losslessly: this crate reads it back
+/// as the same engine, using its extensions where the format needs them
+/// (`Centroid exact` in FLL, `Resolution` in FIS). See
+/// [`save_str_for_peers`] for files other programs read.
 pub fn save_str(engine: &Engine, format: Format) -> Result<String, WriteError> {
     match format {
         Format::Fcl => crate::fcl::write(engine),

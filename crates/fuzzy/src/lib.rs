@@ -143,5 +143,7 @@ pub mod fis;
 mod interchange;
 pub mod syntax;
 
-pub use interchange::{load_file, load_str, save_file, save_str, Format, LoadError, SaveError};
+pub use interchange::{
+    load_file, load_str, save_file, save_str, save_str_for_peers, Format, LoadError, SaveError,
+};
 pub use syntax::{FormatError, Pos, WriteError};

@@ -1192,27 +1192,16 @@ pub(crate) fn is_monotonic(t: &Term) -> bool {
 }
 
 /// The x at which a monotonic term's membership equals `w` (Tsukamoto).
-pub(crate) fn tsukamoto(t: &Term, height: f64, w: f64, min: f64, max: f64) -> f64 {
+///
+/// A sigmoid is inverted as fuzzylite 7 does, without clamping: a degree
+/// within about 1e-6 of 1 gives an x beyond the output's range and a degree
+/// of exactly 1 gives ±∞ (fuzzylite 6 and earlier fuzzynav returned the
+/// range's end instead). Use a ramp where a bounded answer matters.
+pub(crate) fn tsukamoto(t: &Term, height: f64, w: f64, _min: f64, _max: f64) -> f64 {
     let y = w / height;
     match *t {
         Term::Ramp { start, end } => start + (end - start) * y.clamp(0.0, 1.0),
-        Term::Sigmoid { inflection, slope } => {
-            if op::is_ge(y, 1.0) {
-                if slope > 0.0 {
-                    max
-                } else {
-                    min
-                }
-            } else if op::is_le(y, 0.0) {
-                if slope > 0.0 {
-                    min
-                } else {
-                    max
-                }
-            } else {
-                inflection + (y / (1.0 - y)).ln() / slope
-            }
-        }
+        Term::Sigmoid { inflection, slope } => inflection + (1.0 / y - 1.0).ln() / -slope,
         Term::SShape { start, end } => {
             let d = end - start;
             if y <= 0.5 {

@@ -475,3 +475,33 @@ RuleBlock: r
         "{out:?}"
     );
 }
+
+#[test]
+fn tsukamoto_inverts_a_sigmoid_as_fuzzylite_7_without_clamping() {
+    let x = InputVariable::new("x", 0.0, 1.0).with_term("hi", Term::ramp(0.0, 1.0).unwrap());
+    let mut y = OutputVariable::new("y", 0.0, 10.0).with_term(
+        "up",
+        Term::Sigmoid {
+            inflection: 5.0,
+            slope: 2.0,
+        },
+    );
+    y.aggregation = None;
+    y.defuzzifier = Some(Defuzzifier::WeightedAverage(WeightedKind::Tsukamoto));
+    let mut b = RuleBlock::mamdani("b")
+        .with_rule("if x is hi then y is up")
+        .unwrap();
+    b.implication = None;
+    let mut e = Engine::new("sigmoid")
+        .with_input(x)
+        .with_output(y)
+        .with_rule_block(b);
+    // Degree 0.5 is the inflection; 0.8 inverts to 5 + ln(4)/2.
+    assert!(close(eval1(&mut e, 0.5), 5.0, 1e-12));
+    assert!(close(eval1(&mut e, 0.8), 5.0 + 4f64.ln() / 2.0, 1e-12));
+    // Within 1e-6 of 1: beyond the range (fuzzylite 6 gave 10), and at 1
+    // exactly: +∞, as fuzzylite 7.
+    let near = eval1(&mut e, 1.0 - 1e-7);
+    assert!(near > 10.0, "{near}");
+    assert_eq!(eval1(&mut e, 1.0), f64::INFINITY);
+}

@@ -371,3 +371,60 @@ fn a_bad_file_gives_one_error_with_line_and_column() {
         "{err}"
     );
 }
+
+#[test]
+fn convert_writes_files_peers_read_and_names_what_they_lose() {
+    let dir = scratch("peers");
+    let tracing = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../controllers/tracing.fcl");
+    // FLL for fuzzylite: no `Centroid exact` (fuzzylite cannot read it), and
+    // a warning that says what became of it.
+    let fll = dir.join("tracing.fll");
+    let out = fuzzynav(&["fuzzy", "convert", path(&tracing), path(&fll)]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let written = std::fs::read_to_string(&fll).unwrap();
+    assert!(!written.contains("exact"), "{written}");
+    assert!(written.contains("defuzzifier: Centroid 1000"), "{written}");
+    let warnings = text(&out.stderr);
+    assert_eq!(warnings.matches("warning: ").count(), 2, "{warnings}");
+    assert!(
+        warnings.contains("output `St`: exact integration"),
+        "{warnings}"
+    );
+    // `--extensions` keeps the exact centroid, silently.
+    let out = fuzzynav(&[
+        "fuzzy",
+        "convert",
+        "--extensions",
+        path(&tracing),
+        path(&fll),
+    ]);
+    assert!(out.status.success());
+    assert!(text(&out.stderr).is_empty(), "{}", text(&out.stderr));
+    assert!(std::fs::read_to_string(&fll)
+        .unwrap()
+        .contains("Centroid exact"));
+    // FIS: `if A is NB or A is NM` cannot be one FIS line; it is split
+    // (same outputs), and the terms MATLAB cannot read are named.
+    let fis = dir.join("tracing.fis");
+    let out = fuzzynav(&["fuzzy", "convert", path(&tracing), path(&fis)]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let warnings = text(&out.stderr);
+    assert!(warnings.contains("is written as 2 FIS rules"), "{warnings}");
+    assert!(
+        warnings.contains("`discretemf` is a fuzzylite extension that MATLAB cannot read"),
+        "{warnings}"
+    );
+    // The split engine computes what the original does.
+    let mut original = fuzzynav_fuzzy::load_file(&tracing).unwrap();
+    let mut split = fuzzynav_fuzzy::load_file(&fis).unwrap();
+    for a in [-170.0, -60.0, -10.0, 0.0, 25.0, 100.0] {
+        for d in [-40.0, -5.0, 0.0, 12.0, 40.0] {
+            let x = [("A", a), ("D", d)];
+            let o = original.evaluate_named(&x).unwrap();
+            let s = split.evaluate_named(&x).unwrap();
+            for (p, q) in o.iter().zip(&s) {
+                assert!((p - q).abs() < 1e-9, "A={a} D={d}: {o:?} vs {s:?}");
+            }
+        }
+    }
+}

@@ -53,6 +53,12 @@ pub struct ConvertArgs {
     /// FCL dialect to write: fuzzylite (every engine) or jfuzzylogic.
     #[arg(long, value_enum, default_value_t = DialectArg::Fuzzylite)]
     pub dialect: DialectArg,
+    /// Keep fuzzynav's extensions (`Centroid exact` in FLL, `Resolution` in
+    /// FIS) so fuzzynav reads the same engine back; other programs may then
+    /// refuse the file. Without it the file suits fuzzylite and MATLAB and
+    /// every feature it loses is named in a warning.
+    #[arg(long)]
+    pub extensions: bool,
 }
 
 /// FCL dialects on the command line.
@@ -313,11 +319,12 @@ fn convert(args: ConvertArgs) -> anyhow::Result<()> {
     engine
         .validate()
         .with_context(|| format!("{}: the engine is not valid", args.input.display()))?;
-    let text = match (format, args.dialect) {
+    let (text, notes) = match (format, args.dialect) {
         (Format::Fcl, DialectArg::Jfuzzylogic) => {
-            fcl::write_with(&engine, fcl::Dialect::JFuzzyLogic)
+            fcl::write_with(&engine, fcl::Dialect::JFuzzyLogic).map(|t| (t, Vec::new()))
         }
-        _ => fuzzynav_fuzzy::save_str(&engine, format),
+        _ if args.extensions => fuzzynav_fuzzy::save_str(&engine, format).map(|t| (t, Vec::new())),
+        _ => fuzzynav_fuzzy::save_str_for_peers(&engine, format),
     }
     .map_err(|e| anyhow::anyhow!("{}: cannot write as {format}: {e}", args.output.display()))?;
     // Check the text reads back before touching the disk.
@@ -329,6 +336,9 @@ fn convert(args: ConvertArgs) -> anyhow::Result<()> {
     })?;
     std::fs::write(&args.output, text)
         .with_context(|| format!("cannot write {}", args.output.display()))?;
+    for n in &notes {
+        eprintln!("warning: {}: {n}", args.output.display());
+    }
     println!("wrote {}", args.output.display());
     Ok(())
 }
