@@ -35,6 +35,7 @@
 pub mod files;
 pub mod fuzzy;
 pub mod plan;
+pub mod ruleview;
 pub mod run;
 pub mod save;
 pub mod scene;

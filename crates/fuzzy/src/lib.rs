@@ -112,6 +112,7 @@ mod chain;
 pub mod conformance;
 mod defuzz;
 mod engine;
+pub mod explain;
 pub mod fld;
 pub mod fll;
 pub mod function;

@@ -428,3 +428,88 @@ fn convert_writes_files_peers_read_and_names_what_they_lose() {
         }
     }
 }
+
+#[test]
+fn rules_eval_json_and_tables() {
+    let dir = scratch("rules");
+    let tracing = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../controllers/tracing.fcl");
+    let t = path(&tracing);
+    // The rule viewer: every rule's strength, and a figure that parses.
+    let svg = dir.join("rules.svg");
+    let out = fuzzynav(&[
+        "fuzzy",
+        "rules",
+        t,
+        "--set",
+        "A=20",
+        "--set",
+        "D=-8",
+        "--json",
+        "--out",
+        path(&svg),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rules = v["rules"].as_array().unwrap();
+    assert!(rules.len() > 40);
+    let fired: Vec<&serde_json::Value> = rules
+        .iter()
+        .filter(|r| r["strength"].as_f64().unwrap() > 0.0)
+        .collect();
+    assert!(!fired.is_empty() && fired.len() < rules.len());
+    assert!(rules
+        .iter()
+        .all(|r| (0.0..=1.0).contains(&r["strength"].as_f64().unwrap())));
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        drawn.starts_with("<svg") && drawn.contains("A = 20.000"),
+        "{drawn}"
+    );
+    // eval --json gives what the text form prints.
+    let out = fuzzynav(&[
+        "fuzzy", "eval", t, "--set", "A=20", "--set", "D=-8", "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let st = v["outputs"]["St"].as_f64().unwrap();
+    let out = fuzzynav(&["fuzzy", "eval", t, "--set", "A=20", "--set", "D=-8"]);
+    assert!((printed(&text(&out.stdout), "St") - st).abs() < 1e-8);
+    // A table in, a table out: one row per row, the outputs appended.
+    let csv = dir.join("grid.csv");
+    std::fs::write(&csv, "# a grid\nA,D\n0,0\n20,-8\n-90,30\n").unwrap();
+    let fld = dir.join("out.fld");
+    let out = fuzzynav(&[
+        "fuzzy",
+        "eval",
+        t,
+        "--input",
+        path(&csv),
+        "--out",
+        path(&fld),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let table = std::fs::read_to_string(&fld).unwrap();
+    let lines: Vec<&str> = table.lines().collect();
+    assert_eq!(lines[0], "A D Vt St");
+    assert_eq!(lines.len(), 4);
+    let row: Vec<f64> = lines[2].split(' ').map(|c| c.parse().unwrap()).collect();
+    assert!((row[3] - st).abs() < 1e-12);
+    // A bad cell is named by line and column, and nothing is written.
+    std::fs::write(&csv, "A,D\n0, x\n").unwrap();
+    let never = dir.join("never.csv");
+    let out = fuzzynav(&[
+        "fuzzy",
+        "eval",
+        t,
+        "--input",
+        path(&csv),
+        "--out",
+        path(&never),
+    ]);
+    assert!(!out.status.success());
+    assert!(
+        text(&out.stderr).contains("grid.csv:2:4: `x` is not a number"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert!(!never.exists());
+}

@@ -19,6 +19,25 @@ pub enum FuzzyCommand {
     Convert(ConvertArgs),
     /// Draw every variable's membership functions, and optionally a control surface.
     Plot(PlotArgs),
+    /// Every rule's firing strength at one point, as text, JSON or a figure
+    /// like MATLAB's ruleview.
+    Rules(RulesArgs),
+}
+
+/// `fuzzy rules`.
+#[derive(clap::Args)]
+pub struct RulesArgs {
+    /// Engine file (.fcl, .fis or .fll).
+    pub file: PathBuf,
+    /// An input value, as NAME=VALUE; give one per input.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Also draw the rule view: SVG or PNG, chosen by the extension.
+    #[arg(long, short, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `fuzzy eval`.
@@ -27,8 +46,20 @@ pub struct EvalArgs {
     /// Engine file (.fcl, .fis or .fll).
     pub file: PathBuf,
     /// An input value, as NAME=VALUE; give one per input.
-    #[arg(long = "set", value_name = "NAME=VALUE")]
+    #[arg(long = "set", value_name = "NAME=VALUE", conflicts_with = "input")]
     pub set: Vec<String>,
+    /// Evaluate every row of a table instead (fuzzylite's dataset export,
+    /// MATLAB's evalfis on a matrix): a .csv (comma-separated, header row)
+    /// or .fld (space-separated, header row) with a column per input.
+    #[arg(long, value_name = "TABLE")]
+    pub input: Option<PathBuf>,
+    /// Where to write the evaluated table (.csv or .fld): the input columns,
+    /// then one column per output. Default: CSV on stdout.
+    #[arg(long, short, value_name = "TABLE", requires = "input")]
+    pub out: Option<PathBuf>,
+    /// Print JSON instead of text (one point).
+    #[arg(long, conflicts_with = "input")]
+    pub json: bool,
 }
 
 /// `fuzzy check`.
@@ -97,6 +128,7 @@ pub fn run(command: FuzzyCommand) -> anyhow::Result<()> {
         FuzzyCommand::Check(args) => check(args),
         FuzzyCommand::Convert(args) => convert(args),
         FuzzyCommand::Plot(args) => plot(args),
+        FuzzyCommand::Rules(args) => rules(args),
     }
 }
 
@@ -158,9 +190,9 @@ fn assignments(engine: &Engine, set: &[String]) -> anyhow::Result<Vec<(usize, f6
     Ok(out)
 }
 
-fn eval(args: EvalArgs) -> anyhow::Result<()> {
-    let mut engine = load(&args.file)?;
-    let set = assignments(&engine, &args.set)?;
+/// Every input's value from `--set`, in input order; all are needed.
+fn point(engine: &Engine, file: &Path, set: &[String]) -> anyhow::Result<Vec<f64>> {
+    let set = assignments(engine, set)?;
     let missing: Vec<&str> = engine
         .inputs()
         .iter()
@@ -171,7 +203,7 @@ fn eval(args: EvalArgs) -> anyhow::Result<()> {
     if !missing.is_empty() {
         bail!(
             "{}: no value for input{} {} (give --set NAME=VALUE for each)",
-            args.file.display(),
+            file.display(),
             if missing.len() > 1 { "s" } else { "" },
             missing.join(", ")
         );
@@ -180,12 +212,235 @@ fn eval(args: EvalArgs) -> anyhow::Result<()> {
     for (i, v) in set {
         inputs[i] = v;
     }
+    Ok(inputs)
+}
+
+fn eval(args: EvalArgs) -> anyhow::Result<()> {
+    let mut engine = load(&args.file)?;
+    if let Some(table) = &args.input {
+        return eval_table(&mut engine, &args.file, table, args.out.as_deref());
+    }
+    let inputs = point(&engine, &args.file, &args.set)?;
     let mut outputs = vec![f64::NAN; engine.outputs().len()];
     engine
         .evaluate(&inputs, &mut outputs)
         .with_context(|| format!("{}: evaluation failed", args.file.display()))?;
+    if args.json {
+        let named =
+            |names: Vec<&str>, values: &[f64]| -> serde_json::Map<String, serde_json::Value> {
+                names
+                    .into_iter()
+                    .zip(values)
+                    .map(|(n, v)| (n.to_string(), json_number(*v)))
+                    .collect()
+            };
+        let v = serde_json::json!({
+            "engine": args.file.display().to_string(),
+            "inputs": named(engine.inputs().iter().map(|v| v.name.as_str()).collect(), &inputs),
+            "outputs": named(engine.outputs().iter().map(|v| v.name.as_str()).collect(), &outputs),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
     for (v, value) in engine.outputs().iter().zip(&outputs) {
         println!("{} = {}", v.name, format_value(*value));
+    }
+    Ok(())
+}
+
+/// A number for JSON: NaN and infinities, which JSON lacks, as null.
+fn json_number(v: f64) -> serde_json::Value {
+    serde_json::Number::from_f64(v).map_or(serde_json::Value::Null, serde_json::Value::Number)
+}
+
+/// `fuzzy eval --input TABLE [--out TABLE]`: every row, in order (outputs
+/// with `lock-previous` see the rows before, as in fuzzylite's export).
+fn eval_table(
+    engine: &mut Engine,
+    file: &Path,
+    table: &Path,
+    out: Option<&Path>,
+) -> anyhow::Result<()> {
+    let comma = |p: &Path| match p.extension().and_then(|e| e.to_str()) {
+        Some("csv") => Ok(true),
+        Some("fld") => Ok(false),
+        _ => bail!("{}: use a .csv or .fld table", p.display()),
+    };
+    let in_csv = comma(table)?;
+    let out_csv = out.map(comma).transpose()?.unwrap_or(true);
+    if let Some(o) = out {
+        fuzzynav_figure::files::check_out_file(o, "--out")?;
+    }
+    let text = fuzzynav_figure::files::read_text(table, "table")?;
+    let (names, rows) = read_table(&text, in_csv).map_err(|(line, column, why)| {
+        anyhow::anyhow!("{}:{line}:{column}: {why}", table.display())
+    })?;
+    let mut columns = Vec::new();
+    for v in engine.inputs() {
+        let Some(c) = names.iter().position(|n| n == &v.name) else {
+            bail!(
+                "{}: no column for input `{}` (columns: {})",
+                table.display(),
+                v.name,
+                names.join(", ")
+            );
+        };
+        columns.push(c);
+    }
+    let sep = if out_csv { "," } else { " " };
+    let mut text = String::new();
+    let header: Vec<&str> = engine
+        .inputs()
+        .iter()
+        .map(|v| v.name.as_str())
+        .chain(engine.outputs().iter().map(|v| v.name.as_str()))
+        .collect();
+    text.push_str(&header.join(sep));
+    text.push('\n');
+    let mut inputs = vec![0.0; engine.inputs().len()];
+    let mut outputs = vec![0.0; engine.outputs().len()];
+    for row in &rows {
+        for (i, &c) in columns.iter().enumerate() {
+            inputs[i] = row[c];
+        }
+        engine
+            .evaluate(&inputs, &mut outputs)
+            .with_context(|| format!("{}: evaluation failed", file.display()))?;
+        let cells: Vec<String> = inputs
+            .iter()
+            .chain(&outputs)
+            .map(|v| {
+                if v.is_nan() {
+                    "nan".to_string()
+                } else {
+                    format!("{v}")
+                }
+            })
+            .collect();
+        text.push_str(&cells.join(sep));
+        text.push('\n');
+    }
+    match out {
+        Some(o) => {
+            std::fs::write(o, text).with_context(|| format!("cannot write {}", o.display()))?;
+            eprintln!("{} rows evaluated, written to {}", rows.len(), o.display());
+        }
+        None => print!("{text}"),
+    }
+    Ok(())
+}
+
+/// A table of numbers with a header row: comma- or space-separated, `#`
+/// comments and blank lines skipped. Errors carry line and column.
+#[allow(clippy::type_complexity)]
+fn read_table(
+    text: &str,
+    comma: bool,
+) -> Result<(Vec<String>, Vec<Vec<f64>>), (usize, usize, String)> {
+    let split = |l: &str| -> Vec<(usize, String)> {
+        if comma {
+            let mut at = 0;
+            l.split(',')
+                .map(|c| {
+                    let start = at + c.len() - c.trim_start().len();
+                    at += c.len() + 1;
+                    (start, c.trim().to_string())
+                })
+                .collect()
+        } else {
+            let mut out = Vec::new();
+            let mut start = None;
+            for (i, ch) in l.char_indices().chain([(l.len(), ' ')]) {
+                match (ch.is_whitespace(), start) {
+                    (false, None) => start = Some(i),
+                    (true, Some(s)) => {
+                        out.push((s, l[s..i].to_string()));
+                        start = None;
+                    }
+                    _ => {}
+                }
+            }
+            out
+        }
+    };
+    let mut names: Option<Vec<String>> = None;
+    let mut rows = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        if line.trim().is_empty() || line.trim_start().starts_with('#') {
+            continue;
+        }
+        let cells = split(line);
+        let Some(names) = &names else {
+            names = Some(cells.into_iter().map(|(_, c)| c).collect());
+            continue;
+        };
+        if cells.len() != names.len() {
+            return Err((
+                n + 1,
+                1,
+                format!(
+                    "{} values, but the header names {} columns",
+                    cells.len(),
+                    names.len()
+                ),
+            ));
+        }
+        let mut row = Vec::with_capacity(cells.len());
+        for (at, c) in cells {
+            let v = fuzzynav_fuzzy::fll::number(&c)
+                .map_err(|_| (n + 1, at + 1, format!("`{c}` is not a number")))?;
+            row.push(v);
+        }
+        rows.push(row);
+    }
+    match names {
+        Some(names) => Ok((names, rows)),
+        None => Err((
+            1,
+            1,
+            "the table is empty (a header row of column names is needed)".into(),
+        )),
+    }
+}
+
+fn rules(args: RulesArgs) -> anyhow::Result<()> {
+    let mut engine = load(&args.file)?;
+    if let Some(o) = &args.out {
+        fuzzynav_figure::save::check_figure(o, "--out")?;
+    }
+    let inputs = point(&engine, &args.file, &args.set)?;
+    let firings = fuzzynav_fuzzy::explain::rule_firings(&engine, &inputs)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", args.file.display()))?;
+    let mut outputs = vec![f64::NAN; engine.outputs().len()];
+    engine
+        .evaluate(&inputs, &mut outputs)
+        .with_context(|| format!("{}: evaluation failed", args.file.display()))?;
+    if let Some(o) = &args.out {
+        let svg = fuzzynav_figure::ruleview::rule_view_svg(&engine, &inputs, &firings, &outputs);
+        figure::save(&svg, o)?;
+    }
+    if args.json {
+        let v = serde_json::json!({
+            "engine": args.file.display().to_string(),
+            "rules": firings.iter().map(|f| serde_json::json!({
+                "block": f.block, "number": f.number, "rule": f.rule,
+                "strength": json_number(f.strength),
+            })).collect::<Vec<_>>(),
+            "outputs": engine.outputs().iter().zip(&outputs)
+                .map(|(v, y)| (v.name.clone(), json_number(*y)))
+                .collect::<serde_json::Map<_, _>>(),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    for f in &firings {
+        println!("{:>3} {:.4}  {}", f.number, f.strength, f.rule);
+    }
+    for (v, value) in engine.outputs().iter().zip(&outputs) {
+        println!("{} = {}", v.name, format_value(*value));
+    }
+    if let Some(o) = &args.out {
+        println!("rule view written to {}", o.display());
     }
     Ok(())
 }
