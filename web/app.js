@@ -465,7 +465,9 @@
   });
   $("stop").addEventListener("click", () => send({ type: "stop" }));
   $("export-run").addEventListener("click", () => {
-    const head = "cycle,t,x,y,theta,true_x,true_y,true_theta,K,S,V,A,D,mode,segment,collisions," +
+    // Column names as in `run`'s trajectory.csv where they mean the same
+    // (docs/outputs.md).
+    const head = "cycle,t_s,est_x_m,est_y_m,est_theta_rad,true_x_m,true_y_m,true_theta_rad,k,s,v,a_deg,d_cm,mode,segment,collisions," +
       (state.run.pods.map((_, i) => `sonar${i}`).join(","));
     const rows = state.run.frames.map((f) => [
       f.cycle, f.t, f.pose.x, f.pose.y, f.pose.theta,

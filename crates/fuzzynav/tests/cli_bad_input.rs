@@ -112,8 +112,8 @@ fn an_output_under_a_file_is_refused_before_any_work() {
             "--out afile/x.svg: afile is a file, not a folder",
         ),
         (
-            vec!["plan", &s, "--svg", "afile/x.png"],
-            "--svg afile/x.png: afile is a file, not a folder",
+            vec!["plan", &s, "--out", "afile/x.png"],
+            "--out afile/x.png: afile is a file, not a folder",
         ),
         (
             vec!["run", &s, "--quiet", "--out", "afile"],

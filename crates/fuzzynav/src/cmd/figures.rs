@@ -56,8 +56,12 @@ pub const THESIS_SCENARIOS: [(&str, &str); 10] = [
 #[derive(clap::Args)]
 pub struct FiguresArgs {
     /// Folder for the figures.
-    #[arg(long, default_value = "docs/figures")]
+    #[arg(long, default_value = "out/figures")]
     pub out: PathBuf,
+    /// Write into the repository's `docs/figures` instead (run from the
+    /// repository's root), refreshing the figures the documentation shows.
+    #[arg(long, conflicts_with = "out")]
+    pub docs: bool,
     /// Folder with tracing.fcl, avoidance.fcl and weight.fcl to use instead
     /// of the built-in thesis controllers.
     #[arg(long, value_name = "DIR")]
@@ -65,7 +69,13 @@ pub struct FiguresArgs {
 }
 
 /// Run the subcommand.
-pub fn run(args: FiguresArgs) -> anyhow::Result<()> {
+pub fn run(mut args: FiguresArgs) -> anyhow::Result<()> {
+    if args.docs {
+        if !std::path::Path::new("docs/figures").is_dir() {
+            anyhow::bail!("--docs: no docs/figures folder here; run from the repository's root");
+        }
+        args.out = PathBuf::from("docs/figures");
+    }
     fuzzynav_figure::files::check_out_dir(&args.out, "--out")?;
     let pilot = fuzzynav_mission::load_pilot(args.controller.as_deref())?;
     // Plan every scenario first: a broken one stops the command before any
