@@ -74,7 +74,13 @@
       case "scene":
         setScene(msg.scene);
         state.plan = null;
+        // A run belongs to the scene it was driven in: a new scene clears
+        // its trail, strip charts and outcome (a run still going keeps on).
+        if (!state.run.running) {
+          state.run = { running: false, pods: [], track_width: state.run.track_width, frames: [], summary: null };
+        }
         updatePlanFacts();
+        updateRunFacts();
         break;
       case "plan":
         // (No clearError here: a broadcast may arrive after this page's
@@ -117,14 +123,28 @@
     redraw();
   }
 
+  // Errors show as a toast at the top of the window, where the user is
+  // looking whatever the panel's scroll, until the next action or a click.
   function showError(message, request) {
     const el = $("error");
     const what = { plan: "Planning failed", run: "Run failed", import_toml: "Could not load the scenario",
       export_toml: "Could not save the scenario", stop: "Stop" }[request] || "Error";
-    el.textContent = `${what}: ${message}`;
+    el.textContent = onceEach(`${what}: ${message}`);
     el.hidden = false;
   }
   function clearError() { $("error").hidden = true; $("error").textContent = ""; }
+
+  // "a: b: a: c" → "a: b: c": each clause of a message said once (a
+  // prefix here and the server's own message may say the same thing).
+  function onceEach(text) {
+    const seen = new Set();
+    return text.split(": ").filter((clause) => {
+      const key = clause.trim().toLowerCase();
+      if (seen.has(key)) return false;
+      seen.add(key);
+      return true;
+    }).join(": ");
+  }
 
   // ------------------------------------------------------------ scene I/O
   function setScene(scene) {
@@ -458,6 +478,7 @@
   $("zoom-fit").addEventListener("click", () => { fit(); redraw(); });
 
   // ------------------------------------------------------------ buttons
+  $("error").addEventListener("click", clearError);
   $("plan").addEventListener("click", () => { clearError(); send({ type: "plan", scene: currentScene() }); });
   $("run").addEventListener("click", () => {
     clearError();

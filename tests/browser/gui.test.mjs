@@ -71,6 +71,15 @@ test("draw an unmapped box on the path, plan, run: the robot reaches the goal wi
     // The pilot had to avoid the box: it was seen in avoidance mode.
     const avoided = await page.evaluate(() => window.fuzzynav.modes().includes("avoiding"));
     assert.ok(avoided, "the robot never switched to avoiding");
+
+    // Loading another scenario clears the run: no trail, no outcome, no
+    // telemetry to export.
+    await page.getByTestId("load-file").setInputFiles(join(here, "fixtures/cut_in_two.toml"));
+    await page.getByTestId("scene-name").filter({ hasText: "cut in two" }).waitFor();
+    assert.equal(await page.getByTestId("run-outcome").textContent(), "—");
+    assert.equal(await page.getByTestId("run-collisions").textContent(), "—");
+    assert.ok(await page.getByTestId("export-run").isDisabled());
+    assert.deepEqual(await page.evaluate(() => window.fuzzynav.modes()), []);
     assert.deepEqual(problems, []);
   } finally {
     server.stop();
@@ -91,6 +100,35 @@ test("a malformed scenario file shows its error on the page", { timeout: 30000 }
     // The scene shown is unchanged.
     assert.equal(await page.getByTestId("scene-name").textContent(), "open room");
     await page.screenshot({ path: join(artifacts, "malformed-scenario.png") });
+    assert.deepEqual(problems, []);
+  } finally {
+    server.stop();
+  }
+});
+
+test("a plan that fails says so once, where the user is looking", { timeout: 30000 }, async () => {
+  const server = await startServer([join(here, "fixtures/cut_in_two.toml")]);
+  try {
+    const { page, problems } = await openPage(server);
+    await page.getByTestId("scene-name").filter({ hasText: "cut in two" }).waitFor();
+    // Scroll the side panel to the bottom first, as after loading a file.
+    await page.getByTestId("load-file").scrollIntoViewIfNeeded();
+    await page.getByTestId("plan").click();
+    const error = page.getByTestId("error");
+    await error.waitFor({ state: "visible" });
+    const text = await error.textContent();
+    assert.match(text, /^Planning failed: /);
+    assert.match(text, /no path/);
+    const clauses = text.split(": ").map((c) => c.trim().toLowerCase());
+    assert.equal(new Set(clauses).size, clauses.length, `a clause repeats: ${text}`);
+    // In the window, not below the fold.
+    const box = await error.boundingBox();
+    const height = page.viewportSize().height;
+    assert.ok(box && box.y >= 0 && box.y + box.height <= height, `error at ${JSON.stringify(box)}`);
+    await page.screenshot({ path: join(artifacts, "plan-error.png") });
+    // A click dismisses it.
+    await error.click();
+    assert.ok(await error.isHidden());
     assert.deepEqual(problems, []);
   } finally {
     server.stop();
