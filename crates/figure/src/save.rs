@@ -61,6 +61,17 @@ pub fn check_figure(path: &Path, flag: &str) -> anyhow::Result<()> {
 
 /// Render SVG text to PNG bytes at its natural size.
 pub fn render_png(svg: &str) -> anyhow::Result<Vec<u8>> {
+    render(svg)?.encode_png().context("could not encode PNG")
+}
+
+/// Render SVG text to pixels at its natural size: width, height and RGBA
+/// bytes, row by row (for animations).
+pub fn render_rgba(svg: &str) -> anyhow::Result<(u32, u32, Vec<u8>)> {
+    let pixmap = render(svg)?;
+    Ok((pixmap.width(), pixmap.height(), pixmap.take()))
+}
+
+fn render(svg: &str) -> anyhow::Result<resvg::tiny_skia::Pixmap> {
     let mut options = resvg::usvg::Options {
         font_family: "DejaVu Sans".to_string(),
         ..Default::default()
@@ -78,7 +89,7 @@ pub fn render_png(svg: &str) -> anyhow::Result<Vec<u8>> {
         resvg::tiny_skia::Transform::default(),
         &mut pixmap.as_mut(),
     );
-    pixmap.encode_png().context("could not encode PNG")
+    Ok(pixmap)
 }
 
 fn extension(path: &Path) -> Option<String> {

@@ -43,6 +43,7 @@ mod measure;
 mod mission;
 mod outcome;
 mod outputs;
+pub mod replay;
 mod scenario;
 mod setup;
 mod summary;

@@ -41,6 +41,11 @@ pub struct RunArgs {
     /// is blocked (docs/replanning.md).
     #[arg(long)]
     pub replan: bool,
+    /// Also write an animated GIF of the run (robot, sonar cones, trail,
+    /// moving obstacles where they are, K/S/V; one frame per simulated
+    /// second, five times real time).
+    #[arg(long, value_name = "FILE")]
+    pub gif: Option<PathBuf>,
     /// The thesis's pilot alone: no footprint guard, no remembered
     /// infrared contacts, no infrared reflex (docs/pilot.md).
     #[arg(long)]
@@ -66,6 +71,12 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     // file is written.
     let mut mission = Mission::new(&scenario, &name, pilot, options)?;
     fuzzynav_figure::files::check_out_dir(&args.out, "--out")?;
+    if let Some(g) = &args.gif {
+        if g.extension().and_then(|e| e.to_str()) != Some("gif") {
+            anyhow::bail!("--gif {}: use a .gif file name", g.display());
+        }
+        fuzzynav_figure::files::check_out_file(g, "--gif")?;
+    }
     if args.replan {
         mission.enable_replanning()?;
     }
@@ -84,7 +95,12 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     let summary = mission.summary();
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create the output folder {}", args.out.display()))?;
-    let written = mission.write_outputs(&args.out)?;
+    let mut written = mission.write_outputs(&args.out)?;
+    if let Some(g) = &args.gif {
+        let bytes = mission::replay::replay_gif(&mission, &Default::default())?;
+        std::fs::write(g, bytes).with_context(|| format!("cannot write {}", g.display()))?;
+        written.push(g.clone());
+    }
 
     if args.quiet {
         println!("{}: {}", summary.scenario, summary.outcome.describe());
