@@ -78,6 +78,9 @@ impl LinkDrive {
             .map_err(|e| format!("cannot reach the robot at {addr}: {e}"))?;
         let mut client = Client::new(transport, ArqConfig::tcp(Version::V2));
         client
+            .open_session()
+            .map_err(|e| format!("robot {addr}: cannot open a session: {e}"))?;
+        client
             .download_map(&map_objects(s))
             .map_err(|e| format!("robot {addr}: map download failed: {e}"))?;
         let points: Vec<WirePoint> = path.iter().map(|p| wire(*p)).collect();

@@ -45,6 +45,7 @@ pub struct Client<T: Transport> {
     events: Vec<Event>,
     buf: Vec<u8>,
     stop: Option<Arc<AtomicBool>>,
+    session: Option<u32>,
 }
 
 impl<T: Transport> std::fmt::Debug for Client<T> {
@@ -74,6 +75,7 @@ impl<T: Transport> Client<T> {
             events: Vec::new(),
             buf: vec![0; 4096],
             stop: None,
+            session: None,
         }
     }
 
@@ -113,6 +115,37 @@ impl<T: Transport> Client<T> {
     /// The transport's clock.
     pub fn now(&self) -> Duration {
         self.transport.now()
+    }
+
+    /// v2: open a session (OPEN_SESSION) and tag every later frame with the
+    /// identifier the robot returns, so the robot can tell this PC's
+    /// frames from any a previous PC left in the line. Returns the
+    /// identifier; `None` in v1, which has no sessions.
+    pub fn open_session(&mut self) -> Result<Option<u32>, LinkError> {
+        if self.cfg.version == Version::V1 {
+            return Ok(None);
+        }
+        self.session = None;
+        match self.request(&Message::OpenSession)? {
+            Message::Session(id) => {
+                self.session = Some(id);
+                Ok(Some(id))
+            }
+            Message::Refused(r) => Err(LinkError::Refused {
+                what: "OPEN_SESSION",
+                reason: r.reason,
+            }),
+            other => Err(LinkError::UnexpectedReply {
+                what: "OPEN_SESSION",
+                got: other.name(),
+            }),
+        }
+    }
+
+    /// The session this client's frames carry (v2, after
+    /// [`Client::open_session`]).
+    pub fn session(&self) -> Option<u32> {
+        self.session
     }
 
     /// Send DOWNLOAD_PATH and wait for the robot's acceptance.
@@ -214,11 +247,19 @@ impl<T: Transport> Client<T> {
         }
         let urgent = matches!(msg, Message::DownloadMotors(_));
         let channel = usize::from(urgent);
+        let session = self
+            .session
+            .filter(|_| !matches!(msg, Message::OpenSession));
+        let fragment = match session {
+            Some(_) => self.cfg.fragment.min(v2::MAX_PAYLOAD - v2::SESSION_LEN),
+            None => self.cfg.fragment,
+        };
         let chunks: Vec<&[u8]> = if payload.is_empty() || urgent {
             vec![payload]
         } else {
-            payload.chunks(self.cfg.fragment).collect()
+            payload.chunks(fragment).collect()
         };
+        let mut body = Vec::new();
         let last = chunks.len() - 1;
         let mut frame = Vec::new();
         for (i, chunk) in chunks.iter().enumerate() {
@@ -229,10 +270,16 @@ impl<T: Transport> Client<T> {
             if i < last {
                 flags |= v2::flags::MORE;
             }
+            body.clear();
+            if let Some(id) = session {
+                flags |= v2::flags::SESSION;
+                body.extend_from_slice(&id.to_le_bytes());
+            }
+            body.extend_from_slice(chunk);
             let seq = self.seq[channel];
             self.seq[channel] = seq.wrapping_add(1);
             frame.clear();
-            v2::encode_frame(msg.type_byte(), flags, seq, chunk, &mut frame)?;
+            v2::encode_frame(msg.type_byte(), flags, seq, &body, &mut frame)?;
             let copies = if urgent { self.cfg.urgent_copies } else { 1 };
             let reply = self.exchange(&frame, msg, seq, copies)?;
             if i < last {
@@ -250,6 +297,7 @@ impl<T: Transport> Client<T> {
         let payload = match (msg, self.cfg.version) {
             (Message::RequestSensors, Version::V2) => 32,
             (Message::RequestSensors, Version::V1) => 13,
+            (Message::OpenSession, _) => 4,
             // An ACKNOWLGE; a (rare) longer refusal arriving after the
             // timeout is answered again from the robot's cache.
             (_, _) => 0,
@@ -360,6 +408,7 @@ impl<T: Transport> Client<T> {
         let expected: &[u8] = match (msg, version) {
             (Message::RequestSensors, Version::V2) => &[kind::TELEMETRY, kind::REFUSED],
             (Message::RequestSensors, Version::V1) => &[kind::SENSOR_REPLY],
+            (Message::OpenSession, _) => &[kind::SESSION, kind::REFUSED],
             (_, Version::V2) => &[kind::ACKNOWLGE, kind::REFUSED],
             (_, Version::V1) => &[kind::ACKNOWLGE],
         };

@@ -60,7 +60,7 @@ pub use message::{
     MapObject, Message, Mode, MotorValues, ObjectKind, Pod, Refusal, RefusalCode, SensorReport,
     Sensors, Telemetry, WirePoint,
 };
-pub use server::{Responder, ResponderStats, Server};
+pub use server::{Responder, ResponderStats, Server, SessionPolicy};
 pub use transport::Transport;
 
 /// Protocol version.

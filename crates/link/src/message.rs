@@ -31,6 +31,11 @@ pub mod kind {
     pub const TELEMETRY: u8 = b'T';
     /// Robot → PC, v2 only: request refused, with a reason (ASCII NAK).
     pub const REFUSED: u8 = 0x15;
+    /// PC → robot, v2 only: open a session (ASCII ENQ); the robot answers
+    /// SESSION with a fresh identifier that later frames must carry.
+    pub const OPEN_SESSION: u8 = 0x05;
+    /// Robot → PC, v2 only: the session identifier (answers OPEN_SESSION).
+    pub const SESSION: u8 = b'S';
 }
 
 /// The most path points a path message may hold.
@@ -315,6 +320,10 @@ pub enum Message {
     SendAgain,
     /// v2 refusal.
     Refused(Refusal),
+    /// v2 OPEN_SESSION: start a session on this link.
+    OpenSession,
+    /// v2 SESSION: the identifier of the session just opened.
+    Session(u32),
 }
 
 impl Message {
@@ -335,6 +344,8 @@ impl Message {
             Message::Ack => kind::ACKNOWLGE,
             Message::SendAgain => kind::SEND_AGAIN,
             Message::Refused(_) => kind::REFUSED,
+            Message::OpenSession => kind::OPEN_SESSION,
+            Message::Session(_) => kind::SESSION,
         }
     }
 
@@ -351,6 +362,7 @@ impl Message {
                 | Message::DownloadMap(_)
                 | Message::DownloadMotors(_)
                 | Message::RequestSensors
+                | Message::OpenSession
         )
     }
 
@@ -417,6 +429,17 @@ impl Message {
                 out.push(t.mode as u8);
                 out.extend_from_slice(&t.segment.to_le_bytes());
                 put_sensors(out, &t.sensors);
+            }
+            Message::OpenSession => {
+                if version == Version::V1 {
+                    return Err(EncodeError::WrongVersion(kind::OPEN_SESSION));
+                }
+            }
+            Message::Session(id) => {
+                if version == Version::V1 {
+                    return Err(EncodeError::WrongVersion(kind::SESSION));
+                }
+                out.extend_from_slice(&id.to_le_bytes());
             }
             Message::Refused(r) => {
                 if version == Version::V1 {
@@ -577,6 +600,11 @@ impl Message {
                     .to_owned();
                 Message::Refused(Refusal { code, reason })
             }
+            kind::OPEN_SESSION | kind::SESSION if version == Version::V1 => {
+                return Err(PayloadError::WrongVersion(type_byte));
+            }
+            kind::OPEN_SESSION => Message::OpenSession,
+            kind::SESSION => Message::Session(r.u32()?),
             other => return Err(PayloadError::UnknownType(other)),
         };
         if r.remaining() > 0 {
@@ -646,6 +674,8 @@ pub fn type_name(type_byte: u8) -> &'static str {
         kind::SENSOR_REPLY => "SENSOR_REPLY('d')",
         kind::TELEMETRY => "TELEMETRY('T')",
         kind::REFUSED => "REFUSED",
+        kind::OPEN_SESSION => "OPEN_SESSION",
+        kind::SESSION => "SESSION('S')",
         _ => "UNKNOWN",
     }
 }
@@ -769,6 +799,8 @@ mod tests {
             Message::Ack,
             Message::SendAgain,
             Message::Refused(Refusal::new(RefusalCode::InvalidPath, "outside the arena")),
+            Message::OpenSession,
+            Message::Session(0xDEAD_BEEF),
         ];
         for m in msgs {
             let p = m.payload(Version::V2).unwrap();

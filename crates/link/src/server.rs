@@ -3,6 +3,7 @@
 //! fails validation.
 
 use crate::crc::Crc16;
+use crate::error::PayloadError;
 use crate::frame::{Decoder, Event, Frame};
 use crate::message::{kind, Message, Refusal, RefusalCode};
 use crate::transport::Transport;
@@ -25,6 +26,8 @@ pub struct ResponderStats {
     pub refused: u64,
     /// Fragments accepted into a reassembly.
     pub fragments: u64,
+    /// Sessions opened (v2 OPEN_SESSION).
+    pub sessions: u64,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -54,6 +57,9 @@ pub struct Responder {
     stats: ResponderStats,
     max_message: usize,
     events: Vec<Event>,
+    policy: SessionPolicy,
+    session: Option<u32>,
+    ids: SessionIds,
 }
 
 impl Responder {
@@ -67,7 +73,22 @@ impl Responder {
             stats: ResponderStats::default(),
             max_message,
             events: Vec::new(),
+            policy: SessionPolicy::Optional,
+            session: None,
+            ids: SessionIds::new(),
         }
+    }
+
+    /// The same responder insisting (or not) on v2 sessions; v1 has none
+    /// and ignores this.
+    pub fn with_sessions(mut self, policy: SessionPolicy) -> Self {
+        self.policy = policy;
+        self
+    }
+
+    /// The current v2 session's identifier, once a PC opened one.
+    pub fn session(&self) -> Option<u32> {
+        self.session
     }
 
     /// Counters so far.
@@ -166,6 +187,7 @@ impl Responder {
                 | kind::DOWNLOAD_MAP
                 | kind::DOWNLOAD_MOTORS
                 | kind::RQST_SENSOR_INF
+                | kind::OPEN_SESSION
         ) {
             if Message::decode(Version::V2, f.kind, &f.payload).is_err() {
                 self.stats.malformed += 1;
@@ -173,6 +195,20 @@ impl Responder {
             }
             return; // replies are not for the robot
         }
+        let flags = f.flags & v2::flags::URGENT;
+        let reserved = f.flags & !v2::flags::REQUEST_BITS;
+        if reserved != 0 {
+            self.stats.refused += 1;
+            let why = format!(
+                "reserved flag bits 0x{reserved:02X} set: this robot speaks v2 without them"
+            );
+            return reply_v2(&refusal(RefusalCode::NotNow, why), flags, f.seq, out);
+        }
+        let Some((session, payload)) = v2::split_session(f.flags, &f.payload) else {
+            self.stats.refused += 1;
+            let why = "SESSION flag set but the payload is too short for the 4-byte session id";
+            return reply_v2(&refusal(RefusalCode::NotNow, why), flags, f.seq, out);
+        };
         let ch = usize::from(f.flags & v2::flags::URGENT != 0);
         let mut crc = Crc16::new();
         crc.update(&[f.kind, f.flags, f.seq]);
@@ -185,11 +221,17 @@ impl Responder {
                 return;
             }
         }
-        let reply = self.accept_v2(f, ch, handler);
+        let reply = if f.kind == kind::OPEN_SESSION {
+            self.open_session()
+        } else if let Err(why) = self.check_session(session) {
+            // Not cached: the frame belongs to no current exchange.
+            self.stats.refused += 1;
+            return reply_v2(&refusal(RefusalCode::NotNow, why), flags, f.seq, out);
+        } else {
+            self.accept_v2(f, payload, ch, handler)
+        };
         let mut bytes = Vec::new();
-        let payload = reply.payload(Version::V2).unwrap_or_default();
-        let flags = f.flags & v2::flags::URGENT;
-        let _ = v2::encode_frame(reply.type_byte(), flags, f.seq, &payload, &mut bytes);
+        reply_v2(&reply, flags, f.seq, &mut bytes);
         if reply == Message::SendAgain {
             self.stats.send_again += 1;
         }
@@ -197,11 +239,40 @@ impl Responder {
         self.channels[ch].last = Some((f.seq, crc, bytes));
     }
 
+    /// OPEN_SESSION: a fresh identifier, and every channel's state (reply
+    /// caches, reassemblies) of the session before forgotten.
+    fn open_session(&mut self) -> Message {
+        let id = self.ids.next_id(self.session);
+        self.session = Some(id);
+        self.channels = [Channel::default(), Channel::default()];
+        self.stats.sessions += 1;
+        Message::Session(id)
+    }
+
+    /// Whether a request frame carrying `session` may be acted on.
+    fn check_session(&self, session: Option<u32>) -> Result<(), String> {
+        match (session, self.session) {
+            (Some(id), Some(current)) if id == current => Ok(()),
+            (Some(id), Some(current)) => Err(format!(
+                "frame of session {id:08X}, but the current session is {current:08X}: \
+                 the PC that sent it has gone or been replaced"
+            )),
+            (Some(id), None) => Err(format!(
+                "frame of session {id:08X}, but no session is open: send OPEN_SESSION first"
+            )),
+            (None, _) if self.policy == SessionPolicy::Required => {
+                Err("this robot acts only on frames of a session: send OPEN_SESSION first".into())
+            }
+            (None, _) => Ok(()),
+        }
+    }
+
     /// A new (not duplicate) v2 request frame: reassemble, decode,
     /// validate, execute. Returns the reply.
     fn accept_v2(
         &mut self,
         f: &Frame,
+        payload: &[u8],
         ch: usize,
         handler: &mut dyn FnMut(Message) -> Message,
     ) -> Message {
@@ -218,7 +289,7 @@ impl Responder {
                 "fragment without its first fragment",
             ));
         }
-        if chan.assembly.len() + f.payload.len() > self.max_message {
+        if chan.assembly.len() + payload.len() > self.max_message {
             chan.assembling = None;
             chan.assembly.clear();
             self.stats.refused += 1;
@@ -227,7 +298,7 @@ impl Responder {
                 format!("message longer than {} bytes", self.max_message),
             ));
         }
-        chan.assembly.extend_from_slice(&f.payload);
+        chan.assembly.extend_from_slice(payload);
         self.stats.fragments += 1;
         if f.flags & v2::flags::MORE != 0 {
             return Message::Ack;
@@ -236,9 +307,12 @@ impl Responder {
         let payload = std::mem::take(&mut chan.assembly);
         let msg = match Message::decode(Version::V2, f.kind, &payload) {
             Ok(m) => m,
-            Err(_) => {
+            Err(e) => {
+                // The CRC passed: the bytes arrived as sent, so sending them
+                // again cannot help. Say what is wrong with them.
                 self.stats.malformed += 1;
-                return Message::SendAgain;
+                self.stats.refused += 1;
+                return Message::Refused(undecodable(f.kind, &e));
             }
         };
         if let Err(r) = msg.validate() {
@@ -251,6 +325,105 @@ impl Responder {
             self.stats.refused += 1;
         }
         reply
+    }
+}
+
+/// Append the v2 frame of `reply` (to the request `seq` on the channel in
+/// `flags`) to `out`.
+fn reply_v2(reply: &Message, flags: u8, seq: u8, out: &mut Vec<u8>) {
+    // Replies are short (a refusal reason is cut to MAX_REASON): encoding
+    // cannot fail.
+    let payload = reply.payload(Version::V2).unwrap_or_default();
+    let _ = v2::encode_frame(reply.type_byte(), flags, seq, &payload, out);
+}
+
+fn refusal(code: RefusalCode, why: impl Into<String>) -> Message {
+    Message::Refused(Refusal::new(code, why))
+}
+
+/// The refusal for a request whose payload passed its CRC but does not
+/// decode: what the limit or the fault is, in the request's own terms.
+fn undecodable(type_byte: u8, e: &PayloadError) -> Refusal {
+    use crate::message::{MAX_MAP_OBJECTS, MAX_OBJECT_POINTS, MAX_PATH_POINTS};
+    let what = crate::message::type_name(type_byte);
+    match e {
+        PayloadError::Range {
+            field: "path points",
+            value,
+        } => Refusal::new(
+            RefusalCode::TooLarge,
+            format!("a path of {value} points: at most {MAX_PATH_POINTS} are accepted"),
+        ),
+        PayloadError::Range {
+            field: "map objects",
+            value,
+        } => Refusal::new(
+            RefusalCode::TooLarge,
+            format!("a map of {value} objects: at most {MAX_MAP_OBJECTS} are accepted"),
+        ),
+        PayloadError::Range {
+            field: "object points",
+            value,
+        } => Refusal::new(
+            RefusalCode::TooLarge,
+            format!("a map object of {value} points: at most {MAX_OBJECT_POINTS} are accepted"),
+        ),
+        other => {
+            let code = match type_byte {
+                kind::DOWNLOAD_PATH => RefusalCode::InvalidPath,
+                kind::DOWNLOAD_MAP => RefusalCode::InvalidMap,
+                _ => RefusalCode::NotNow,
+            };
+            Refusal::new(code, format!("{what} payload does not decode: {other}"))
+        }
+    }
+}
+
+/// Whether a v2 responder insists on sessions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SessionPolicy {
+    /// Frames without a session identifier are acted on (a library user or
+    /// test talking to its own responder); frames with one must carry the
+    /// current session's.
+    #[default]
+    Optional,
+    /// Every request but OPEN_SESSION must carry the current session's
+    /// identifier (the robot daemon: nothing a departed PC left behind runs).
+    Required,
+}
+
+/// Where session identifiers come from: distinct from one another, hard to
+/// guess by a PC that never saw the SESSION reply (clock and counter mixed
+/// by SplitMix64), never 0.
+#[derive(Debug, Clone)]
+struct SessionIds {
+    state: u64,
+}
+
+impl SessionIds {
+    fn new() -> Self {
+        use std::sync::atomic::{AtomicU64, Ordering};
+        static RESPONDERS: AtomicU64 = AtomicU64::new(0);
+        let clock = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos() as u64);
+        let n = RESPONDERS.fetch_add(1, Ordering::Relaxed);
+        SessionIds {
+            state: clock ^ n.wrapping_mul(0xD1B5_4A32_D192_ED03),
+        }
+    }
+
+    fn next_id(&mut self, current: Option<u32>) -> u32 {
+        loop {
+            self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            let id = (z ^ (z >> 31)) as u32;
+            if id != 0 && Some(id) != current {
+                return id;
+            }
+        }
     }
 }
 
@@ -279,6 +452,13 @@ impl<T: Transport> Server<T> {
             buf: vec![0; 4096],
             out: Vec::new(),
         }
+    }
+
+    /// The same server insisting (or not) on v2 sessions (see
+    /// [`Responder::with_sessions`]).
+    pub fn with_sessions(mut self, policy: SessionPolicy) -> Self {
+        self.responder = self.responder.with_sessions(policy);
+        self
     }
 
     /// The responder (for its counters).

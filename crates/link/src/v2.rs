@@ -37,9 +37,32 @@ pub mod flags {
     pub const FIRST: u8 = 0x02;
     /// More fragments follow.
     pub const MORE: u8 = 0x04;
+    /// The payload starts with the 4-byte session identifier (little-endian)
+    /// the robot handed out in its SESSION reply; the message follows it.
+    /// Frames of a session that is no longer the robot's current one are
+    /// refused, so nothing a departed PC left in the line is executed.
+    pub const SESSION: u8 = 0x08;
     /// A reply whose sequence number is unknown (SEND_AGAIN for a frame
     /// that arrived too damaged to read it).
     pub const NO_SEQ: u8 = 0x80;
+    /// The bits a request may set; a request with any other bit set is
+    /// refused (the bits are reserved for later versions, and a receiver
+    /// that ignored them could misread what the sender meant).
+    pub const REQUEST_BITS: u8 = URGENT | FIRST | MORE | SESSION;
+}
+
+/// Bytes of the session identifier a [`flags::SESSION`] frame carries.
+pub const SESSION_LEN: usize = 4;
+
+/// Split a frame payload into its session identifier (when `flag_bits`
+/// has [`flags::SESSION`]) and the message bytes; `None` when the flag is
+/// set but the payload is too short to hold the identifier.
+pub fn split_session(flag_bits: u8, payload: &[u8]) -> Option<(Option<u32>, &[u8])> {
+    if flag_bits & flags::SESSION == 0 {
+        return Some((None, payload));
+    }
+    let (id, rest) = payload.split_first_chunk::<SESSION_LEN>()?;
+    Some((Some(u32::from_le_bytes(*id)), rest))
 }
 
 /// Append one v2 frame (stuffed) to `out`.

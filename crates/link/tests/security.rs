@@ -1,6 +1,9 @@
 //! The robot side under hostile or broken input: oversized frames are
-//! dropped and counted, malformed payloads get SEND_AGAIN, a path or map
-//! that fails validation is refused and never reaches the program.
+//! dropped and counted, payloads that pass their CRC but do not decode are
+//! refused with the reason (not SEND_AGAIN: resending the same bytes cannot
+//! help), frames with reserved flag bits are refused, frames of a session
+//! that is not the current one are refused, and a path or map that fails
+//! validation is refused and never reaches the program.
 
 mod common;
 
@@ -48,8 +51,15 @@ fn oversized_frames_are_dropped_and_counted() {
     assert_eq!(replies(&out), vec![Message::Ack]);
 }
 
+fn refusal_reason(bytes: &[u8]) -> (RefusalCode, String) {
+    match &replies(bytes)[..] {
+        [Message::Refused(r)] => (r.code, r.reason.clone()),
+        other => panic!("expected one refusal, got {other:?}"),
+    }
+}
+
 #[test]
-fn malformed_payload_gets_send_again_and_is_not_executed() {
+fn malformed_payload_is_refused_with_the_reason_and_not_executed() {
     let mut r = Responder::new(Version::V2, 8192);
     let mut out = Vec::new();
     // A path payload of 5 bytes (not a multiple of 4), CRC correct.
@@ -58,8 +68,11 @@ fn malformed_payload_gets_send_again_and_is_not_executed() {
         &mut out,
         &mut |_| panic!("malformed path executed"),
     );
-    assert_eq!(replies(&out), vec![Message::SendAgain]);
+    let (code, why) = refusal_reason(&out);
+    assert_eq!(code, RefusalCode::InvalidPath);
+    assert!(why.contains("unexpected bytes"), "{why}");
     assert_eq!(r.stats().malformed, 1);
+    assert_eq!(r.stats().send_again, 0);
     // A map whose object count promises more than there is.
     out.clear();
     r.handle(
@@ -67,7 +80,147 @@ fn malformed_payload_gets_send_again_and_is_not_executed() {
         &mut out,
         &mut |_| panic!("malformed map executed"),
     );
-    assert_eq!(replies(&out), vec![Message::SendAgain]);
+    let (code, why) = refusal_reason(&out);
+    assert_eq!(code, RefusalCode::InvalidMap);
+    assert!(why.contains("truncated"), "{why}");
+}
+
+/// Issue 15, item 5: paths over the limit and absurd map counts were
+/// answered SEND_AGAIN ("damaged"); they are refused, saying why.
+#[test]
+fn paths_over_the_limit_and_absurd_map_counts_are_refused_saying_why() {
+    let path = |n: usize| -> Vec<u8> {
+        (0..n)
+            .flat_map(|i| {
+                let x = (i % 100) as i16;
+                [x.to_le_bytes(), (i as i16 / 100).to_le_bytes()].concat()
+            })
+            .collect()
+    };
+    for n in [1025usize, 2048] {
+        let mut r = Responder::new(Version::V2, 8192);
+        let mut out = Vec::new();
+        let payload = path(n);
+        // Fragments of at most 1024 bytes, as a PC sends them.
+        let chunks: Vec<&[u8]> = payload.chunks(1024).collect();
+        for (i, c) in chunks.iter().enumerate() {
+            let mut flags = if i == 0 { v2::flags::FIRST } else { 0 };
+            if i + 1 < chunks.len() {
+                flags |= v2::flags::MORE;
+            }
+            out.clear();
+            r.handle(
+                &enc(kind::DOWNLOAD_PATH, flags, i as u8, c),
+                &mut out,
+                &mut |_| panic!("a path of {n} points executed"),
+            );
+        }
+        let (code, why) = refusal_reason(&out);
+        assert_eq!(code, RefusalCode::TooLarge, "{n} points");
+        assert!(
+            why.contains(&format!("{n} points")) && why.contains("1024"),
+            "{why}"
+        );
+    }
+    let mut r = Responder::new(Version::V2, 8192);
+    let mut out = Vec::new();
+    r.handle(
+        &enc(kind::DOWNLOAD_MAP, v2::flags::FIRST, 0, &[0xFF, 0xFF]),
+        &mut out,
+        &mut |_| panic!("a map of 65535 objects executed"),
+    );
+    let (code, why) = refusal_reason(&out);
+    assert_eq!(code, RefusalCode::TooLarge);
+    assert!(
+        why.contains("65535 objects") && why.contains("255"),
+        "{why}"
+    );
+    assert_eq!(r.stats().send_again, 0);
+}
+
+/// Issue 15, item 5: v2 frames with reserved flag bits set were accepted
+/// and acknowledged.
+#[test]
+fn frames_with_reserved_flag_bits_are_refused() {
+    for bit in [0x10u8, 0x20, 0x40, 0x80] {
+        let mut r = Responder::new(Version::V2, 8192);
+        let mut out = Vec::new();
+        r.handle(
+            &enc(
+                kind::DOWNLOAD_MOTORS,
+                v2::flags::URGENT | v2::flags::FIRST | bit,
+                3,
+                &[0; 4],
+            ),
+            &mut out,
+            &mut |_| panic!("a frame with flag 0x{bit:02X} executed"),
+        );
+        let (_, why) = refusal_reason(&out);
+        assert!(why.contains(&format!("0x{bit:02X}")), "{why}");
+        assert_eq!(r.stats().executed, 0);
+    }
+}
+
+/// A frame carrying the session flag with the current id runs; the same
+/// request under an old or made-up id, or (with sessions required) with
+/// none, is refused and never reaches the program.
+#[test]
+fn only_frames_of_the_current_session_are_executed() {
+    use fuzzynav_link::SessionPolicy;
+    let mut r = Responder::new(Version::V2, 8192).with_sessions(SessionPolicy::Required);
+    let mut out = Vec::new();
+    let mut executed = 0;
+    let poll = |seq: u8, session: Option<u32>| {
+        let (flags, body) = match session {
+            Some(id) => (
+                v2::flags::FIRST | v2::flags::SESSION,
+                id.to_le_bytes().to_vec(),
+            ),
+            None => (v2::flags::FIRST, Vec::new()),
+        };
+        enc(kind::RQST_SENSOR_INF, flags, seq, &body)
+    };
+    // No session yet: refused.
+    r.handle(&poll(0, None), &mut out, &mut |_| {
+        panic!("ran without a session")
+    });
+    assert!(refusal_reason(&out).1.contains("OPEN_SESSION"));
+    // Open one; its id is in the SESSION reply.
+    let open = |seq: u8| enc(kind::OPEN_SESSION, v2::flags::FIRST, seq, &[]);
+    out.clear();
+    r.handle(&open(1), &mut out, &mut |_| panic!());
+    let [Message::Session(first)] = replies(&out)[..] else {
+        panic!("{:?}", replies(&out))
+    };
+    assert_eq!(r.session(), Some(first));
+    // A retransmitted OPEN_SESSION gets the same id, not a new session.
+    out.clear();
+    r.handle(&open(1), &mut out, &mut |_| panic!());
+    assert_eq!(replies(&out), vec![Message::Session(first)]);
+    out.clear();
+    r.handle(&poll(2, Some(first)), &mut out, &mut |_| {
+        executed += 1;
+        Message::Ack
+    });
+    assert_eq!((replies(&out), executed), (vec![Message::Ack], 1));
+    // A second PC takes over the line: the first one's frames are refused.
+    out.clear();
+    r.handle(&open(3), &mut out, &mut |_| panic!());
+    let [Message::Session(second)] = replies(&out)[..] else {
+        panic!()
+    };
+    assert_ne!(first, second);
+    for (seq, id) in [(4, Some(first)), (5, Some(first ^ 0x5A5A)), (6, None)] {
+        out.clear();
+        r.handle(&poll(seq, id), &mut out, &mut |_| {
+            panic!("stale frame executed")
+        });
+        assert!(
+            refusal_reason(&out).1.contains("session"),
+            "{:?}",
+            replies(&out)
+        );
+    }
 }
 
 #[test]

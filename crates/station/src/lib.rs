@@ -10,7 +10,9 @@
 //! line sit above it. It must never depend on either of them.
 //!
 //! - [`wire`]: SI ↔ wire units, endpoint arguments.
-//! - [`robot`]: the robot daemon ([`robot::Robot`], [`robot::serve`]).
+//! - [`robot`]: the robot the daemon drives ([`robot::Robot`]).
+//! - [`daemon`]: serving it: control loop, connections, sessions,
+//!   watchdog ([`robot::serve`]).
 //! - [`pc`]: the PC client ([`pc::run`], reporting [`pc::PcEvent`]s).
 //!
 //! ```
@@ -30,6 +32,7 @@
 
 #![deny(missing_docs)]
 
+pub mod daemon;
 pub mod pc;
 pub mod robot;
 pub mod wire;

@@ -212,6 +212,7 @@ fn session<T: Transport>(
         waypoints: wpath.len(),
         length: fuzzynav_mission::path_length(plan.path),
     });
+    client.open_session().context("opening a session")?;
     client.download_path(wpath).context("path download")?;
     client.download_map(wmap).context("map download")?;
     on(PcEvent::Accepted);

@@ -11,53 +11,23 @@
 //! `--allow-remote` is given; every request is checked before it is acted
 //! on (a path must lie in the arena and start where the robot stands, a map
 //! must lie in the arena), and a refused request never moves the robot.
+//! Who may command the robot, sessions, timeouts and the watchdog are the
+//! daemon's ([`crate::daemon`]).
 
-use crate::wire::{from_wire, Endpoint};
-use anyhow::{bail, Context};
+pub use crate::daemon::{check_speed, serve, serve_listener, DaemonConfig};
+use crate::wire::from_wire;
 use fuzzynav_geom::{Pose, Vec2};
 use fuzzynav_hal::{MotorCommand, PodReading, PodRecorder, RobotIo};
-use fuzzynav_link::transport::{SerialTransport, TcpTransport};
 use fuzzynav_link::{
-    MapObject, Message, Mode, Pod, Refusal, RefusalCode, Sensors, Server, Telemetry, Transport,
-    Version, WirePoint,
+    MapObject, Message, Mode, Pod, Refusal, RefusalCode, Sensors, Telemetry, WirePoint,
 };
 use fuzzynav_mission as mission;
 use fuzzynav_nav::input::Side;
 use fuzzynav_nav::{CycleReport, Navigator};
 use fuzzynav_sim::Simulator;
 use fuzzynav_world::Scenario;
-use std::net::{IpAddr, TcpListener};
 use std::path::PathBuf;
 use std::time::Duration;
-
-/// How the daemon listens and runs.
-#[derive(Debug, Clone)]
-pub struct DaemonConfig {
-    /// Where to listen (TCP address or serial port).
-    pub endpoint: Endpoint,
-    /// Serial line rate, bit/s (the thesis's radio: 1200).
-    pub baud: u32,
-    /// Accept connections on an address other than loopback.
-    pub allow_remote: bool,
-    /// Run the robot's clock this many times faster than real time.
-    pub speed: f64,
-    /// Protocol version.
-    pub protocol: Version,
-    /// Exit when the first PC disconnects (TCP) or, on a serial port, once
-    /// a mission has ended and the line has been quiet for 5 s.
-    pub once: bool,
-}
-
-/// Check a clock speed-up (`--speed`) before anything is loaded or bound.
-pub fn check_speed(speed: f64) -> anyhow::Result<()> {
-    if !(speed.is_finite() && speed > 0.0 && speed <= 1000.0) {
-        bail!(
-            "--speed must be in (0, 1000], got {}",
-            fuzzynav_world::number::num(speed)
-        );
-    }
-    Ok(())
-}
 
 /// How far the first path point may be from where the robot stands, m.
 const START_TOLERANCE: f64 = 0.3;
@@ -111,14 +81,41 @@ impl Robot {
         })
     }
 
-    fn say(&self, what: std::fmt::Arguments<'_>) {
+    /// Tell the operator (stderr) what the robot does, when logging.
+    pub(crate) fn say(&self, what: std::fmt::Arguments<'_>) {
         if self.log {
             eprintln!("[robot {:8.1} s] {what}", self.sim.time());
         }
     }
 
-    fn driving(&self) -> bool {
+    /// Whether the robot is driving a mission.
+    pub fn driving(&self) -> bool {
         self.nav.is_some()
+    }
+
+    /// Forget a path and map downloaded but not yet started (their PC has
+    /// gone: nobody else's download may complete them). Returns whether
+    /// there was one.
+    pub fn forget_pending(&mut self) -> bool {
+        if self.driving() {
+            return false;
+        }
+        let had = self.pending_path.is_some() || self.map.is_some();
+        self.pending_path = None;
+        self.map = None;
+        had
+    }
+
+    /// The link-loss watchdog fired: stop the motors as the PC's stop
+    /// command does (mode "stopped"); only a new path moves the robot again.
+    pub fn link_lost(&mut self, silence: Duration) {
+        self.halt(Mode::Stopped);
+        self.map = None;
+        self.say(format_args!(
+            "link lost: no word from the controlling PC for {:.1} s; motors stopped, \
+             waiting for a new path",
+            silence.as_secs_f64()
+        ));
     }
 
     /// The link's request handler: one call per distinct, well-formed request.
@@ -351,108 +348,9 @@ impl Robot {
         }
     }
 
-    fn mission_over(&self) -> bool {
+    /// Whether the last mission has ended (arrived, stopped or failed).
+    pub(crate) fn mission_over(&self) -> bool {
         matches!(self.mode, Mode::Arrived | Mode::Stopped | Mode::Failed)
-    }
-}
-
-/// Serve `robot` over `cfg.endpoint` until stopped (or, with
-/// [`DaemonConfig::once`], until the first PC is done); `announce` is told
-/// the line that says where the daemon listens, once it does.
-pub fn serve(
-    robot: &mut Robot,
-    name: &str,
-    cfg: &DaemonConfig,
-    announce: &mut dyn FnMut(&str),
-) -> anyhow::Result<()> {
-    check_speed(cfg.speed)?;
-    let args = cfg;
-    let cycle = Duration::from_secs_f64(fuzzynav_hal::constants::CONTROL_PERIOD / args.speed);
-    let max_message = 8192;
-    match &cfg.endpoint {
-        Endpoint::Tcp(addr) => {
-            let listener = TcpListener::bind(addr)
-                .with_context(|| format!("cannot listen on tcp://{addr}"))?;
-            let local = listener.local_addr()?;
-            if !local.ip().is_loopback() && !args.allow_remote {
-                bail!(
-                    "refusing to listen on {} (not loopback): pass --allow-remote to accept connections from other machines",
-                    local.ip()
-                );
-            }
-            if let IpAddr::V4(ip) = local.ip() {
-                if ip.is_unspecified() && !args.allow_remote {
-                    bail!("refusing to listen on all interfaces without --allow-remote");
-                }
-            }
-            listener.set_nonblocking(true)?;
-            announce(&format!(
-                "robot `{name}` listening on tcp://{local} ({:?}, speed ×{})",
-                args.protocol, args.speed
-            ));
-            let mut server: Option<Server<TcpTransport>> = None;
-            loop {
-                match server.as_mut() {
-                    None => match listener.accept() {
-                        Ok((stream, peer)) => {
-                            stream.set_nonblocking(false)?;
-                            robot.say(format_args!("PC connected from {peer}"));
-                            server = Some(Server::new(
-                                TcpTransport::new(stream)?,
-                                args.protocol,
-                                max_message,
-                            ));
-                        }
-                        Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => {
-                            std::thread::sleep(cycle)
-                        }
-                        Err(e) => return Err(e).context("accepting a connection"),
-                    },
-                    Some(s) => {
-                        if let Err(e) = s.serve_for(cycle, &mut |m| robot.handle(m)) {
-                            let st = s.responder().stats();
-                            let dec = s.responder().decoder_stats();
-                            robot.say(format_args!(
-                                "PC disconnected ({e}); executed {}, duplicates {}, damaged {}, oversized {}",
-                                st.executed, st.duplicates, dec.corrupt, dec.oversized
-                            ));
-                            server = None;
-                            if args.once {
-                                return Ok(());
-                            }
-                        }
-                    }
-                }
-                robot.step()?;
-            }
-        }
-        Endpoint::Serial(path) => {
-            let port = SerialTransport::open(path, args.baud)
-                .with_context(|| format!("cannot open the serial port {path}"))?;
-            announce(&format!(
-                "robot `{name}` on serial port {path} at {} bit/s ({:?})",
-                args.baud, args.protocol
-            ));
-            let mut server = Server::new(port, args.protocol, max_message);
-            let mut quiet_since: Option<Duration> = None;
-            loop {
-                let before = server.responder().stats();
-                server
-                    .serve_for(cycle, &mut |m| robot.handle(m))
-                    .context("serial port")?;
-                robot.step()?;
-                if args.once && robot.mission_over() {
-                    let now = server.transport().now();
-                    if server.responder().stats() != before {
-                        quiet_since = Some(now);
-                    }
-                    let since = *quiet_since.get_or_insert(now);
-                    if now - since > Duration::from_secs(5) {
-                        return Ok(());
-                    }
-                }
-            }
-        }
     }
 }
 

@@ -7,6 +7,7 @@
 //! loopback interface unless `--allow-remote` is given.
 
 use fuzzynav_link::Version;
+use fuzzynav_station::daemon::seconds;
 use fuzzynav_station::robot::{check_speed, serve, DaemonConfig, Robot};
 use fuzzynav_station::wire::endpoint;
 use std::io::Write;
@@ -49,6 +50,13 @@ pub struct RobotArgs {
     /// a mission has ended and the line has been quiet for 5 s.
     #[arg(long)]
     pub once: bool,
+    /// Close a TCP connection that sends nothing for this many seconds.
+    #[arg(long, value_name = "SECONDS", default_value_t = 10.0)]
+    pub idle_timeout: f64,
+    /// Stop the motors when the controlling PC has been silent this many
+    /// seconds while the robot drives (link-loss watchdog).
+    #[arg(long, value_name = "SECONDS", default_value_t = 3.0)]
+    pub watchdog: f64,
 }
 
 /// Run the subcommand.
@@ -59,16 +67,22 @@ pub fn run(args: RobotArgs) -> anyhow::Result<()> {
         (l, _) => l.clone(),
     };
     let config = DaemonConfig {
-        endpoint: endpoint(listen.as_deref(), args.serial.as_deref(), "--listen")?,
         baud: args.baud,
         allow_remote: args.allow_remote,
         speed: args.speed,
         protocol: args.protocol,
         once: args.once,
+        idle_timeout: seconds(args.idle_timeout, "--idle-timeout")?,
+        watchdog: seconds(args.watchdog, "--watchdog")?,
+        ..DaemonConfig::new(endpoint(
+            listen.as_deref(),
+            args.serial.as_deref(),
+            "--listen",
+        )?)
     };
     let (scenario, name) = fuzzynav_mission::load_scenario(args.scenario.as_deref(), None)?;
-    let mut robot = Robot::new(scenario, args.controller.clone(), args.seed, true)?;
-    serve(&mut robot, &name, &config, &mut |line| {
+    let robot = Robot::new(scenario, args.controller.clone(), args.seed, true)?;
+    serve(robot, &name, &config, &mut |line| {
         println!("{line}");
         std::io::stdout().flush().ok();
     })
