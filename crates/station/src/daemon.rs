@@ -220,7 +220,7 @@ impl Daemon {
     /// does now, and what it downloaded without starting is forgotten.
     fn release(&self, conn: u64) -> bool {
         let mut s = self.lock();
-        if !s.controller.as_ref().is_some_and(|c| c.conn == conn) {
+        if s.controller.as_ref().is_none_or(|c| c.conn != conn) {
             return false;
         }
         let c = s.controller.take();
