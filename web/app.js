@@ -93,6 +93,16 @@
         updateRunFacts();
         break;
       }
+      case "frames": {
+        // The trail so far, in pieces after a snapshot (oldest first).
+        const frames = state.run.frames;
+        for (const f of msg.frames) {
+          const last = frames.length ? frames[frames.length - 1].cycle : -1;
+          if (f.cycle > last) frames.push(f);
+        }
+        updateRunFacts();
+        break;
+      }
       case "run_finished":
         state.run.running = false;
         state.run.summary = msg.summary;

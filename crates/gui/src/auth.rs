@@ -66,6 +66,9 @@ impl Access {
         origin: Option<&str>,
         websocket: bool,
     ) -> Result<(), &'static str> {
+        if host.is_some_and(|h| host_name(h).is_none()) {
+            return Err("the Host header is not a host name or address with an optional port");
+        }
         if self.loopback && !host.is_some_and(is_loopback_host) {
             return Err("the Host header must name this machine (localhost or a loopback address)");
         }
@@ -119,30 +122,68 @@ fn cookie_value<'a>(header: &'a str, name: &str) -> Option<&'a str> {
     })
 }
 
-fn host_name(host: &str) -> &str {
+/// The one value of header `name`: `None` when absent; an error when it
+/// is given twice (which of two `Host` headers a proxy or browser obeyed is
+/// anybody's guess) or holds anything but visible ASCII (such a header is
+/// refused, never taken as absent).
+pub fn single_header<'a>(
+    headers: &'a axum::http::HeaderMap,
+    name: &axum::http::HeaderName,
+) -> Result<Option<&'a str>, String> {
+    let mut values = headers.get_all(name).iter();
+    let Some(first) = values.next() else {
+        return Ok(None);
+    };
+    if values.next().is_some() {
+        return Err(format!("more than one {name} header"));
+    }
+    first
+        .to_str()
+        .map(Some)
+        .map_err(|_| format!("the {name} header holds bytes other than visible ASCII"))
+}
+
+fn valid_port(port: &str) -> bool {
+    !port.is_empty() && port.bytes().all(|b| b.is_ascii_digit()) && port.parse::<u16>().is_ok()
+}
+
+/// The host of a `Host` value (`name[:port]`, `v4[:port]`, `[v6][:port]`),
+/// or `None` when it is anything else (`[::1]evil.com`, two ports, stray
+/// characters).
+fn host_name(host: &str) -> Option<&str> {
     if let Some(rest) = host.strip_prefix('[') {
-        // [::1]:8080
-        return rest.split(']').next().unwrap_or(rest);
+        let (inside, after) = rest.split_once(']')?;
+        let ok = after.is_empty() || after.strip_prefix(':').is_some_and(valid_port);
+        return (ok && inside.parse::<std::net::Ipv6Addr>().is_ok()).then_some(inside);
     }
-    match host.rsplit_once(':') {
-        Some((name, port)) if port.chars().all(|c| c.is_ascii_digit()) => name,
-        _ => host,
-    }
+    let name = match host.rsplit_once(':') {
+        Some((name, port)) if valid_port(port) => name,
+        Some(_) => return None,
+        None => host,
+    };
+    let ok = !name.is_empty()
+        && name
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'-' || b == b'.');
+    ok.then_some(name)
 }
 
 fn is_loopback_host(host: &str) -> bool {
-    let name = host_name(host);
-    name.eq_ignore_ascii_case("localhost")
-        || name
-            .parse::<std::net::IpAddr>()
-            .is_ok_and(|ip| ip.is_loopback())
+    host_name(host).is_some_and(|name| {
+        name.eq_ignore_ascii_case("localhost")
+            || name
+                .parse::<std::net::IpAddr>()
+                .is_ok_and(|ip| ip.is_loopback())
+    })
 }
 
+/// Whether `origin` is exactly `http://HOST` or `https://HOST` for this
+/// request's `Host` value (no path, no trailing slash).
 fn origin_matches_host(origin: &str, host: &str) -> bool {
     let rest = origin
         .strip_prefix("http://")
         .or_else(|| origin.strip_prefix("https://"));
-    rest.is_some_and(|r| r.trim_end_matches('/').eq_ignore_ascii_case(host))
+    rest.is_some_and(|r| host_name(r).is_some() && r.eq_ignore_ascii_case(host))
 }
 
 #[cfg(test)]
@@ -220,6 +261,53 @@ mod tests {
         assert!(a
             .check(None, None, host, Some("https://evil.example"), false)
             .is_ok());
+    }
+
+    /// Issue 15, item 8: junk after a bracketed address, two ports, stray
+    /// characters: refused, however the name starts.
+    #[test]
+    fn malformed_hosts_are_refused() {
+        let a = Access::for_bind("127.0.0.1:8080".parse().unwrap(), false).unwrap();
+        for host in [
+            "[::1]evil.com",
+            "[::1]:8080evil.com",
+            "[::1]:",
+            "[evil.com]:80",
+            "127.0.0.1:8080:80",
+            "127.0.0.1:99999",
+            "localhost:80 evil.com",
+            "localhost/evil",
+            "",
+        ] {
+            assert!(a.check(None, None, Some(host), None, false).is_err(), "{host:?} accepted");
+        }
+        for host in ["[::1]", "[::1]:8080", "localhost", "127.0.0.1:8080", "LOCALHOST:1"] {
+            assert!(a.check(None, None, Some(host), None, false).is_ok(), "{host:?} refused");
+        }
+        // With a token (remote), a malformed Host is refused too.
+        let r = remote();
+        let q = format!("token={}", r.token.clone().unwrap());
+        assert!(r.check(Some(&q), None, Some("[::1]evil.com"), None, false).is_err());
+        assert!(r.check(Some(&q), None, Some("10.0.0.2:8080"), None, false).is_ok());
+    }
+
+    /// Issue 15, item 8: a second Host header, and headers with non-ASCII
+    /// bytes, are refused rather than read as the first or as absent.
+    #[test]
+    fn duplicate_and_non_ascii_headers_are_refused() {
+        use axum::http::{header, HeaderMap, HeaderValue};
+        let mut h = HeaderMap::new();
+        assert_eq!(single_header(&h, &header::HOST), Ok(None));
+        h.append(header::HOST, HeaderValue::from_static("127.0.0.1:8080"));
+        assert_eq!(single_header(&h, &header::HOST), Ok(Some("127.0.0.1:8080")));
+        h.append(header::HOST, HeaderValue::from_static("evil.example"));
+        assert!(single_header(&h, &header::HOST).unwrap_err().contains("more than one"));
+        let mut o = HeaderMap::new();
+        o.insert(
+            header::ORIGIN,
+            HeaderValue::from_bytes(b"http://127.0.0.1:8080\xE9").unwrap(),
+        );
+        assert!(single_header(&o, &header::ORIGIN).unwrap_err().contains("ASCII"));
     }
 
     #[test]

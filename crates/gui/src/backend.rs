@@ -100,6 +100,9 @@ pub(crate) mod tests {
         cycles: u64,
         cycle_s: f64,
         pub realtime: bool,
+        /// After this many frames, each further step takes this long (a
+        /// long run's trail made at once, then live telemetry).
+        pub slow_after: Option<(u64, std::time::Duration)>,
     }
 
     impl FakeBackend {
@@ -108,6 +111,7 @@ pub(crate) mod tests {
                 cycles,
                 cycle_s: 0.2,
                 realtime: false,
+                slow_after: None,
             }
         }
 
@@ -117,6 +121,7 @@ pub(crate) mod tests {
                 cycles,
                 cycle_s: 0.0002,
                 realtime: false,
+                slow_after: None,
             }
         }
     }
@@ -126,6 +131,7 @@ pub(crate) mod tests {
         n: u64,
         cycle_s: f64,
         realtime: bool,
+        slow_after: Option<(u64, std::time::Duration)>,
     }
 
     impl FakeDrive {
@@ -160,6 +166,11 @@ pub(crate) mod tests {
             }
             self.left -= 1;
             self.n += 1;
+            if let Some((after, wait)) = self.slow_after {
+                if self.n > after {
+                    std::thread::sleep(wait);
+                }
+            }
             Step::Frame(Frame {
                 cycle: self.n,
                 t: self.n as f64 * 0.2,
@@ -221,6 +232,7 @@ pub(crate) mod tests {
                     n: 0,
                     cycle_s: self.cycle_s,
                     realtime: self.realtime,
+                    slow_after: self.slow_after,
                 }),
             ))
         }

@@ -7,10 +7,12 @@
 //! oldest messages (`Lagged`) and is sent a fresh snapshot instead, and a
 //! page that vanishes simply drops its receiver. The run's frames are also
 //! kept here, so a page that joins mid-run (a second tab) draws the whole
-//! trail so far.
+//! trail so far; it is sent to the page in pieces ([`Hub::snapshot_head`],
+//! [`Hub::frames_after`]), each serialised only when the page has taken
+//! the last, so what a page that does not read costs is bounded.
 
 use super::backend::{Backend, Drive, Step};
-use super::protocol::{PlanMsg, RunState, Scene, ServerMsg};
+use super::protocol::{frames_json, PlanMsg, RunState, Scene, ServerMsg, FRAMES_PER_MESSAGE};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
@@ -26,6 +28,9 @@ struct Shared {
     scene: Scene,
     plan: Option<PlanMsg>,
     run: RunState,
+    /// Counts runs started, so a page being sent a trail in pieces notices
+    /// when a new run replaced it.
+    run_id: u64,
     stop: Option<Arc<AtomicBool>>,
 }
 
@@ -53,6 +58,7 @@ impl Hub {
                     frames: Vec::new(),
                     summary: None,
                 },
+                run_id: 0,
                 stop: None,
             }),
         })
@@ -85,6 +91,41 @@ impl Hub {
             run: s.run.clone(),
             robot: self.backend.robot_name(),
         }
+    }
+
+    /// What a page is sent first: the snapshot without the run's frames
+    /// (`run.frames` empty), and the run it belongs to. The frames follow
+    /// in pieces ([`Hub::frames_after`]), so no page ever holds a copy of
+    /// the whole trail.
+    pub fn snapshot_head(&self) -> (ServerMsg, u64) {
+        let s = self.lock();
+        let head = ServerMsg::Snapshot {
+            scene: s.scene.clone(),
+            planners: self.backend.planners(),
+            controllers: self.backend.controllers(),
+            plan: s.plan.clone(),
+            run: RunState {
+                running: s.run.running,
+                pods: s.run.pods.clone(),
+                track_width: s.run.track_width,
+                frames: Vec::new(),
+                summary: s.run.summary.clone(),
+            },
+            robot: self.backend.robot_name(),
+        };
+        (head, s.run_id)
+    }
+
+    /// The `frames` message with run `run`'s frames from index `from` on
+    /// (at most [`FRAMES_PER_MESSAGE`]) and how many it holds; `None` when
+    /// there are no more, or another run has started since.
+    pub fn frames_after(&self, run: u64, from: usize) -> Option<(String, usize)> {
+        let s = self.lock();
+        if s.run_id != run || from >= s.run.frames.len() {
+            return None;
+        }
+        let to = (from + FRAMES_PER_MESSAGE).min(s.run.frames.len());
+        Some((frames_json(&s.run.frames[from..to]), to - from))
     }
 
     /// Send to every page. Never blocks; with no pages it is a no-op.
@@ -136,6 +177,7 @@ impl Hub {
                 frames: Vec::new(),
                 summary: None,
             };
+            s.run_id += 1;
             s.stop = Some(stop.clone());
             self.broadcast(&ServerMsg::RunStarted {
                 pods: s.run.pods.clone(),

@@ -22,6 +22,7 @@
 //! - [`link`]: a robot daemon over the link (`--robot tcp://HOST:PORT`).
 //! - [`fuzzyview`]: membership functions and control surfaces for the page.
 //! - [`server`]: HTTP routes and the per-page websocket loop.
+//! - [`limits`]: connection cap, header, idle and send timeouts.
 //! - [`run`]: binding and serving ([`serve`]).
 //!
 //! ```no_run
@@ -46,6 +47,7 @@ pub mod drive;
 pub mod engine;
 pub mod fuzzyview;
 pub mod hub;
+pub mod limits;
 pub mod link;
 pub mod protocol;
 pub mod run;

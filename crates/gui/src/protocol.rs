@@ -508,6 +508,27 @@ pub enum ServerMsg {
     },
 }
 
+/// Most frames one `frames` message carries: a long run's trail reaches a
+/// page in pieces of this many (about 50 KB each), each put together only
+/// when the page has taken the one before, so a page that does not read
+/// holds one piece on the server, not the whole trail.
+pub const FRAMES_PER_MESSAGE: usize = 256;
+
+/// The `frames` message: consecutive frames of the current run, oldest
+/// first, sent after a snapshot (whose `run.frames` is then empty).
+pub fn frames_json(frames: &[Frame]) -> String {
+    #[derive(Serialize)]
+    struct FramesMsg<'a> {
+        r#type: &'static str,
+        frames: &'a [Frame],
+    }
+    serde_json::to_string(&FramesMsg {
+        r#type: "frames",
+        frames,
+    })
+    .unwrap_or_else(|e| format!(r#"{{"type":"error","request":null,"message":"internal: {e}"}}"#))
+}
+
 impl ServerMsg {
     /// The message as JSON text. Serialising these types cannot fail
     /// except on non-finite floats, which serde_json writes as `null`.

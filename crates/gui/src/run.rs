@@ -4,6 +4,7 @@
 use crate::auth::Access;
 use crate::engine::Engine;
 use crate::hub::Hub;
+use crate::limits::{GuardedListener, Limits};
 use crate::server::{router, App};
 use anyhow::Context;
 use std::net::SocketAddr;
@@ -50,8 +51,8 @@ pub fn serve(args: GuiConfig, say: &mut (dyn FnMut(Notice) + Send)) -> anyhow::R
         .build()
         .context("cannot start the async runtime")?;
     runtime.block_on(async move {
-        let listener = tokio::net::TcpListener::bind(args.bind)
-            .await
+        let limits = Limits::default();
+        let listener = crate::limits::bind(args.bind, &limits)
             .with_context(|| format!("cannot listen on {}", args.bind))?;
         let addr = listener.local_addr()?;
         // 0.0.0.0 / [::] are not addresses a browser can open: show this
@@ -84,9 +85,12 @@ pub fn serve(args: GuiConfig, say: &mut (dyn FnMut(Notice) + Send)) -> anyhow::R
         let app = App {
             hub: hub.clone(),
             access: Arc::new(access),
+            limits,
         };
         tokio::select! {
-            served = axum::serve(listener, router(app)) => served.context("server failed"),
+            served = axum::serve(GuardedListener::new(listener, limits), router(app)) => {
+                served.context("server failed")
+            }
             _ = tokio::signal::ctrl_c() => {
                 // Never leave a robot driving: stop it and let the run
                 // thread send its motors-off before exiting.

@@ -2,8 +2,9 @@
 //! that serves one page's websocket.
 
 use super::assets;
-use super::auth::{Access, COOKIE};
+use super::auth::{single_header, Access, COOKIE};
 use super::hub::Hub;
+use super::limits::Limits;
 use super::protocol::{ClientMsg, ServerMsg, WS_FRAME_LIMIT};
 use axum::extract::ws::{Message, Utf8Bytes, WebSocket, WebSocketUpgrade};
 use axum::extract::State;
@@ -21,6 +22,8 @@ pub struct App {
     pub hub: Arc<Hub>,
     /// Who may connect.
     pub access: Arc<Access>,
+    /// Per-connection limits (the websocket send timeout and ping period).
+    pub limits: Limits,
 }
 
 /// The router: `/` (page), `/app.js`, `/style.css`, `/favicon.svg`, `/ws`.
@@ -32,20 +35,14 @@ pub fn router(app: App) -> Router {
         .with_state(app)
 }
 
-fn header_str(headers: &HeaderMap, name: header::HeaderName) -> Option<&str> {
-    headers.get(name).and_then(|v| v.to_str().ok())
-}
-
 fn check(app: &App, uri: &Uri, headers: &HeaderMap, websocket: bool) -> Result<(), Response> {
+    let refuse =
+        |why: &str| (StatusCode::FORBIDDEN, format!("403 forbidden: {why}\n")).into_response();
+    let one = |name: header::HeaderName| single_header(headers, &name).map_err(|e| refuse(&e));
+    let (cookie, host, origin) = (one(header::COOKIE)?, one(header::HOST)?, one(header::ORIGIN)?);
     app.access
-        .check(
-            uri.query(),
-            header_str(headers, header::COOKIE),
-            header_str(headers, header::HOST),
-            header_str(headers, header::ORIGIN),
-            websocket,
-        )
-        .map_err(|why| (StatusCode::FORBIDDEN, format!("403 forbidden: {why}\n")).into_response())
+        .check(uri.query(), cookie, host, origin, websocket)
+        .map_err(refuse)
 }
 
 fn with_security_headers(mut resp: Response, content_type: &'static str) -> Response {
@@ -113,52 +110,90 @@ async fn websocket(
     if let Err(r) = check(&app, &uri, &headers, true) {
         return r;
     }
+    // Small buffers: what a page costs is one piece of the trail at a time.
     ws.max_message_size(WS_FRAME_LIMIT)
         .max_frame_size(WS_FRAME_LIMIT)
+        .read_buffer_size(16 * 1024)
+        .write_buffer_size(0)
         .on_upgrade(move |socket| serve_page(app, socket))
 }
 
-async fn send(socket: &mut WebSocket, msg: &ServerMsg) -> bool {
-    socket
-        .send(Message::Text(Utf8Bytes::from(msg.to_json())))
-        .await
-        .is_ok()
+/// Send one text message within the send timeout; false when the page
+/// is gone or does not take it in time (it is then dropped).
+async fn send_text(app: &App, socket: &mut WebSocket, text: Utf8Bytes) -> bool {
+    let sent = tokio::time::timeout(app.limits.send_timeout, socket.send(Message::Text(text)));
+    matches!(sent.await, Ok(Ok(())))
+}
+
+async fn send(app: &App, socket: &mut WebSocket, msg: &ServerMsg) -> bool {
+    send_text(app, socket, Utf8Bytes::from(msg.to_json())).await
+}
+
+/// The snapshot, then the run's frames in pieces, each made only when the
+/// page has taken the last.
+async fn send_snapshot(app: &App, socket: &mut WebSocket) -> bool {
+    let (head, run) = app.hub.snapshot_head();
+    if !send(app, socket, &head).await {
+        return false;
+    }
+    let mut from = 0;
+    while let Some((json, n)) = app.hub.frames_after(run, from) {
+        if !send_text(app, socket, Utf8Bytes::from(json)).await {
+            return false;
+        }
+        from += n;
+    }
+    true
 }
 
 /// One page's websocket: broadcasts out, requests in, until either side
-/// goes away.
+/// goes away or the page stops taking what it is sent.
 async fn serve_page(app: App, mut socket: WebSocket) {
     let mut rx = app.hub.subscribe();
-    if !send(&mut socket, &app.hub.snapshot()).await {
+    if !send_snapshot(&app, &mut socket).await {
         return;
     }
+    let mut ping = tokio::time::interval(app.limits.ping_interval);
+    ping.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    ping.tick().await; // the first tick is immediate
     loop {
         tokio::select! {
             out = rx.recv() => match out {
                 Ok(text) => {
-                    if socket.send(Message::Text(Utf8Bytes::from(&*text))).await.is_err() {
+                    if !send_text(&app, &mut socket, Utf8Bytes::from(&*text)).await {
                         break;
                     }
                 }
                 // This page fell behind: it gets the whole state afresh.
                 Err(RecvError::Lagged(_)) => {
-                    if !send(&mut socket, &app.hub.snapshot()).await {
+                    if !send_snapshot(&app, &mut socket).await {
                         break;
                     }
                 }
                 Err(RecvError::Closed) => break,
             },
+            // A live page answers with a pong, which keeps its connection
+            // from the idle timeout.
+            _ = ping.tick() => {
+                let sent = tokio::time::timeout(
+                    app.limits.send_timeout,
+                    socket.send(Message::Ping(Default::default())),
+                );
+                if !matches!(sent.await, Ok(Ok(()))) {
+                    break;
+                }
+            }
             incoming = socket.recv() => match incoming {
                 Some(Ok(Message::Text(text))) => {
                     if let Some(reply) = handle(&app, text.as_str()).await {
-                        if !send(&mut socket, &reply).await {
+                        if !send(&app, &mut socket, &reply).await {
                             break;
                         }
                     }
                 }
                 Some(Ok(Message::Binary(_))) => {
                     let reply = ServerMsg::error(None, "binary messages are not understood: send JSON text");
-                    if !send(&mut socket, &reply).await {
+                    if !send(&app, &mut socket, &reply).await {
                         break;
                     }
                 }
@@ -253,6 +288,7 @@ mod tests {
         App {
             hub: Hub::new(Arc::new(FakeBackend::new(5)), scene()),
             access: Arc::new(access),
+            limits: Limits::default(),
         }
     }
 
