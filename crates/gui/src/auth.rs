@@ -279,16 +279,32 @@ mod tests {
             "localhost/evil",
             "",
         ] {
-            assert!(a.check(None, None, Some(host), None, false).is_err(), "{host:?} accepted");
+            assert!(
+                a.check(None, None, Some(host), None, false).is_err(),
+                "{host:?} accepted"
+            );
         }
-        for host in ["[::1]", "[::1]:8080", "localhost", "127.0.0.1:8080", "LOCALHOST:1"] {
-            assert!(a.check(None, None, Some(host), None, false).is_ok(), "{host:?} refused");
+        for host in [
+            "[::1]",
+            "[::1]:8080",
+            "localhost",
+            "127.0.0.1:8080",
+            "LOCALHOST:1",
+        ] {
+            assert!(
+                a.check(None, None, Some(host), None, false).is_ok(),
+                "{host:?} refused"
+            );
         }
         // With a token (remote), a malformed Host is refused too.
         let r = remote();
         let q = format!("token={}", r.token.clone().unwrap());
-        assert!(r.check(Some(&q), None, Some("[::1]evil.com"), None, false).is_err());
-        assert!(r.check(Some(&q), None, Some("10.0.0.2:8080"), None, false).is_ok());
+        assert!(r
+            .check(Some(&q), None, Some("[::1]evil.com"), None, false)
+            .is_err());
+        assert!(r
+            .check(Some(&q), None, Some("10.0.0.2:8080"), None, false)
+            .is_ok());
     }
 
     /// Issue 15, item 8: a second Host header, and headers with non-ASCII
@@ -301,13 +317,17 @@ mod tests {
         h.append(header::HOST, HeaderValue::from_static("127.0.0.1:8080"));
         assert_eq!(single_header(&h, &header::HOST), Ok(Some("127.0.0.1:8080")));
         h.append(header::HOST, HeaderValue::from_static("evil.example"));
-        assert!(single_header(&h, &header::HOST).unwrap_err().contains("more than one"));
+        assert!(single_header(&h, &header::HOST)
+            .unwrap_err()
+            .contains("more than one"));
         let mut o = HeaderMap::new();
         o.insert(
             header::ORIGIN,
             HeaderValue::from_bytes(b"http://127.0.0.1:8080\xE9").unwrap(),
         );
-        assert!(single_header(&o, &header::ORIGIN).unwrap_err().contains("ASCII"));
+        assert!(single_header(&o, &header::ORIGIN)
+            .unwrap_err()
+            .contains("ASCII"));
     }
 
     #[test]

@@ -54,4 +54,7 @@ pub mod run;
 pub mod scene;
 pub mod server;
 
+#[cfg(test)]
+mod hardening_tests;
+
 pub use run::{serve, GuiConfig, Notice};

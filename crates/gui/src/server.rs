@@ -39,7 +39,11 @@ fn check(app: &App, uri: &Uri, headers: &HeaderMap, websocket: bool) -> Result<(
     let refuse =
         |why: &str| (StatusCode::FORBIDDEN, format!("403 forbidden: {why}\n")).into_response();
     let one = |name: header::HeaderName| single_header(headers, &name).map_err(|e| refuse(&e));
-    let (cookie, host, origin) = (one(header::COOKIE)?, one(header::HOST)?, one(header::ORIGIN)?);
+    let (cookie, host, origin) = (
+        one(header::COOKIE)?,
+        one(header::HOST)?,
+        one(header::ORIGIN)?,
+    );
     app.access
         .check(uri.query(), cookie, host, origin, websocket)
         .map_err(refuse)
