@@ -192,6 +192,10 @@ fn a_silent_connection_neither_locks_out_the_pc_nor_stays() {
     let t0 = Instant::now();
     let mut c = pc(d.addr);
     start_mission(&mut c, &d);
+    eprintln!(
+        "silent connection: the PC started a mission beside it in {:?}",
+        t0.elapsed()
+    );
     assert!(
         t0.elapsed() < Duration::from_secs(2),
         "the PC took {:?} to start a mission beside a silent connection",
@@ -199,6 +203,7 @@ fn a_silent_connection_neither_locks_out_the_pc_nor_stays() {
     );
     closed_within(&mut silent, Duration::from_secs(3));
     let closed = opened.elapsed();
+    eprintln!("silent connection closed {closed:?} after it opened (idle timeout 600 ms)");
     assert!(
         closed >= Duration::from_millis(550),
         "closed after {closed:?}"
@@ -265,6 +270,10 @@ fn a_peer_that_never_reads_does_not_slow_the_control_loop() {
     let (c1, dt) = (telemetry(&mut c).cycle, t0.elapsed().as_secs_f64());
     let expected = dt * speed / fuzzynav_hal::constants::CONTROL_PERIOD;
     let ran = f64::from(c1 - c0);
+    eprintln!(
+        "non-reading peer: {ran} control cycles in {dt:.2} s at speed {speed} \
+         (expected {expected:.1})"
+    );
     assert!(
         ran >= 0.7 * expected,
         "{ran} control cycles in {dt:.2} s, expected about {expected:.0}"
