@@ -46,8 +46,9 @@ pub struct RobotArgs {
     /// Simulator seed (default: the scenario's own).
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Exit when the first PC disconnects (TCP) or, on a serial port, once
-    /// a mission has ended and the line has been quiet for 5 s.
+    /// Exit when the first PC that sent a request disconnects (TCP) or, on
+    /// a serial port, once a mission has ended and the line has been quiet
+    /// for 5 s.
     #[arg(long)]
     pub once: bool,
     /// Close a TCP connection that sends nothing for this many seconds.
