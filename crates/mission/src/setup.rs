@@ -57,6 +57,15 @@ pub fn plan_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<(Stri
     Ok((planner.name().to_string(), points))
 }
 
+/// How far a mission pushes its path clear of the grown obstacles where
+/// there is room, metres (`[planner.options] clearance` overrides it; 0
+/// keeps the shortest path). The pilot cuts each corner by switching
+/// segments 0.2 m early and swings its outer corners when it turns: on
+/// the BARN courses a path touching the grown cylinders took them with a
+/// corner (see `docs/benchmarks/nav.md`). Not used for Warren's method,
+/// which stays the thesis's.
+pub const PATH_CLEARANCE: f64 = 0.1;
+
 /// The scenario's planner with its settings, as [`plan_path`] builds it
 /// (for re-planning).
 pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_plan::Planner>> {
@@ -77,6 +86,11 @@ pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_
             params.push(("resolution".into(), settings.resolution));
         }
         _ => {}
+    }
+    // Warren's method stays the thesis's; the others' paths touch the
+    // obstacles they turn round, and are pushed clear where there is room.
+    if kind != PlannerKind::Warren && !has("clearance", &params) {
+        params.push(("clearance".into(), PATH_CLEARANCE));
     }
     fuzzynav_plan::planner::build_planner(kind, &params)
         .with_context(|| format!("cannot build the {} planner", kind.name()))

@@ -82,6 +82,7 @@
 pub mod anyangle;
 pub mod bridge;
 pub mod budget;
+pub mod clear;
 pub mod cspace;
 pub mod error;
 pub mod grid;

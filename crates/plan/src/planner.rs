@@ -1,6 +1,7 @@
 //! The one planner interface, its options, and building planners by name.
 
 use crate::budget::Budget;
+use crate::clear::keep_clear;
 use crate::cspace::ConfigSpace;
 use crate::error::PlanError;
 use crate::path::{polyline_length, shortcut, smooth_corners, validate, Path};
@@ -19,6 +20,11 @@ pub struct PlanOptions {
     pub shortcut: bool,
     /// Round corners with this blend radius (metres), staying free.
     pub smoothing: Option<f64>,
+    /// Push the way-points up to this far (metres) clear of the grown
+    /// outlines where there is room ([`crate::clear::keep_clear`]): a
+    /// shortest path touches every corner it turns, and the pilot cuts
+    /// corners. `None` (the default) keeps the path as searched.
+    pub clearance: Option<f64>,
 }
 
 impl Default for PlanOptions {
@@ -28,6 +34,7 @@ impl Default for PlanOptions {
             time_limit: Some(Duration::from_secs(10)),
             shortcut: true,
             smoothing: None,
+            clearance: None,
         }
     }
 }
@@ -68,8 +75,11 @@ pub trait Planner: Send + Sync {
         if let Some(r) = opts.smoothing {
             points = smooth_corners(space, &points, r, 8);
         }
+        if let Some(c) = opts.clearance {
+            points = keep_clear(space, &points, c);
+        }
         // Post-processing keeps the path free; check that it did.
-        if opts.shortcut || opts.smoothing.is_some() {
+        if opts.shortcut || opts.smoothing.is_some() || opts.clearance.is_some() {
             validate(space, self.name(), &points)?;
         }
         debug_assert!(polyline_length(&points).is_finite());
@@ -144,6 +154,7 @@ pub fn parameter_names(kind: PlannerKind) -> &'static [&'static str] {
             "time_limit",
             "shortcut",
             "smoothing",
+            "clearance",
             "epsilon",
             "forcing",
             "seed",
@@ -154,6 +165,7 @@ pub fn parameter_names(kind: PlannerKind) -> &'static [&'static str] {
             "time_limit",
             "shortcut",
             "smoothing",
+            "clearance",
             "full_graph",
         ],
         PlannerKind::Grid | PlannerKind::Theta => &[
@@ -161,6 +173,7 @@ pub fn parameter_names(kind: PlannerKind) -> &'static [&'static str] {
             "time_limit",
             "shortcut",
             "smoothing",
+            "clearance",
             "resolution",
         ],
         PlannerKind::Potential => &[
@@ -168,6 +181,7 @@ pub fn parameter_names(kind: PlannerKind) -> &'static [&'static str] {
             "time_limit",
             "shortcut",
             "smoothing",
+            "clearance",
             "step",
             "influence",
             "repulsion",
@@ -178,6 +192,7 @@ pub fn parameter_names(kind: PlannerKind) -> &'static [&'static str] {
             "time_limit",
             "shortcut",
             "smoothing",
+            "clearance",
             "min_cell",
         ],
     }
@@ -225,7 +240,8 @@ pub fn planner_from_settings(
 /// Build a planner by kind with named numeric parameters (unknown names
 /// are an error, so typos in a scenario file are caught):
 ///
-/// * all: `max_iterations`, `time_limit` (s), `shortcut` (0/1), `smoothing` (m)
+/// * all: `max_iterations`, `time_limit` (s), `shortcut` (0/1), `smoothing` (m),
+///   `clearance` (m, 0–1)
 /// * warren: `epsilon` (m), `forcing` (0/1), `seed`, `max_goals`
 /// * visibility: `full_graph` (0/1)
 /// * grid, theta: `resolution` (m)
@@ -249,7 +265,8 @@ pub fn build_planner(
             }
             "shortcut" => opts.shortcut = v != 0.0,
             "smoothing" if v >= 0.0 => opts.smoothing = (v > 0.0).then_some(v),
-            "max_iterations" | "time_limit" | "smoothing" => return Err(bad()),
+            "clearance" if (0.0..=1.0).contains(&v) => opts.clearance = (v > 0.0).then_some(v),
+            "max_iterations" | "time_limit" | "smoothing" | "clearance" => return Err(bad()),
             _ => rest.push((k.as_str(), v)),
         }
     }
@@ -318,6 +335,7 @@ pub fn build_planner(
             p.options.time_limit = opts.time_limit;
             p.options.shortcut = opts.shortcut;
             p.options.smoothing = opts.smoothing;
+            p.options.clearance = opts.clearance;
             if params.iter().any(|(k, _)| k == "max_iterations") {
                 p.options.max_iterations = opts.max_iterations;
             }
