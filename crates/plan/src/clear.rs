@@ -31,6 +31,10 @@ use fuzzynav_geom::Vec2;
 /// its length: the pilot should gain room, not a detour.
 pub const MAX_STRETCH: f64 = 0.05;
 
+/// How much a move may add to the turning of the path at the way-point
+/// moved and its two neighbours, radians per metre moved.
+pub const TURN_PER_METRE: f64 = 2.0;
+
 /// The smallest step a way-point is moved by, metres; finer moves are not
 /// worth a segment check.
 const FINEST_STEP: f64 = 0.004;
@@ -107,6 +111,25 @@ fn uphill(space: &PlanSpace, p: Vec2) -> Option<Vec2> {
     (n > 1e-9).then(|| g * (1.0 / n))
 }
 
+/// The turn the path makes at `b` (radians, 0 … π), 0 where a leg has no
+/// length.
+fn turn_at(a: Vec2, b: Vec2, c: Vec2) -> f64 {
+    let (u, w) = (b - a, c - b);
+    if u.length() == 0.0 || w.length() == 0.0 {
+        return 0.0;
+    }
+    (u.x * w.y - u.y * w.x).atan2(u.dot(w)).abs()
+}
+
+/// The path's turning at way-points `k - 1`, `k` and `k + 1` with
+/// way-point `k` at `q` (ends, which do not turn, count nothing).
+fn turning_near(pts: &[Vec2], k: usize, q: Vec2) -> f64 {
+    let at = |i: usize| if i == k { q } else { pts[i] };
+    (k.saturating_sub(1).max(1)..=(k + 1).min(pts.len() - 2))
+        .map(|i| turn_at(at(i - 1), at(i), at(i + 1)))
+        .sum()
+}
+
 fn rotate(v: Vec2, angle: f64) -> Vec2 {
     let (s, c) = angle.sin_cos();
     Vec2::new(v.x * c - v.y * s, v.x * s + v.y * c)
@@ -150,13 +173,14 @@ pub fn keep_clear(space: &PlanSpace, points: &[Vec2], target: f64) -> Vec<Vec2> 
                 };
                 let (floor_in, floor_out) = floor(a, p, c);
                 let old_legs = a.distance(p) + p.distance(c);
+                let turning = turning_near(&pts, k, p) + TURN_PER_METRE * step;
                 for turn in TURNS {
                     let q = p + rotate(up, turn) * step;
                     if space.clearance(q).min(target) <= here + 1e-9 {
                         continue;
                     }
                     let new_length = length - old_legs + a.distance(q) + q.distance(c);
-                    if new_length > budget {
+                    if new_length > budget || turning_near(&pts, k, q) > turning {
                         continue;
                     }
                     if !(space.is_point_free(q)
