@@ -30,7 +30,23 @@ pub fn plan_space(scenario: &Scenario) -> anyhow::Result<PlanSpace> {
 
 /// Plan start → way-points → goal with the scenario's planner.
 pub fn plan_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<(String, Vec<Vec2>)> {
-    let planner = scenario_planner(scenario)?;
+    plan_path_with(scenario, space, scenario_planner(scenario)?)
+}
+
+/// The path [`plan_path`] plans before it is pushed clear of the obstacles
+/// ([`PATH_CLEARANCE`]): the campaign's generators place obstacles on it,
+/// so their scenes do not depend on how the mission post-processes its
+/// path.
+pub fn shortest_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<Vec<Vec2>> {
+    let planner = planner_with_clearance(scenario, 0.0)?;
+    plan_path_with(scenario, space, planner).map(|(_, p)| p)
+}
+
+fn plan_path_with(
+    scenario: &Scenario,
+    space: &PlanSpace,
+    planner: Box<dyn fuzzynav_plan::Planner>,
+) -> anyhow::Result<(String, Vec<Vec2>)> {
     let mut points = vec![scenario.start().position()];
     for (i, &goal) in scenario.waypoints.iter().enumerate() {
         let from = *points.last().expect("never empty");
@@ -69,6 +85,15 @@ pub const PATH_CLEARANCE: f64 = 0.1;
 /// The scenario's planner with its settings, as [`plan_path`] builds it
 /// (for re-planning).
 pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_plan::Planner>> {
+    planner_with_clearance(scenario, PATH_CLEARANCE)
+}
+
+/// The scenario's planner, pushing its paths `clearance` clear unless the
+/// scenario's `[planner.options]` say otherwise.
+fn planner_with_clearance(
+    scenario: &Scenario,
+    clearance: f64,
+) -> anyhow::Result<Box<dyn fuzzynav_plan::Planner>> {
     use fuzzynav_plan::planner::PlannerKind;
     let settings = &scenario.planner;
     let kind = settings.name;
@@ -90,7 +115,7 @@ pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_
     // Warren's method stays the thesis's; the others' paths touch the
     // obstacles they turn round, and are pushed clear where there is room.
     if kind != PlannerKind::Warren && !has("clearance", &params) {
-        params.push(("clearance".into(), PATH_CLEARANCE));
+        params.push(("clearance".into(), clearance));
     }
     fuzzynav_plan::planner::build_planner(kind, &params)
         .with_context(|| format!("cannot build the {} planner", kind.name()))

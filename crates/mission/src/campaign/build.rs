@@ -141,11 +141,12 @@ impl Spec {
     }
 }
 
-/// The path the known map gives from start to goal, if any (as
-/// [`Mission`](crate::Mission) will plan it).
+/// The shortest path the known map gives from start to goal, if any (as
+/// [`Mission`](crate::Mission) plans it before pushing it clear of the
+/// obstacles), so scenes do not change with that post-processing.
 pub(super) fn known_path(s: &Scenario) -> Option<Vec<Vec2>> {
     let space = crate::plan_space(s).ok()?;
-    crate::plan_path(s, &space).ok().map(|(_, p)| p)
+    crate::setup::shortest_path(s, &space).ok()
 }
 
 /// Least clearance of `p` from the walls and every obstacle of `s` (moving

@@ -188,7 +188,7 @@ fn try_scene(
     let Ok(space) = crate::plan_space(&base) else {
         return Ok(None);
     };
-    let Ok((_, path)) = crate::plan_path(&base, &space) else {
+    let Ok(path) = crate::setup::shortest_path(&base, &space) else {
         return Ok(None);
     };
     let length = crate::path_length(&path);
