@@ -171,6 +171,48 @@ pub fn navigator_config(scenario: &Scenario) -> NavigatorConfig {
 mod tests {
     use super::*;
 
+    fn round_a_box(planner: &str, options: &str) -> Scenario {
+        Scenario::from_toml_str(
+            &format!(
+                "goal = [5.0, 2.0]\n[arena]\nwidth = 6.0\nheight = 4.0\n\
+                 [robot]\nstart = {{ x = 1.0, y = 2.0 }}\nradius = 0.2\n\
+                 [planner]\nname = \"{planner}\"\n{options}\n\
+                 [[known]]\nid = \"crate\"\nrectangle = {{ center = [3.0, 2.0], size = [1.0, 1.0] }}\n"
+            ),
+            "t.toml",
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn missions_push_their_paths_clear_but_not_warrens_or_when_told_not_to() {
+        let s = round_a_box("visibility", "");
+        let space = plan_space(&s).unwrap();
+        let (_, path) = plan_path(&s, &space).unwrap();
+        let shortest = shortest_path(&s, &space).unwrap();
+        assert_eq!(path.len(), shortest.len());
+        let least = |p: &[Vec2]| {
+            p[1..p.len() - 1]
+                .iter()
+                .map(|&q| space.clearance(q))
+                .fold(f64::INFINITY, f64::min)
+        };
+        // The shortest path touches the grown crate at its corners; the
+        // mission's keeps nearly the whole clearance off them.
+        assert!(least(&shortest) < 1e-6, "{}", least(&shortest));
+        assert!(least(&path) > 0.8 * PATH_CLEARANCE, "{}", least(&path));
+        // `[planner.options] clearance = 0` keeps the shortest path.
+        let off = round_a_box("visibility", "[planner.options]\nclearance = 0.0");
+        assert_eq!(plan_path(&off, &space).unwrap().1, shortest);
+        // Warren's method stays the thesis's.
+        let w = round_a_box("warren", "");
+        let space = plan_space(&w).unwrap();
+        assert_eq!(
+            plan_path(&w, &space).unwrap().1,
+            shortest_path(&w, &space).unwrap()
+        );
+    }
+
     #[test]
     fn dead_reckoning_uses_the_scenarios_track_width() {
         let (mut scenario, _) = crate::load_scenario(None, None).unwrap();

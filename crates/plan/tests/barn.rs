@@ -83,3 +83,67 @@ fn every_barn_world_plans_at_both_scales_with_default_settings() {
         }
     }
 }
+
+/// The path pushed clear (`clearance`, as missions plan) on every shared
+/// world at both scales: free in the space, at most `MAX_STRETCH` longer
+/// than the shortest path, never nearer the obstacles than it anywhere
+/// (least clearance along the path, capped at the target), and farther off
+/// on at least 4 in 5 worlds (measured: 226 / 250 at scale 1, 207 / 250 at
+/// 0.605) — the shortest path touches the grown cylinders.
+#[test]
+fn paths_pushed_clear_keep_the_shortest_paths_clearance_and_gain_room() {
+    use fuzzynav_plan::clear::{segment_clearance, MAX_STRETCH};
+    use fuzzynav_plan::PlanSpace;
+    let Some(files) = worlds() else { return };
+    let target = 0.1;
+    let shortest = build_planner(PlannerKind::Visibility, &[]).unwrap();
+    let clear = build_planner(PlannerKind::Visibility, &[("clearance".into(), target)]).unwrap();
+    let least = |space: &PlanSpace, pts: &[fuzzynav_geom::Vec2]| {
+        // Interior only: the start and the goal do not move.
+        pts.windows(2)
+            .map(|w| segment_clearance(space, w[0], w[1], target))
+            .fold(f64::INFINITY, f64::min)
+    };
+    for scale in [1.0, TAG_SCALE] {
+        let opts = BarnOptions {
+            scale,
+            ..BarnOptions::default()
+        };
+        let (mut gained, mut n) = (0, 0);
+        for f in &files {
+            let w = BarnWorld::load(f, &opts).expect("a valid BARN world");
+            let s = &w.scenario;
+            let cs = ConfigSpace::from_scenario(s).expect("configuration space");
+            let space = PlanSpace::from_cspace(&cs);
+            let (a, b) = (s.start().position(), s.goal());
+            let (Ok(p0), Ok(p1)) = (shortest.plan(&cs, a, b), clear.plan(&cs, a, b)) else {
+                continue;
+            };
+            n += 1;
+            assert!(
+                p1.length <= p0.length * (1.0 + MAX_STRETCH) + 1e-9,
+                "world {} scale {scale}: {} against {}",
+                w.index,
+                p1.length,
+                p0.length
+            );
+            let (c0, c1) = (least(&space, &p0.waypoints), least(&space, &p1.waypoints));
+            assert!(
+                c1 >= c0 - 0.006,
+                "world {} scale {scale}: least clearance {c1} against {c0}",
+                w.index
+            );
+            let interior = |p: &fuzzynav_plan::Path| {
+                p.waypoints[1..p.waypoints.len() - 1]
+                    .iter()
+                    .map(|&q| space.clearance(q).min(target))
+                    .sum::<f64>()
+            };
+            if interior(&p1) > interior(&p0) + 1e-6 {
+                gained += 1;
+            }
+        }
+        eprintln!("scale {scale}: way-points pushed clear on {gained} of {n} worlds");
+        assert!(gained * 5 >= n * 4, "scale {scale}: only {gained} of {n}");
+    }
+}
