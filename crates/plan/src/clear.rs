@@ -18,10 +18,22 @@
 //! * a move is kept only if it raises the way-point's own clearance;
 //! * both segments it touches stay free in the space, and the least
 //!   clearance along each (capped at `target`) does not drop;
-//! * the path may grow by at most [`MAX_STRETCH`] of its length.
+//! * the path may grow by at most [`MAX_STRETCH`] of its length;
+//! * the path's turning at the way-point and its neighbours may grow by at
+//!   most [`TURN_PER_METRE`] radians per metre moved: pushed sideways out
+//!   of the mouth of a narrow gap, a way-point would otherwise leave a
+//!   zig-zag into the gap that the pilot cannot follow (seen on BARN).
 //!
-//! The start and the goal never move. The least clearance of the whole
-//! path therefore never falls, and where the planner's margin was already
+//! The turning rule is what most often ends the push: round the corners of
+//! a box, whose moves tilt the leg between them, a way-point stops a few
+//! centimetres off the corner rather than at `target`; round the many
+//! vertices of a grown cylinder it goes further.
+//!
+//! The start and the goal never move. The stretch of a segment within
+//! `target` of a way-point still nearer than `target` to the obstacles is
+//! left to that way-point's own rule, so the least clearance of the whole
+//! path does not fall to within the sampling (checked on every shared BARN
+//! world, `tests/barn.rs`); where the planner's margin was already
 //! generous nothing changes at all.
 
 use crate::space::PlanSpace;
