@@ -61,13 +61,17 @@ fn replay(seed: u64, no_guard: bool) -> Outcome {
 
 #[test]
 fn the_guard_turns_collisions_of_the_thesis_pilot_into_arrivals() {
-    // 118 and 122: the swept-footprint check replaces commands that would
-    // have put the robot into an unmapped obstacle; 32: the guard never
+    // 118 and 17: the swept-footprint check replaces commands that would
+    // have put the robot into an unmapped obstacle; 19: the guard never
     // has to act — the infrared reflex (and an obstacle felt once staying
     // in the pilot's readings) keeps the robot off it. (32 and 16 were the
     // guard's scenes until the map-explained echoes, which changed every
-    // run near known obstacles: 32 no longer needs the guard, 16 now does.)
-    for (seed, overrides) in [(118, true), (122, true), (32, false)] {
+    // run near known obstacles: 32 no longer needs the guard, 16 now does.
+    // 122 was one until paths were pushed clear of the known obstacles
+    // (`mission::setup::PATH_CLEARANCE`): the thesis's pilot alone then
+    // reaches it, and 17, the first such scene of seed 1, took its place;
+    // in 32 the reflex no longer has to act either, and 19 took its place.)
+    for (seed, overrides) in [(118, true), (17, true), (19, false)] {
         let alone = replay(seed, true);
         assert!(
             !alone.reached && alone.collisions > 0,
