@@ -56,6 +56,7 @@
 
 pub mod barn;
 mod error;
+pub mod limits;
 mod model;
 pub mod number;
 pub mod pods;

@@ -1,6 +1,7 @@
 //! From the file's text to a validated [`Scenario`], naming every problem.
 
 use crate::error::{Location, Problem, ScenarioError};
+use crate::limits::*;
 use crate::model::*;
 use crate::number::num;
 use crate::pods;
@@ -127,13 +128,55 @@ impl Validator<'_, '_> {
         }
     }
 
-    /// A name that is not blank, or a problem at `path`.
+    /// `lo ≤ value ≤ hi`, or a problem at `path` naming the range (the
+    /// limits of [`crate::limits`]).
+    fn within(&mut self, path: &str, what: &str, value: f64, lo: f64, hi: f64, unit: &str) -> bool {
+        if (lo..=hi).contains(&value) {
+            true
+        } else {
+            self.problem(
+                path,
+                format!(
+                    "{what} {}{unit} is out of range: must be in [{}, {}]{unit}",
+                    num(value),
+                    num(lo),
+                    num(hi)
+                ),
+                "docs/scenario.md (\"Limits\") gives the range of every value",
+            );
+            false
+        }
+    }
+
+    /// A name that is not blank and has no control character, or a
+    /// problem at `path`.
     fn named(&mut self, path: &str, what: &str, name: &str, hint: &str) -> bool {
         if name.trim().is_empty() {
             self.problem(path, format!("{what} is empty"), hint);
             false
         } else {
-            true
+            self.printable(path, what, name)
+        }
+    }
+
+    /// Text with no control character (figures, CSV and logs carry names
+    /// and ids; XML cannot hold most control characters at all), or a
+    /// problem at `path` saying which character and where.
+    fn printable(&mut self, path: &str, what: &str, text: &str) -> bool {
+        match bad_character(text) {
+            None => true,
+            Some((i, c)) => {
+                self.problem(
+                    path,
+                    format!(
+                        "{what} holds the control character U+{:04X} at character {}",
+                        u32::from(c),
+                        i + 1
+                    ),
+                    "use printable characters only (no \\u0001-style escapes)",
+                );
+                false
+            }
         }
     }
 
@@ -146,11 +189,26 @@ impl Validator<'_, '_> {
                 "give a short name (it titles figures and reports), or leave `name` out to use the file's name",
             );
         }
+        if let Some(d) = &raw.description {
+            // Free text may span lines; other control characters are refused.
+            let flat: String = d
+                .chars()
+                .map(|c| {
+                    if matches!(c, '\n' | '\r' | '\t') {
+                        ' '
+                    } else {
+                        c
+                    }
+                })
+                .collect();
+            self.printable("description", "the description", &flat);
+        }
+        let vertices = self.counts(&raw);
         let arena = self.arena(&raw.arena);
         let mut ids: HashMap<String, String> = HashMap::new();
         let known = self.obstacles("known", &raw.known, &mut ids, arena.as_ref());
         let unmapped = self.obstacles("unmapped", &raw.unmapped, &mut ids, arena.as_ref());
-        let moving = self.moving(&raw.moving, &mut ids);
+        let moving = self.moving(&raw.moving, &mut ids, arena.as_ref());
         let robot = self.robot(&raw.robot);
         let planner = self.planner(&raw.planner);
         for (field, message, hint) in raw.sim.check() {
@@ -175,6 +233,7 @@ impl Validator<'_, '_> {
             growth,
             radius: robot.radius,
         };
+        self.grown_circles(&known, growth, planner.chord_error, vertices);
         self.check_start(&places, &robot.start);
         for (path, p) in &waypoints {
             self.check_waypoint(&places, path, *p);
@@ -204,10 +263,154 @@ impl Validator<'_, '_> {
         })
     }
 
+    /// Counts that bound the work of everything after validation: the
+    /// number of obstacles, of polygon vertices, of way-points. Checked on
+    /// the raw file, before any polygon is built (a million-vertex polygon
+    /// must be refused, not tested for self-intersection).
+    fn counts(&mut self, raw: &RawScenario) -> usize {
+        let obstacles = raw.known.len() + raw.unmapped.len() + raw.moving.len();
+        if obstacles > MAX_OBSTACLES {
+            let table = if raw.known.len() > MAX_OBSTACLES {
+                "known"
+            } else {
+                ""
+            };
+            self.problem(
+                table,
+                format!(
+                    "{obstacles} obstacles (known, unmapped and moving); at most {MAX_OBSTACLES}"
+                ),
+                "merge neighbouring obstacles into polygons",
+            );
+        }
+        let mut total = 0;
+        let mut reported = false;
+        let footprint = raw
+            .robot
+            .footprint
+            .as_ref()
+            .and_then(|f| f.polygon.as_ref());
+        let mut count = |v: &mut Self, path: String, n: usize| {
+            total += n;
+            if total > MAX_TOTAL_VERTICES && !reported {
+                reported = true;
+                v.problem(
+                    &path,
+                    format!(
+                        "the scenario's polygons have more than {MAX_TOTAL_VERTICES} vertices in all (reached here)"
+                    ),
+                    "simplify the outlines: a vertex every few centimetres is plenty",
+                );
+            }
+        };
+        count(
+            self,
+            "robot.footprint.polygon".into(),
+            footprint.map_or(4, Vec::len),
+        );
+        for (table, list) in [("known", &raw.known), ("unmapped", &raw.unmapped)] {
+            for (i, o) in list.iter().enumerate() {
+                let n = o.polygon.as_ref().map_or(4, Vec::len);
+                count(self, format!("{table}[{i}]"), n);
+            }
+        }
+        for (i, m) in raw.moving.iter().enumerate() {
+            count(
+                self,
+                format!("moving[{i}]"),
+                m.polygon.as_ref().map_or(4, Vec::len),
+            );
+            if let Some(w) = &m.waypoints {
+                if w.len() > MAX_WAYPOINTS {
+                    self.problem(
+                        &format!("moving[{i}].waypoints"),
+                        format!("{} way-points; at most {MAX_WAYPOINTS}", w.len()),
+                        "a moving obstacle's route needs only its corners",
+                    );
+                }
+            }
+        }
+        if let Some(w) = &raw.waypoints {
+            if w.len() > MAX_WAYPOINTS {
+                self.problem(
+                    "waypoints",
+                    format!("{} way-points; at most {MAX_WAYPOINTS}", w.len()),
+                    "the planner finds the path between way-points; list only the places to visit",
+                );
+            }
+        }
+        total
+    }
+
+    /// Known circles become polygons when grown, with more sides the
+    /// larger they are and the finer the chord error: counted with the
+    /// rest of the vertices (`vertices` so far) against
+    /// [`MAX_TOTAL_VERTICES`].
+    fn grown_circles(
+        &mut self,
+        known: &[Obstacle],
+        growth: f64,
+        chord_error: f64,
+        mut vertices: usize,
+    ) {
+        for (i, o) in known.iter().enumerate() {
+            if let Shape::Circle(c) = &o.shape {
+                let sides = Circle::sides_for_error(c.radius + growth, chord_error);
+                vertices += sides.saturating_sub(4);
+                if vertices > MAX_TOTAL_VERTICES {
+                    self.problem(
+                        &format!("known[{i}].circle"),
+                        format!(
+                            "grown, the known circles and polygons have more than {MAX_TOTAL_VERTICES} vertices in all (this circle becomes a {sides}-gon at chord error {} m)",
+                            num(chord_error)
+                        ),
+                        "raise planner.chord_error, or use fewer or smaller circles",
+                    );
+                    return;
+                }
+            }
+        }
+    }
+
+    /// A point within ±[`MAX_COORDINATE`], or a problem at `path`.
+    fn point(&mut self, path: &str, what: &str, p: Pt) -> bool {
+        if coordinate_ok(p) {
+            true
+        } else {
+            self.problem(
+                path,
+                format!(
+                    "{what} ({}, {}) is beyond ±{} m",
+                    num(p[0]),
+                    num(p[1]),
+                    num(MAX_COORDINATE)
+                ),
+                "coordinates are metres from the arena's south-west corner; docs/scenario.md (\"Limits\")",
+            );
+            false
+        }
+    }
+
     fn arena(&mut self, a: &RawArena) -> Option<Arena> {
         let hint = "the arena spans [0, width] × [0, height] metres";
-        let w = self.positive("arena.width", "arena width", a.width, hint);
-        let h = self.positive("arena.height", "arena height", a.height, hint);
+        let w = self.positive("arena.width", "arena width", a.width, hint)
+            && self.within(
+                "arena.width",
+                "arena width",
+                a.width,
+                MIN_SIZE,
+                MAX_ARENA_SIDE,
+                " m",
+            );
+        let h = self.positive("arena.height", "arena height", a.height, hint)
+            && self.within(
+                "arena.height",
+                "arena height",
+                a.height,
+                MIN_SIZE,
+                MAX_ARENA_SIDE,
+                " m",
+            );
         (w && h).then_some(Arena {
             width: a.width,
             height: a.height,
@@ -236,21 +439,69 @@ impl Validator<'_, '_> {
             );
             return None;
         }
-        if let Some(pts) = polygon {
-            return self
-                .polygon(&format!("{path}.polygon"), pts)
-                .map(Shape::Polygon);
+        let key = if polygon.is_some() {
+            "polygon"
+        } else if circle.is_some() {
+            "circle"
+        } else {
+            "rectangle"
+        };
+        let shape = if let Some(pts) = polygon {
+            self.polygon(&format!("{path}.polygon"), pts)
+                .map(Shape::Polygon)?
+        } else if let Some(c) = circle {
+            self.circle(path, c)?
+        } else {
+            self.rectangle(path, rectangle.as_ref()?)?
+        };
+        // The whole outline, not just its centre, must lie within the limits.
+        let b = shape.bounding_box();
+        if !(coordinate_ok(b.min.into()) && coordinate_ok(b.max.into())) {
+            let far = if b.min.x.abs().max(b.min.y.abs()) > b.max.x.abs().max(b.max.y.abs()) {
+                b.min
+            } else {
+                b.max
+            };
+            self.problem(
+                &format!("{path}.{key}"),
+                format!(
+                    "the {key} reaches ({}, {}), beyond ±{} m",
+                    num(far.x),
+                    num(far.y),
+                    num(MAX_COORDINATE)
+                ),
+                "coordinates are metres from the arena's south-west corner; docs/scenario.md (\"Limits\")",
+            );
+            return None;
         }
-        if let Some(c) = circle {
-            let p = format!("{path}.circle.radius");
-            if !self.positive(&p, "circle radius", c.radius, "the radius is in metres") {
-                return None;
+        Some(shape)
+    }
+
+    fn circle(&mut self, path: &str, c: &RawCircle) -> Option<Shape> {
+        let p = format!("{path}.circle.radius");
+        if !(self.point(&format!("{path}.circle.center"), "circle centre", c.center)
+            & self.positive(&p, "circle radius", c.radius, "the radius is in metres")
+            && self.within(
+                &p,
+                "circle radius",
+                c.radius,
+                MIN_SIZE,
+                MAX_COORDINATE,
+                " m",
+            ))
+        {
+            return None;
+        }
+        match Circle::new(c.center.into(), c.radius) {
+            Ok(c) => Some(Shape::Circle(c)),
+            Err(e) => {
+                self.problem(&p, format!("invalid circle: {e}"), "");
+                None
             }
-            return Circle::new(c.center.into(), c.radius)
-                .ok()
-                .map(Shape::Circle);
         }
-        let r = rectangle.as_ref()?;
+    }
+
+    fn rectangle(&mut self, path: &str, r: &RawRect) -> Option<Shape> {
         let p = format!("{path}.rectangle.size");
         if !(r.size[0] > 0.0 && r.size[1] > 0.0) {
             self.problem(
@@ -264,6 +515,16 @@ impl Validator<'_, '_> {
             );
             return None;
         }
+        let longest = 2.0 * MAX_COORDINATE;
+        if !(self.point(
+            &format!("{path}.rectangle.center"),
+            "rectangle centre",
+            r.center,
+        ) & self.within(&p, "rectangle width", r.size[0], MIN_SIZE, longest, " m")
+            & self.within(&p, "rectangle height", r.size[1], MIN_SIZE, longest, " m"))
+        {
+            return None;
+        }
         if !self.angle(
             &format!("{path}.rectangle.angle"),
             "rectangle angle",
@@ -272,20 +533,79 @@ impl Validator<'_, '_> {
         ) {
             return None;
         }
-        let rect = Rect::from_center_size(r.center.into(), r.size[0], r.size[1]).ok()?;
-        if r.angle.rem_euclid(360.0) == 0.0 {
-            Some(Shape::Rect(rect))
-        } else {
-            Polygon::from_rect(&rect)
-                .ok()
-                .map(|p| Shape::Polygon(p.rotated_about(rect.center(), r.angle.to_radians())))
+        let built =
+            Rect::from_center_size(r.center.into(), r.size[0], r.size[1]).and_then(|rect| {
+                if r.angle.rem_euclid(360.0) == 0.0 {
+                    Ok(Shape::Rect(rect))
+                } else {
+                    let turned = Polygon::from_rect(&rect)?
+                        .rotated_about(rect.center(), r.angle.to_radians());
+                    // Rotation rounds the corners: check the turned outline afresh.
+                    Polygon::new(turned.vertices().to_vec()).map(Shape::Polygon)
+                }
+            });
+        match built {
+            Ok(shape) => Some(shape),
+            Err(e) => {
+                self.problem(
+                    &p,
+                    format!("invalid rectangle: {e}"),
+                    "size = [width, height] in metres, before rotation",
+                );
+                None
+            }
         }
     }
 
     fn polygon(&mut self, path: &str, pts: &[Pt]) -> Option<Polygon> {
+        if pts.len() > MAX_POLYGON_VERTICES {
+            self.problem(
+                path,
+                format!(
+                    "a polygon of {} vertices; at most {MAX_POLYGON_VERTICES}",
+                    pts.len()
+                ),
+                "simplify the outline, or split it into several obstacles",
+            );
+            return None;
+        }
+        if let Some(i) = pts.iter().position(|&p| !coordinate_ok(p)) {
+            let p = pts[i];
+            self.problem(
+                &format!("{path}[{i}]"),
+                format!(
+                    "vertex ({}, {}) is beyond ±{} m",
+                    num(p[0]),
+                    num(p[1]),
+                    num(MAX_COORDINATE)
+                ),
+                "coordinates are metres from the arena's south-west corner; docs/scenario.md (\"Limits\")",
+            );
+            return None;
+        }
         let vertices: Vec<Vec2> = pts.iter().map(|&p| p.into()).collect();
         match Polygon::new(vertices) {
-            Ok(p) => Some(p),
+            Ok(p) => {
+                // Thinner than this, the clipper's grid flattens the outline
+                // to a line and the obstacle would vanish when grown.
+                let thickness = 2.0 * p.area() / p.perimeter();
+                if thickness >= MIN_THICKNESS {
+                    Some(p)
+                } else {
+                    self.problem(
+                        path,
+                        format!(
+                            "the polygon is degenerate: {} m² over a {} m outline, {} m thick (2 × area / perimeter); at least {} m",
+                            num(p.area()),
+                            num(p.perimeter()),
+                            num(thickness),
+                            num(MIN_THICKNESS)
+                        ),
+                        "give the outline of an area at least a millimetre across",
+                    );
+                    None
+                }
+            }
             Err(e) => {
                 let (at, hint) = match &e {
                     GeomError::TooFewVertices { .. } => (
@@ -338,6 +658,7 @@ impl Validator<'_, '_> {
                 "empty id".into(),
                 "give every obstacle a unique name",
             );
+        } else if !self.printable(&id_path, "the id", id) {
         } else if let Some(first) = ids.get(id) {
             let msg = format!("duplicate id `{id}` (already used by {first})");
             self.problem(
@@ -364,20 +685,7 @@ impl Validator<'_, '_> {
             let Some(shape) = self.shape(&path, &o.polygon, &o.circle, &o.rectangle) else {
                 continue;
             };
-            if let Some(a) = arena {
-                if !shape.bounding_box().intersects(&a.bounds()) {
-                    self.problem(
-                        &path,
-                        format!(
-                            "obstacle `{}` lies entirely outside the {} × {} m arena",
-                            o.id,
-                            num(a.width),
-                            num(a.height)
-                        ),
-                        "coordinates are metres from the arena's south-west corner",
-                    );
-                }
-            }
+            self.inside_arena(&path, &o.id, &shape, arena);
             out.push(Obstacle {
                 id: o.id.clone(),
                 shape,
@@ -386,16 +694,69 @@ impl Validator<'_, '_> {
         out
     }
 
+    /// A problem unless `shape` overlaps the arena (an obstacle wholly
+    /// outside can never matter and is most likely a mistyped coordinate).
+    fn inside_arena(&mut self, path: &str, id: &str, shape: &Shape, arena: Option<&Arena>) {
+        if let Some(a) = arena {
+            if !shape.bounding_box().intersects(&a.bounds()) {
+                self.problem(
+                    path,
+                    format!(
+                        "obstacle `{id}` lies entirely outside the {} × {} m arena",
+                        num(a.width),
+                        num(a.height)
+                    ),
+                    "coordinates are metres from the arena's south-west corner",
+                );
+            }
+        }
+    }
+
     fn moving(
         &mut self,
         raw: &[RawMoving],
         ids: &mut HashMap<String, String>,
+        arena: Option<&Arena>,
     ) -> Vec<MovingObstacle> {
         let mut out = Vec::new();
         for (i, m) in raw.iter().enumerate() {
             let path = format!("moving[{i}]");
             self.claim_id(ids, &m.id, &path);
             let shape = self.shape(&path, &m.polygon, &m.circle, &m.rectangle);
+            if let Some(shape) = &shape {
+                self.inside_arena(&path, &m.id, shape, arena);
+            }
+            if let Some(v) = m.velocity {
+                let speed = Vec2::from(v).length();
+                if speed > MAX_SPEED {
+                    self.problem(
+                        &format!("{path}.velocity"),
+                        format!(
+                            "a speed of {} m/s; at most {} m/s",
+                            num(speed),
+                            num(MAX_SPEED)
+                        ),
+                        "the velocity is in m/s (a walking person: about 1)",
+                    );
+                }
+            }
+            if let Some(s) = m.speed {
+                if s > MAX_SPEED {
+                    self.within(
+                        &format!("{path}.speed"),
+                        "way-point speed",
+                        s,
+                        0.0,
+                        MAX_SPEED,
+                        " m/s",
+                    );
+                }
+            }
+            for (k, &p) in m.waypoints.iter().flatten().enumerate() {
+                if !self.point(&format!("{path}.waypoints[{k}]"), "way-point", p) {
+                    break;
+                }
+            }
             let motion = match (&m.velocity, &m.waypoints) {
                 (Some(v), None) => {
                     if m.speed.is_some() || m.repeat.is_some() {
@@ -476,6 +837,24 @@ impl Validator<'_, '_> {
                         w,
                         "metres, across the heading",
                     );
+                    let a = a
+                        && self.within(
+                            "robot.footprint.length",
+                            "footprint length",
+                            l,
+                            MIN_SIZE,
+                            2.0 * MAX_ROBOT_SIZE,
+                            " m",
+                        );
+                    let b = b
+                        && self.within(
+                            "robot.footprint.width",
+                            "footprint width",
+                            w,
+                            MIN_SIZE,
+                            2.0 * MAX_ROBOT_SIZE,
+                            " m",
+                        );
                     if a && b {
                         Rect::from_center_size(Vec2::ZERO, l, w)
                             .ok()
@@ -504,6 +883,21 @@ impl Validator<'_, '_> {
                 ok = false;
             }
         }
+        let footprint = footprint.filter(|f| {
+            let reach = f.vertices().iter().map(|v| v.length()).fold(0.0, f64::max);
+            reach <= MAX_ROBOT_SIZE || {
+                self.problem(
+                    "robot.footprint",
+                    format!(
+                        "the footprint reaches {} m from the robot centre; at most {} m",
+                        num(reach),
+                        num(MAX_ROBOT_SIZE)
+                    ),
+                    "footprint coordinates are metres in the robot frame",
+                );
+                false
+            }
+        });
         let track_width = r.track_width.unwrap_or(pods::TAG_TRACK_WIDTH);
         ok &= self.positive(
             "robot.track_width",
@@ -532,6 +926,13 @@ impl Validator<'_, '_> {
             "top speed",
             max_speed,
             "m/s (Tag robot: 0.28)",
+        ) && self.within(
+            "robot.max_speed",
+            "top speed",
+            max_speed,
+            0.0,
+            MAX_SPEED,
+            " m/s",
         );
         let max_turn_rate = match r.max_turn_rate {
             Some(d) => {
@@ -540,6 +941,13 @@ impl Validator<'_, '_> {
                     "top turning rate",
                     d,
                     "degrees per second",
+                ) && self.within(
+                    "robot.max_turn_rate",
+                    "top turning rate",
+                    d,
+                    0.0,
+                    MAX_TURN_RATE_DEG,
+                    " deg/s",
                 );
                 d.to_radians()
             }
@@ -550,9 +958,18 @@ impl Validator<'_, '_> {
         });
         let radius = match r.radius {
             Some(rad) => {
-                if self.positive("robot.radius", "robot radius", rad, "metres")
-                    && rad + ON_OUTLINE < reach
+                if !(self.positive("robot.radius", "robot radius", rad, "metres")
+                    && self.within(
+                        "robot.radius",
+                        "robot radius",
+                        rad,
+                        MIN_SIZE,
+                        MAX_ROBOT_SIZE,
+                        " m",
+                    ))
                 {
+                    ok = false;
+                } else if rad + ON_OUTLINE < reach {
                     self.problem(
                         "robot.radius",
                         format!(
@@ -700,7 +1117,24 @@ impl Validator<'_, '_> {
                 &format!("pod `{}`: sonar range", p.name),
                 p.range,
                 "metres (Tag robot: 2.0)",
+            ) && self.within(
+                &at("range"),
+                &format!("pod `{}`: sonar range", p.name),
+                p.range,
+                0.0,
+                MAX_DISTANCE,
+                " m",
             );
+            if p.infrared_range > MAX_DISTANCE {
+                ok &= self.within(
+                    &at("infrared_range"),
+                    &format!("pod `{}`: infrared range", p.name),
+                    p.infrared_range,
+                    0.0,
+                    MAX_DISTANCE,
+                    " m",
+                );
+            }
             if p.infrared_range < 0.0 {
                 self.problem(
                     &at("infrared_range"),
@@ -782,6 +1216,15 @@ impl Validator<'_, '_> {
             }
             s.merge_gap = g;
         }
+        for (key, what, value) in [
+            ("planner.margin", "margin", p.margin),
+            ("planner.epsilon", "epsilon", p.epsilon),
+            ("planner.merge_gap", "merge gap", p.merge_gap),
+        ] {
+            if let Some(v) = value.filter(|&v| v > MAX_DISTANCE) {
+                ok &= self.within(key, what, v, 0.0, MAX_DISTANCE, " m");
+            }
+        }
         if let Some(a) = p.adaptive_margin {
             s.adaptive_margin = a;
         }
@@ -791,6 +1234,13 @@ impl Validator<'_, '_> {
                 "resolution",
                 r,
                 "grid cell size, metres",
+            ) && self.within(
+                "planner.resolution",
+                "resolution",
+                r,
+                MIN_RESOLUTION,
+                MAX_RESOLUTION,
+                " m",
             );
             s.resolution = r;
         }
@@ -800,6 +1250,13 @@ impl Validator<'_, '_> {
                 "chord error",
                 c,
                 "how far rounded corners may be off, metres (e.g. 0.005)",
+            ) && self.within(
+                "planner.chord_error",
+                "chord error",
+                c,
+                MIN_CHORD_ERROR,
+                MAX_CHORD_ERROR,
+                " m",
             );
             s.chord_error = c;
         }
@@ -814,6 +1271,9 @@ impl Validator<'_, '_> {
                 );
                 ok = false;
             }
+        }
+        for key in p.options.keys() {
+            ok &= self.printable(&format!("planner.options.{key}"), "an option name", key);
         }
         s.options = p.options.clone();
         ok.then_some(s)

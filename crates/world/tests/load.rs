@@ -341,7 +341,9 @@ fn extreme_numbers_are_written_compactly_in_messages() {
     for text in &cases {
         let err = load(text).expect_err("rejected").to_string();
         assert!(
-            err.contains("e300") || err.contains("(5e149, 5e149)"),
+            // The bow tie's vertices are now refused as beyond the limits
+            // before its crossing is looked for.
+            err.contains("e300") || err.contains("(1e150, 1e150)"),
             "{err}"
         );
         assert!(!err.contains("00000000"), "number written in full: {err}");
