@@ -88,6 +88,33 @@ fn check_parents(target: &Path, dir: &Path, flag: &str) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Write `bytes` to `path` so that `path` is never seen half-written:
+/// into a temporary file beside it (same folder, so the same file
+/// system), flushed to disk, then renamed over `path` in one step. A
+/// process killed part-way leaves the old file (or none) and at most a
+/// stray `.NAME.tmp-PID` file, never a truncated `path`.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::io::Write;
+    let name = path
+        .file_name()
+        .ok_or_else(|| std::io::Error::other("no file name"))?;
+    let tmp = path.with_file_name(format!(
+        ".{}.tmp-{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    let result = (|| {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

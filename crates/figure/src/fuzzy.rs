@@ -554,6 +554,10 @@ pub fn variable_plots(engine: &Engine) -> Vec<VariablePlot> {
     plots
 }
 
+/// Most defuzzifier samples a control surface may take in all (points ×
+/// samples per point): about ten seconds of evaluation.
+pub const MAX_SURFACE_SAMPLES: u64 = 1_000_000_000;
+
 /// The control surface of output `z` over inputs `x` and `y` (`samples`
 /// per axis), the other inputs held at `held` or mid-range. Errors name the
 /// variable that does not exist (as `--surface`/`--set` arguments).
@@ -586,6 +590,23 @@ pub fn surface(
             outputs.join(", ")
         );
     };
+    // Every output is computed at every point: bound the samples all
+    // sampled defuzzifiers take together, so a huge resolution is refused
+    // at once instead of running for minutes.
+    let per_point: u64 = engine
+        .outputs()
+        .iter()
+        .filter_map(|o| match o.defuzzifier.and_then(|d| d.resolution()) {
+            Some(fuzzynav_fuzzy::Resolution::Samples(n)) => Some(u64::from(n)),
+            _ => None,
+        })
+        .sum();
+    let work = (samples as u64).pow(2).saturating_mul(per_point.max(1));
+    if work > MAX_SURFACE_SAMPLES {
+        bail!(
+            "--surface: {samples}² points × {per_point} defuzzifier samples each is {work} samples, more than {MAX_SURFACE_SAMPLES}; lower --samples or the defuzzifiers' resolution"
+        );
+    }
     let axis = |i: usize| {
         let v = &engine.inputs()[i];
         (0..samples)

@@ -8,12 +8,26 @@
 use anyhow::{bail, Context};
 use std::path::{Path, PathBuf};
 
-/// `text` made safe inside SVG text and attribute values.
+/// `text` made safe inside SVG text and attribute values: the five XML
+/// specials as entities, and every character XML 1.0 cannot hold at all
+/// (control characters other than tab, line feed and carriage return;
+/// U+FFFE, U+FFFF) replaced by U+FFFD, so a figure is always valid XML
+/// whatever a name or file holds.
 pub fn escape(text: &str) -> String {
-    text.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\t' | '\n' | '\r' => out.push(c),
+            c if c < ' ' || matches!(c, '\u{FFFE}' | '\u{FFFF}') => out.push('\u{FFFD}'),
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 /// Write `svg` to `path`: as-is for `.svg`, rendered for `.png`.
@@ -93,7 +107,8 @@ fn write_file(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("cannot create folder {}", dir.display()))?;
     }
-    std::fs::write(path, bytes).with_context(|| format!("cannot write {}", path.display()))
+    crate::files::write_atomically(path, bytes)
+        .with_context(|| format!("cannot write {}", path.display()))
 }
 
 #[cfg(test)]
@@ -107,6 +122,22 @@ mod tests {
             <text x="12" y="15" font-size="12">A</text></svg>"#;
         let png = render_png(svg).unwrap();
         assert_eq!(&png[1..4], b"PNG");
+    }
+
+    #[test]
+    fn escaped_text_is_always_valid_xml() {
+        let nasty = "a<b>&\"c'\u{1}\u{0}\u{1b}[31m\u{FFFF}\té\u{7f}";
+        let svg = format!(
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="40" height="20"><text x="1" y="9" title="{0}">{0}</text></svg>"#,
+            escape(nasty)
+        );
+        let doc = roxmltree::Document::parse(&svg).expect("valid XML");
+        let text = doc.descendants().find(|n| n.has_tag_name("text")).unwrap();
+        assert_eq!(
+            text.text(),
+            Some("a<b>&\"c'\u{FFFD}\u{FFFD}\u{FFFD}[31m\u{FFFD}\té\u{7f}")
+        );
+        assert!(render_png(&svg).is_ok());
     }
 
     #[test]

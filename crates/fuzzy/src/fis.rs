@@ -195,7 +195,10 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
                                 return Err(FormatError::syntax(
                                     kv.value_pos,
                                     quote(&kv.value),
-                                    "a number of samples from 1 to 10000000, or `exact`",
+                                    &format!(
+                                        "a number of samples from 1 to {}, or `exact`",
+                                        crate::syntax::MAX_RESOLUTION
+                                    ),
                                 ))
                             }
                         }

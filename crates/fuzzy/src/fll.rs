@@ -325,10 +325,11 @@ fn defuzzifier(v: &str) -> Result<Option<Defuzzifier>, String> {
         None => Resolution::default(),
         Some(s) if s.eq_ignore_ascii_case("exact") => Resolution::Exact,
         Some(s) => match s.parse::<u32>() {
-            Ok(n) if n > 0 => Resolution::Samples(n),
+            Ok(n) if (1..=crate::syntax::MAX_RESOLUTION).contains(&n) => Resolution::Samples(n),
             _ => {
                 return Err(format!(
-                    "expected a resolution (positive integer) or `exact`, found `{s}`"
+                    "expected a resolution (a whole number of samples from 1 to {}) or `exact`, found `{s}`",
+                    crate::syntax::MAX_RESOLUTION
                 ))
             }
         },

@@ -141,6 +141,7 @@ pub use variable::{InputVariable, NamedTerm, OutputVariable};
 pub mod fcl;
 pub mod fis;
 mod interchange;
+pub mod names;
 pub mod syntax;
 
 pub use interchange::{load_file, load_str, save_file, save_str, Format, LoadError, SaveError};

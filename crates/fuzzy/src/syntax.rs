@@ -3,10 +3,12 @@
 
 use std::fmt;
 
-/// The largest sampling resolution the FCL and FIS readers accept: more
-/// would make one evaluation take seconds (a file from elsewhere should not
-/// be able to stall a controller); exact integration needs no samples.
-pub const MAX_RESOLUTION: u32 = 10_000_000;
+/// The largest sampling resolution the FCL, FIS and FLL readers accept:
+/// more would make one evaluation take tens of milliseconds and a control
+/// surface minutes (a file from elsewhere should not be able to stall a
+/// controller or `fuzzy plot`); exact integration needs no samples.
+/// fuzzylite's default is 100, the largest in the conformance data 500.
+pub const MAX_RESOLUTION: u32 = 100_000;
 
 /// A position in a text file: 1-based line and column (columns count
 /// characters, not bytes).

@@ -43,6 +43,7 @@ mod measure;
 mod mission;
 mod outcome;
 mod outputs;
+pub mod pipeline;
 mod scenario;
 mod setup;
 mod summary;
@@ -52,7 +53,10 @@ pub use figure::run_svg;
 pub use measure::{
     arc_length_at, clearance, direction_at, distance_to_path, path_length, point_at,
 };
-pub use mission::{default_time_limit, Mission, MissionOptions};
+pub use mission::{
+    default_time_limit, Mission, MissionOptions, MAX_DEFAULT_TIME_LIMIT_S, MAX_RECORDED_ROWS,
+    MAX_TIME_LIMIT_S,
+};
 pub use outcome::{obstacle_kind, Outcome, GOAL_TOLERANCE};
 pub use scenario::{load_scenario, DEFAULT_SCENARIO};
 pub use setup::{known_map, load_pilot, navigator_config, plan_path, plan_space, scenario_planner};

@@ -65,10 +65,27 @@ impl Default for MissionOptions {
 }
 
 /// Time limit for a path: generous enough for detours round unmapped
-/// obstacles, short enough that a lost robot does not run forever.
+/// obstacles, short enough that a lost robot does not run forever — and
+/// never more than [`MAX_DEFAULT_TIME_LIMIT_S`], so that a huge arena
+/// cannot make a run go on for days.
 pub fn default_time_limit(path_length_m: f64) -> f64 {
-    (120.0 + 8.0 * path_length_m / fuzzynav_hal::constants::MAX_SPEED).max(120.0)
+    (120.0 + 8.0 * path_length_m / fuzzynav_hal::constants::MAX_SPEED)
+        .clamp(120.0, MAX_DEFAULT_TIME_LIMIT_S)
 }
+
+/// Longest default time limit, simulated seconds: two hours, in which the
+/// Tag robot drives 2 km, more than the longest path a 1000 m arena
+/// (`fuzzynav_world::limits::MAX_ARENA_SIDE`) holds without detours.
+pub const MAX_DEFAULT_TIME_LIMIT_S: f64 = 7200.0;
+
+/// Longest time limit a caller may ask for, simulated seconds (a day).
+pub const MAX_TIME_LIMIT_S: f64 = 86_400.0;
+
+/// Most rows a mission keeps in memory. Past it every other row is
+/// dropped and only every second cycle (then fourth …) is recorded, so a
+/// long run keeps its whole trail at a coarser step in bounded memory;
+/// the first and the last cycle are always kept.
+pub const MAX_RECORDED_ROWS: usize = 50_000;
 
 /// A mission in progress.
 pub struct Mission {
@@ -84,6 +101,9 @@ pub struct Mission {
     seed: u64,
     time_limit: f64,
     rows: Vec<TrajectoryRow>,
+    /// Record every `stride`-th cycle (doubles each time the rows reach
+    /// [`MAX_RECORDED_ROWS`]).
+    stride: u64,
     outcome: Outcome,
     // Running statistics (kept even when rows are not recorded).
     cycles: u64,
@@ -146,6 +166,11 @@ impl Mission {
         if !(time_limit.is_finite() && time_limit > 0.0) {
             bail!("the time limit must be a positive number of seconds, got {time_limit}");
         }
+        if time_limit > MAX_TIME_LIMIT_S {
+            bail!(
+                "the time limit {time_limit} s is more than a day of simulated time (at most {MAX_TIME_LIMIT_S} s)"
+            );
+        }
         let truth = sim.true_pose();
         let replan = options.replan && options.guard;
         let mut mission = Mission {
@@ -161,6 +186,7 @@ impl Mission {
             seed,
             time_limit,
             rows: Vec::new(),
+            stride: 1,
             outcome: Outcome::Running,
             cycles: 0,
             avoiding_cycles: 0,
@@ -286,12 +312,34 @@ impl Mission {
             collisions: self.sim.collisions().len(),
         };
         if self.options.record {
-            self.rows.push(row);
-            Ok(self.rows.last())
+            self.record(row);
         } else {
             self.rows.clear();
             self.rows.push(row);
-            Ok(self.rows.last())
+        }
+        Ok(self.rows.last())
+    }
+
+    /// Keep `row` in the bounded record: every `stride`-th cycle and the
+    /// last one (a row kept only for being last is replaced by the next).
+    fn record(&mut self, row: TrajectoryRow) {
+        let on_stride = |cycle: u64, stride: u64| cycle % stride == 0;
+        if let Some(last) = self.rows.last() {
+            if self.rows.len() > 1 && !on_stride(last.report.cycle, self.stride) {
+                self.rows.pop();
+            }
+        }
+        self.rows.push(row);
+        if self.rows.len() >= MAX_RECORDED_ROWS {
+            self.stride *= 2;
+            let stride = self.stride;
+            let last = self.rows.len() - 1;
+            let mut i = 0;
+            self.rows.retain(|r| {
+                let keep = i == 0 || i == last || on_stride(r.report.cycle, stride);
+                i += 1;
+                keep
+            });
         }
     }
 

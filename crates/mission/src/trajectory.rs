@@ -41,9 +41,20 @@ fn dac(forward: u8, reverse: u8) -> i32 {
 /// Write the trajectory as CSV (one row per cycle; `guarded` is 1 where the
 /// footprint guard replaced the pilot's command, `reflex` 1 where the
 /// infrared reflex changed its steering; `s`, `v` are the pilot's own).
+///
+/// The file is written whole or not at all: into a temporary file beside
+/// it, renamed into place (`fuzzynav_figure::files::write_atomically`).
 pub fn write_trajectory(rows: &[TrajectoryRow], path: &Path) -> std::io::Result<()> {
-    use std::io::Write;
-    let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
+    let mut out = Vec::with_capacity(200 * (rows.len() + 1));
+    trajectory_csv(rows, &mut out)?;
+    fuzzynav_figure::files::write_atomically(path, &out)
+}
+
+/// The trajectory as CSV text, written to `out`.
+pub fn trajectory_csv(
+    rows: &[TrajectoryRow],
+    out: &mut impl std::io::Write,
+) -> std::io::Result<()> {
     writeln!(out, "{TRAJECTORY_HEADER}")?;
     for r in rows {
         let c = &r.report;

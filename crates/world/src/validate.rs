@@ -659,6 +659,7 @@ impl Validator<'_, '_> {
                 "give every obstacle a unique name",
             );
         } else if !self.printable(&id_path, "the id", id) {
+            // Reported; such an id is not claimed.
         } else if let Some(first) = ids.get(id) {
             let msg = format!("duplicate id `{id}` (already used by {first})");
             self.problem(

@@ -313,6 +313,11 @@ fn convert(args: ConvertArgs) -> anyhow::Result<()> {
     engine
         .validate()
         .with_context(|| format!("{}: the engine is not valid", args.input.display()))?;
+    // Names the target cannot hold are rewritten, and said so.
+    let (engine, renamed) = fuzzynav_fuzzy::names::legal_names(&engine, format);
+    for r in &renamed {
+        eprintln!("warning: {r} ({format} cannot hold the name as it was)");
+    }
     let text = match (format, args.dialect) {
         (Format::Fcl, DialectArg::Jfuzzylogic) => {
             fcl::write_with(&engine, fcl::Dialect::JFuzzyLogic)
@@ -323,7 +328,8 @@ fn convert(args: ConvertArgs) -> anyhow::Result<()> {
     // Check the text reads back before touching the disk.
     fuzzynav_fuzzy::load_str(&text, format).map_err(|e| {
         anyhow::anyhow!(
-            "internal error: the {format} written for {} does not read back: {e}",
+            "{}: cannot write {} as {format}: the text would not read back ({e}); nothing was written",
+            args.output.display(),
             args.input.display()
         )
     })?;

@@ -16,16 +16,21 @@ pub(super) fn grow_one(
         id: o.id.clone(),
         source,
     };
-    match &o.shape {
+    let grown = match &o.shape {
         Shape::Circle(c) => match s.circle_growth {
             CircleGrowth::Round => {
                 let big = Circle::new(c.center, c.radius + d).map_err(err)?;
-                Ok(vec![big.to_polygon(chord)])
+                vec![big.to_polygon(chord)]
             }
-            CircleGrowth::EightPoint => Ok(vec![c.eight_point_extent(d).map_err(err)?]),
+            CircleGrowth::EightPoint => vec![c.eight_point_extent(d).map_err(err)?],
         },
-        other => grow::offset(&other.to_polygon(chord), d, chord).map_err(err),
+        other => grow::offset(&other.to_polygon(chord), d, chord).map_err(err)?,
+    };
+    if grown.is_empty() {
+        // An obstacle must never drop out of the map unnoticed.
+        return Err(CSpaceError::Vanished { id: o.id.clone() });
     }
+    Ok(grown)
 }
 
 /// Smallest distance between two polygons (0 when they overlap).

@@ -165,6 +165,14 @@ pub enum CSpaceError {
     /// A setting is out of range.
     #[error("invalid configuration-space setting: {0}")]
     Settings(String),
+    /// Growing an obstacle gave no outline at all (too thin, or too large
+    /// for the clipper's grid): refused rather than silently planned
+    /// through. Scenario validation keeps such obstacles out.
+    #[error("growing obstacle `{id}` gave no outline: it is too thin or too large to grow")]
+    Vanished {
+        /// The obstacle.
+        id: String,
+    },
 }
 
 /// One obstacle of the configuration space.
