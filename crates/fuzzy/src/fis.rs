@@ -195,7 +195,7 @@ fn lower(file: &FisFile) -> Result<(Engine, Vec<Warning>), FormatError> {
                                 return Err(FormatError::syntax(
                                     kv.value_pos,
                                     quote(&kv.value),
-                                    &format!(
+                                    format!(
                                         "a number of samples from 1 to {}, or `exact`",
                                         crate::syntax::MAX_RESOLUTION
                                     ),

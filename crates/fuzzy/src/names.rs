@@ -237,8 +237,8 @@ pub fn legal_names(engine: &Engine, format: Format) -> (Engine, Vec<Renamed>) {
     }
 
     // Rules need rewriting only when a variable or term name changed.
-    let renaming = var_map.iter().any(|(a, b)| a != b)
-        || term_maps.values().flatten().any(|(a, b)| a != b);
+    let renaming =
+        var_map.iter().any(|(a, b)| a != b) || term_maps.values().flatten().any(|(a, b)| a != b);
     let block_names: Vec<String> = e.rule_blocks().iter().map(|b| b.name.clone()).collect();
     let nonempty: Vec<String> = block_names
         .iter()

@@ -140,7 +140,11 @@ fn every_converter_pair_reads_back_with_the_same_outputs() {
             let written = write(&renamed, first);
             let mut back = load_str(&written, first.0)
                 .unwrap_or_else(|e| panic!("{source} → {}: {e}\n{written}", first.0));
-            close(&outputs(&mut back), &expected, &format!("{source} → {}", first.0));
+            close(
+                &outputs(&mut back),
+                &expected,
+                &format!("{source} → {}", first.0),
+            );
             assert!(every_name(&back).iter().all(|n| is_legal(n, first.0)));
             if source != first.0 && first.0 == Format::Fcl {
                 assert!(
@@ -178,8 +182,12 @@ fn an_fis_term_like_in0_0mf1_is_renamed_for_fcl_and_said_so() {
         shown.contains(&"term of input `service_quality` `in0.0mf1` written as `in0_0mf1`".into()),
         "{shown:?}"
     );
-    assert!(shown.iter().any(|s| s.contains("`very` written as `very_`")));
-    assert!(shown.iter().any(|s| s.contains("`0food` written as `_0food`")));
+    assert!(shown
+        .iter()
+        .any(|s| s.contains("`very` written as `very_`")));
+    assert!(shown
+        .iter()
+        .any(|s| s.contains("`0food` written as `_0food`")));
     // FIS itself holds every one of these names: nothing renamed.
     assert!(legal_names(&e, Format::Fis).1.is_empty());
 }

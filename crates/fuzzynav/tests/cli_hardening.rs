@@ -4,9 +4,9 @@
 //! XML whatever a name holds; converters rename what the target cannot
 //! read; absurd resolutions are refused at once.
 
-mod common;
+/// The binary under test.
+const BIN: &str = env!("CARGO_BIN_EXE_fuzzynav");
 
-use common::BIN;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
@@ -64,7 +64,11 @@ fn absurd_obstacles_are_refused_by_check_plan_draw_and_run() {
     let mut k = 0;
     for table in ["known", "unmapped", "moving"] {
         for shape in shapes {
-            let motion = if table == "moving" { "velocity = [0.1, 0.0]\n" } else { "" };
+            let motion = if table == "moving" {
+                "velocity = [0.1, 0.0]\n"
+            } else {
+                ""
+            };
             let text = format!("{BASE}[[{table}]]\nid = \"wall\"\n{shape}\n{motion}");
             let file = dir.join(format!("s{k}.toml"));
             k += 1;
@@ -80,7 +84,10 @@ fn absurd_obstacles_are_refused_by_check_plan_draw_and_run() {
             ] {
                 refused_with_place(&fuzzynav(&args), &file, 9);
             }
-            assert!(!svg.exists() && !out.exists(), "nothing written for {shape}");
+            assert!(
+                !svg.exists() && !out.exists(),
+                "nothing written for {shape}"
+            );
         }
     }
 }
@@ -101,7 +108,10 @@ fn a_huge_arena_and_a_huge_polygon_are_refused_at_once() {
     let polygon = dir.join("polygon.toml");
     std::fs::write(
         &polygon,
-        format!("{BASE}[[known]]\nid = \"p\"\npolygon = [{}]\n", pts.join(",")),
+        format!(
+            "{BASE}[[known]]\nid = \"p\"\npolygon = [{}]\n",
+            pts.join(",")
+        ),
     )
     .unwrap();
     for (file, line) in [(&arena, 3), (&polygon, 9)] {
@@ -128,7 +138,9 @@ fn figures_are_valid_xml_whatever_the_name_holds() {
     let file = dir.join("ctl\u{1}<&>'\"name.toml");
     std::fs::write(
         &file,
-        format!("{BASE}[[known]]\nid = \"a&b<c>\"\ncircle = {{ center = [2.5, 2.0], radius = 0.3 }}\n"),
+        format!(
+            "{BASE}[[known]]\nid = \"a&b<c>\"\ncircle = {{ center = [2.5, 2.0], radius = 0.3 }}\n"
+        ),
     )
     .unwrap();
     let f = file.to_str().unwrap();
@@ -151,7 +163,11 @@ fn figures_are_valid_xml_whatever_the_name_holds() {
     std::fs::write(&named, format!("name = \"ctl\\u0001name\"\n{BASE}")).unwrap();
     let o = fuzzynav(&["check", named.to_str().unwrap()]);
     refused_with_place(&o, &named, 1);
-    assert!(stderr(&o).contains("control character U+0001"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("control character U+0001"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 const FIS: &str = "[System]
@@ -193,7 +209,12 @@ fn converting_fis_names_to_fcl_renames_with_a_warning() {
     std::fs::write(&fis, FIS).unwrap();
     for target in ["t.fcl", "t.fll", "back.fis"] {
         let out = dir.join(target);
-        let o = fuzzynav(&["fuzzy", "convert", fis.to_str().unwrap(), out.to_str().unwrap()]);
+        let o = fuzzynav(&[
+            "fuzzy",
+            "convert",
+            fis.to_str().unwrap(),
+            out.to_str().unwrap(),
+        ]);
         let err = stderr(&o);
         assert!(o.status.success(), "{target}: {err}");
         assert!(!err.contains("internal error"), "{err}");
@@ -210,7 +231,12 @@ fn converting_fis_names_to_fcl_renames_with_a_warning() {
     let fcl = dir.join("t.fcl");
     for target in ["again.fis", "again.fll"] {
         let out = dir.join(target);
-        let o = fuzzynav(&["fuzzy", "convert", fcl.to_str().unwrap(), out.to_str().unwrap()]);
+        let o = fuzzynav(&[
+            "fuzzy",
+            "convert",
+            fcl.to_str().unwrap(),
+            out.to_str().unwrap(),
+        ]);
         assert!(o.status.success(), "{target}: {}", stderr(&o));
     }
 }
@@ -240,6 +266,7 @@ OutputVariable: y
   term: large Triangle 0 1 2
 RuleBlock: r
   conjunction: Minimum
+  disjunction: Maximum
   implication: Minimum
   rule: if a is lo and b is lo then y is small
   rule: if a is hi or b is hi then y is large
@@ -262,7 +289,10 @@ RuleBlock: r
     ]);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(err.contains("huge.fll:") && err.contains("from 1 to 100000"), "{err}");
+    assert!(
+        err.contains("huge.fll:") && err.contains("from 1 to 100000"),
+        "{err}"
+    );
     assert!(t0.elapsed() < Duration::from_secs(10));
 
     // The largest accepted resolution with many surface samples: refused
@@ -287,4 +317,19 @@ RuleBlock: r
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("lower --samples"), "{err}");
     assert!(t0.elapsed() < Duration::from_secs(10));
+}
+
+#[test]
+fn a_time_limit_of_more_than_a_day_is_refused() {
+    let o = fuzzynav(&[
+        "run",
+        "--quiet",
+        "--max-time",
+        "1e9",
+        "--out",
+        "/nonexistent/never",
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("more than a day"), "{err}");
 }

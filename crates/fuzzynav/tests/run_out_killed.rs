@@ -4,11 +4,11 @@
 //! Now every file is the old run's or the new run's, whole, and a summary
 //! means a complete run: with the new summary every file is new, with the
 //! old one every file is old. `FUZZYNAV_KILL_TRIALS` sets the number of
-//! trials (default 16); the outcomes are printed (`--nocapture`).
+//! trials (default 40); the outcomes are printed (`--nocapture`).
 
-mod common;
+/// The binary under test.
+const BIN: &str = env!("CARGO_BIN_EXE_fuzzynav");
 
-use common::BIN;
 use rand::{Rng, SeedableRng};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -28,7 +28,10 @@ fn run_into(dir: &Path, max_time: Option<&str>) -> Command {
 }
 
 fn contents(dir: &Path) -> BTreeMap<&'static str, Option<Vec<u8>>> {
-    FILES.iter().map(|f| (*f, std::fs::read(dir.join(f)).ok())).collect()
+    FILES
+        .iter()
+        .map(|f| (*f, std::fs::read(dir.join(f)).ok()))
+        .collect()
 }
 
 #[test]
@@ -36,7 +39,7 @@ fn a_killed_run_leaves_the_old_run_or_the_new_one_file_by_file() {
     let trials: usize = std::env::var("FUZZYNAV_KILL_TRIALS")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(16);
+        .unwrap_or(40);
     let root = std::env::temp_dir().join(format!("fuzzynav-killed-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&root);
     let old_dir = root.join("old");
@@ -49,7 +52,10 @@ fn a_killed_run_leaves_the_old_run_or_the_new_one_file_by_file() {
     let old = contents(&old_dir);
     let new = contents(&new_dir);
     for f in FILES {
-        assert!(old[f].is_some() && new[f].is_some(), "{f} written by both runs");
+        assert!(
+            old[f].is_some() && new[f].is_some(),
+            "{f} written by both runs"
+        );
         assert_ne!(old[f], new[f], "{f}: the two runs must differ");
     }
 
@@ -64,7 +70,7 @@ fn a_killed_run_leaves_the_old_run_or_the_new_one_file_by_file() {
         }
         let mut child = run_into(&dir, None).spawn().unwrap();
         // Most kills fall late, where the files are written.
-        let at = full.mul_f64(rng.gen_range(0.6..1.1));
+        let at = full.mul_f64(rng.gen_range(0.5..1.5));
         let waited = Instant::now();
         while waited.elapsed() < at {
             if child.try_wait().unwrap().is_some() {
@@ -80,15 +86,24 @@ fn a_killed_run_leaves_the_old_run_or_the_new_one_file_by_file() {
                 None => f == "summary.json",
                 Some(b) => Some(b) == old[f].as_ref() || Some(b) == new[f].as_ref(),
             };
-            assert!(ok, "trial {trial}: {f} is neither the old nor the new run's (or missing)");
+            assert!(
+                ok,
+                "trial {trial}: {f} is neither the old nor the new run's (or missing)"
+            );
         }
         let outcome = match &now["summary.json"] {
             Some(s) if Some(s) == new["summary.json"].as_ref() => {
-                assert!(FILES.iter().all(|f| now[f] == new[f]), "trial {trial}: new summary, old files");
+                assert!(
+                    FILES.iter().all(|f| now[f] == new[f]),
+                    "trial {trial}: new summary, old files"
+                );
                 "new run"
             }
             Some(_) => {
-                assert!(FILES.iter().all(|f| now[f] == old[f]), "trial {trial}: old summary, new files");
+                assert!(
+                    FILES.iter().all(|f| now[f] == old[f]),
+                    "trial {trial}: old summary, new files"
+                );
                 "old run"
             }
             None => "unfinished (no summary)",
@@ -96,7 +111,13 @@ fn a_killed_run_leaves_the_old_run_or_the_new_one_file_by_file() {
         *outcomes.entry(outcome).or_default() += 1;
         strays += std::fs::read_dir(&dir)
             .unwrap()
-            .filter(|e| e.as_ref().unwrap().file_name().to_string_lossy().contains(".tmp-"))
+            .filter(|e| {
+                e.as_ref()
+                    .unwrap()
+                    .file_name()
+                    .to_string_lossy()
+                    .contains(".tmp-")
+            })
             .count();
     }
     eprintln!(

@@ -320,27 +320,15 @@ impl Mission {
         Ok(self.rows.last())
     }
 
-    /// Keep `row` in the bounded record: every `stride`-th cycle and the
-    /// last one (a row kept only for being last is replaced by the next).
+    /// Keep `row` in the bounded record ([`record_bounded`]).
     fn record(&mut self, row: TrajectoryRow) {
-        let on_stride = |cycle: u64, stride: u64| cycle % stride == 0;
-        if let Some(last) = self.rows.last() {
-            if self.rows.len() > 1 && !on_stride(last.report.cycle, self.stride) {
-                self.rows.pop();
-            }
-        }
-        self.rows.push(row);
-        if self.rows.len() >= MAX_RECORDED_ROWS {
-            self.stride *= 2;
-            let stride = self.stride;
-            let last = self.rows.len() - 1;
-            let mut i = 0;
-            self.rows.retain(|r| {
-                let keep = i == 0 || i == last || on_stride(r.report.cycle, stride);
-                i += 1;
-                keep
-            });
-        }
+        record_bounded(
+            &mut self.rows,
+            &mut self.stride,
+            row,
+            MAX_RECORDED_ROWS,
+            |r| r.report.cycle,
+        );
     }
 
     /// Beyond the thesis: build a sonar local map as the robot drives and
@@ -495,5 +483,72 @@ impl Mission {
             controllers: self.navigator.pilot().source().to_string(),
             seed: self.seed,
         }
+    }
+}
+
+/// Push `row` onto `rows`, keeping at most `cap` of them: every
+/// `stride`-th cycle and the latest (a row kept only for being the latest
+/// is replaced by the next). On reaching `cap` the stride doubles and the
+/// rows off it are dropped, the first and the latest always kept. With
+/// fewer than `cap` cycles every row is kept, as before the cap.
+fn record_bounded<T>(
+    rows: &mut Vec<T>,
+    stride: &mut u64,
+    row: T,
+    cap: usize,
+    cycle: impl Fn(&T) -> u64,
+) {
+    let on_stride = |c: u64, s: u64| c % s == 0;
+    if rows.len() > 1 && rows.last().is_some_and(|l| !on_stride(cycle(l), *stride)) {
+        rows.pop();
+    }
+    rows.push(row);
+    if rows.len() >= cap.max(3) {
+        *stride *= 2;
+        let last = rows.len() - 1;
+        let mut i = 0;
+        rows.retain(|r| {
+            let keep = i == 0 || i == last || on_stride(cycle(r), *stride);
+            i += 1;
+            keep
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_record_stays_bounded_and_keeps_the_whole_run_coarser() {
+        let (mut rows, mut stride) = (Vec::new(), 1);
+        for c in 0..10_000u64 {
+            record_bounded(&mut rows, &mut stride, c, 64, |&c| c);
+            assert!(rows.len() < 64, "{} rows at cycle {c}", rows.len());
+            assert_eq!(rows[0], 0);
+            assert_eq!(*rows.last().unwrap(), c);
+            assert!(rows.windows(2).all(|w| w[0] < w[1]));
+        }
+        assert_eq!(stride, 256);
+        // Evenly spread: every kept row but the last on the stride.
+        assert!(rows[..rows.len() - 1].iter().all(|c| c % stride == 0));
+        // Below the cap nothing is dropped.
+        let (mut few, mut s) = (Vec::new(), 1);
+        for c in 0..63u64 {
+            record_bounded(&mut few, &mut s, c, 64, |&c| c);
+        }
+        assert_eq!(few, (0..63).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn the_default_time_limit_is_capped() {
+        // Issue #15 item 11: a 1.27e9 m path gave a limit of 3.6e10 s.
+        assert_eq!(default_time_limit(1.27e9), MAX_DEFAULT_TIME_LIMIT_S);
+        assert_eq!(default_time_limit(0.0), 120.0);
+        let ordinary = default_time_limit(10.0);
+        assert!(
+            (ordinary - (120.0 + 80.0 / 0.28)).abs() < 1e-9,
+            "{ordinary}"
+        );
     }
 }

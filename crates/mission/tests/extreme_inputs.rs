@@ -64,14 +64,14 @@ fn shape() -> impl Strategy<Value = String> {
                 .collect();
             format!("polygon = [{}]", pts.join(", "))
         });
-    let circle = (coordinate(), coordinate(), length()).prop_map(|(x, y, r)| {
-        format!("circle = {{ center = [{x:?}, {y:?}], radius = {r:?} }}")
-    });
-    let rectangle = (coordinate(), coordinate(), length(), length(), angle()).prop_map(
-        |(x, y, w, h, a)| {
-            format!("rectangle = {{ center = [{x:?}, {y:?}], size = [{w:?}, {h:?}], angle = {a:?} }}")
-        },
-    );
+    let circle = (coordinate(), coordinate(), length())
+        .prop_map(|(x, y, r)| format!("circle = {{ center = [{x:?}, {y:?}], radius = {r:?} }}"));
+    let rectangle =
+        (coordinate(), coordinate(), length(), length(), angle()).prop_map(|(x, y, w, h, a)| {
+            format!(
+                "rectangle = {{ center = [{x:?}, {y:?}], size = [{w:?}, {h:?}], angle = {a:?} }}"
+            )
+        });
     // Huge but within the limits, reaching into the arena from outside:
     // valid, and the hardest for the clipper and the planners.
     let huge = prop_oneof![
@@ -95,12 +95,20 @@ fn shape() -> impl Strategy<Value = String> {
 fn motion() -> impl Strategy<Value = String> {
     prop_oneof![
         (length(), -1.0..1.0f64).prop_map(|(v, d)| format!("velocity = [{:?}, {:?}]", v * d, v)),
-        (coordinate(), coordinate(), length())
-            .prop_map(|(x, y, s)| format!("waypoints = [[{x:?}, {y:?}]]\nspeed = {s:?}\nrepeat = \"reverse\"")),
+        (coordinate(), coordinate(), length()).prop_map(|(x, y, s)| format!(
+            "waypoints = [[{x:?}, {y:?}]]\nspeed = {s:?}\nrepeat = \"reverse\""
+        )),
     ]
 }
 
-const PLANNERS: [&str; 6] = ["warren", "visibility", "grid", "theta", "potential", "quadtree"];
+const PLANNERS: [&str; 6] = [
+    "warren",
+    "visibility",
+    "grid",
+    "theta",
+    "potential",
+    "quadtree",
+];
 
 /// A whole scenario: arena, start and goal near opposite corners, up to
 /// two obstacles per table, a planner with extreme settings.
@@ -167,6 +175,12 @@ fn extreme_but_finite_scenarios_never_panic_anywhere_in_the_pipeline() {
         panic!("{e}");
     }
     // The generator must reach every stage, or the test proves little.
-    assert!(counts.get(&Reached::Refused).copied().unwrap_or(0) > 0, "{counts:?}");
-    assert!(counts.get(&Reached::Simulated).copied().unwrap_or(0) > 0, "{counts:?}");
+    assert!(
+        counts.get(&Reached::Refused).copied().unwrap_or(0) > 0,
+        "{counts:?}"
+    );
+    assert!(
+        counts.get(&Reached::Simulated).copied().unwrap_or(0) > 0,
+        "{counts:?}"
+    );
 }

@@ -14,8 +14,24 @@ use std::collections::BTreeMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const EXTREMES: &[&str] = &[
-    "1e308", "-1e308", "1e300", "1e-300", "5e-324", "1e10", "-1e10", "10000", "10000.001",
-    "-10000", "1000.0001", "0.001", "0.0009999", "0", "-0.0", "1e9", "4294967297", "360.0001",
+    "1e308",
+    "-1e308",
+    "1e300",
+    "1e-300",
+    "5e-324",
+    "1e10",
+    "-1e10",
+    "10000",
+    "10000.001",
+    "-10000",
+    "1000.0001",
+    "0.001",
+    "0.0009999",
+    "0",
+    "-0.0",
+    "1e9",
+    "4294967297",
+    "360.0001",
 ];
 
 fn corpus() -> Vec<String> {
@@ -26,7 +42,10 @@ fn corpus() -> Vec<String> {
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
         .collect();
     files.sort();
-    files.iter().map(|p| std::fs::read_to_string(p).unwrap()).collect()
+    files
+        .iter()
+        .map(|p| std::fs::read_to_string(p).unwrap())
+        .collect()
 }
 
 /// Byte ranges of the numbers in `text` (a digit run with sign, dot and
@@ -81,7 +100,10 @@ fn mutate(text: &str, rng: &mut ChaCha8Rng) -> String {
             4 => {
                 if let Some(q) = t.find("id = \"").or_else(|| t.find("name = \"")) {
                     let at = t[q..].find('"').unwrap() + q + 1;
-                    t.insert_str(at, ["\\u0001", "\\u001b", "\\u007f", "<&>"][rng.gen_range(0..4)]);
+                    t.insert_str(
+                        at,
+                        ["\\u0001", "\\u001b", "\\u007f", "<&>"][rng.gen_range(0..4)],
+                    );
                 }
             }
             _ => {
