@@ -260,17 +260,19 @@ fn huge_numbers_in_a_valid_scenario_are_written_compactly() {
         base.replace("width = 9.0", "width = 1e300"),
     )
     .unwrap();
-    let out = Command::new(BIN)
-        .args(["check", "huge.toml"])
-        .current_dir(&d)
-        .output()
-        .unwrap();
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(out.status.success(), "{stdout}");
-    assert!(stdout.contains("arena     1e300 × 6 m"), "{stdout}");
-    let e = fails(&d, &["draw", "huge.toml", "--out", "h.svg", "--scale", "1"]);
-    assert!(e.contains("the 1e300 × 6 m arena 1e300 px wide"), "{e}");
-    assert!(e.len() < 200, "{e}");
+    // A 1e300 m arena is beyond the limits (issue #15; docs/scenario.md,
+    // "Limits"): refused, the number written as typed.
+    for args in [
+        &["check", "huge.toml"][..],
+        &["draw", "huge.toml", "--out", "h.svg", "--scale", "1"],
+    ] {
+        let e = fails(&d, args);
+        assert!(
+            e.contains("arena.width: arena width 1e300 m is out of range"),
+            "{e}"
+        );
+        assert!(e.len() < 250, "{e}");
+    }
 }
 
 #[test]

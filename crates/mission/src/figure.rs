@@ -102,8 +102,10 @@ mod tests {
 
     #[test]
     fn a_huge_arena_gives_a_figure_of_ordinary_size() {
-        // At the old fixed 80 px/m this was 160,000 px wide with 4,002 lines.
-        let svg = run_in(2000.0, 1500.0);
+        // At the old fixed 80 px/m a 2000 m arena was 160,000 px wide with
+        // 4,002 lines; the largest arena that validates now is 1000 m.
+        let side = fuzzynav_world::limits::MAX_ARENA_SIDE;
+        let svg = run_in(side, 0.75 * side);
         let (w, h) = root_size(&svg);
         assert!(w <= 4500.0 && h <= 4500.0, "{w} × {h} px");
         assert!(

@@ -39,6 +39,16 @@ impl Budget {
         Budget::new(usize::MAX, None)
     }
 
+    /// Fail if the time limit (if any) has passed. For work that is not
+    /// counted in iterations, such as rasterising a large configuration
+    /// space, so that it too stops at the limit instead of running past it.
+    pub fn check_time(&self) -> Result<(), BudgetExceeded> {
+        match self.time_limit {
+            Some(limit) if self.started.elapsed() > limit => Err(BudgetExceeded::Time(limit)),
+            _ => Ok(()),
+        }
+    }
+
     /// Fail if `iterations` passes the limit, or (checked every 64 calls)
     /// the time is up.
     #[inline]

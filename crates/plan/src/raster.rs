@@ -28,6 +28,19 @@ impl Raster {
     /// Rasterise `space`; fails on a non-positive resolution or one giving
     /// more than 16 million cells.
     pub fn new(space: &PlanSpace, resolution: f64) -> Result<Raster, PlanError> {
+        Raster::new_within(space, resolution, &Budget::unlimited(), "grid")
+    }
+
+    /// [`Raster::new`], stopping with [`PlanError::Budget`] (for
+    /// `planner`) once `budget`'s time is up: a large arena with
+    /// thousand-vertex obstacles can take longer to rasterise than the
+    /// whole planning call may (issue #15).
+    pub fn new_within(
+        space: &PlanSpace,
+        resolution: f64,
+        budget: &Budget,
+        planner: &'static str,
+    ) -> Result<Raster, PlanError> {
         let b = space.bounds();
         if !(resolution > 0.0 && resolution.is_finite()) {
             return Err(PlanError::BadParameter(format!(
@@ -52,6 +65,9 @@ impl Raster {
             let x1 = (((bb.max.x - origin.x) / resolution).ceil().max(0.0) as u32).min(w);
             let y1 = (((bb.max.y - origin.y) / resolution).ceil().max(0.0) as u32).min(h);
             for y in y0..y1 {
+                budget
+                    .check_time()
+                    .map_err(|source| PlanError::Budget { planner, source })?;
                 for x in x0..x1 {
                     let c = origin
                         + Vec2::new((x as f64 + 0.5) * resolution, (y as f64 + 0.5) * resolution);
@@ -155,7 +171,7 @@ impl Planner for GridPlanner {
         if space.is_segment_free(start, goal) {
             return Ok(vec![start, goal]);
         }
-        let raster = Raster::new(space, self.resolution)?;
+        let raster = Raster::new_within(space, self.resolution, budget, self.name())?;
         let no_cell = |what: &str| PlanError::NoPath {
             planner: self.name(),
             proof: format!(

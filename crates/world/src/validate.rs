@@ -270,13 +270,15 @@ impl Validator<'_, '_> {
     fn counts(&mut self, raw: &RawScenario) -> usize {
         let obstacles = raw.known.len() + raw.unmapped.len() + raw.moving.len();
         if obstacles > MAX_OBSTACLES {
-            let table = if raw.known.len() > MAX_OBSTACLES {
-                "known"
-            } else {
-                ""
+            // Point at the first obstacle past the limit.
+            let (k, u) = (raw.known.len(), raw.unmapped.len());
+            let at = match MAX_OBSTACLES {
+                n if n < k => format!("known[{n}]"),
+                n if n < k + u => format!("unmapped[{}]", n - k),
+                n => format!("moving[{}]", n - k - u),
             };
             self.problem(
-                table,
+                &at,
                 format!(
                     "{obstacles} obstacles (known, unmapped and moving); at most {MAX_OBSTACLES}"
                 ),

@@ -250,6 +250,13 @@ fn too_many_vertices_or_obstacles_in_all_are_refused() {
     }
     let err = load(&text).expect_err("too many obstacles").to_string();
     assert!(err.contains(&format!("at most {MAX_OBSTACLES}")), "{err}");
+    assert!(
+        err.contains(&format!(
+            "unmapped[{MAX_OBSTACLES}]: {} obstacles",
+            MAX_OBSTACLES + 1
+        )),
+        "{err}"
+    );
 }
 
 #[test]
