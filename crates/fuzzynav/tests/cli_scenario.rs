@@ -185,15 +185,21 @@ fn an_unreadable_file_says_why_once() {
 fn a_huge_arena_draws_a_bounded_figure_quickly() {
     let d = scratch("huge");
     let text = std::fs::read_to_string(example()).unwrap();
+    // The largest arena that validates (docs/scenario.md, "Limits").
+    let f = d.join("huge.toml");
+    std::fs::write(&f, text.replace("width = 8.0", "width = 1000")).unwrap();
+    let out = d.join("huge.svg");
+    let (ok, _, err) = run(bin().arg("draw").arg(&f).arg("--out").arg(&out));
+    assert!(ok, "{err}");
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(svg.len() < 1_000_000, "{} bytes", svg.len());
+    // Once these drew 10¹² grid lines (hours and gigabytes); now they are
+    // beyond the arena limit and refused, with the place (issue #15).
     for width in ["1e12", "1e300"] {
-        let f = d.join("huge.toml");
         std::fs::write(&f, text.replace("width = 8.0", &format!("width = {width}"))).unwrap();
-        let out = d.join("huge.svg");
         let (ok, _, err) = run(bin().arg("draw").arg(&f).arg("--out").arg(&out));
-        assert!(ok, "{err}");
-        // Once this drew 10¹² grid lines (hours and gigabytes).
-        let svg = std::fs::read_to_string(&out).unwrap();
-        assert!(svg.len() < 1_000_000, "{width}: {} bytes", svg.len());
+        assert!(!ok);
+        assert!(err.contains("arena.width: arena width") && err.contains("out of range"), "{err}");
     }
     // An explicit scale that would make a gigapixel figure is refused first.
     let out = d.join("big.png");

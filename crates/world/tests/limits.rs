@@ -191,9 +191,10 @@ fn values_at_the_limits_are_accepted() {
 
 #[test]
 fn huge_polygons_are_refused_quickly_by_count() {
-    // Issue #15 item 11: a 10⁶-vertex polygon kept `check` busy past 60 s
-    // (1.8 GB); a 10⁵-vertex star as a known obstacle past 60 s (3.1 GB).
-    for n in [1_000_000usize, 100_000, MAX_POLYGON_VERTICES + 1] {
+    // Issue #15 item 11: a 10⁵-vertex star as a known obstacle kept
+    // `check` busy past 60 s (3.1 GB).
+    // (The 10⁶-vertex file, slow only to parse, is in the CLI test.)
+    for n in [100_000usize, MAX_POLYGON_VERTICES + 1] {
         let pts: Vec<String> = (0..n)
             .map(|i| {
                 let a = i as f64 / n as f64 * std::f64::consts::TAU;
