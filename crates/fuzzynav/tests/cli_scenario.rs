@@ -199,7 +199,10 @@ fn a_huge_arena_draws_a_bounded_figure_quickly() {
         std::fs::write(&f, text.replace("width = 8.0", &format!("width = {width}"))).unwrap();
         let (ok, _, err) = run(bin().arg("draw").arg(&f).arg("--out").arg(&out));
         assert!(!ok);
-        assert!(err.contains("arena.width: arena width") && err.contains("out of range"), "{err}");
+        assert!(
+            err.contains("arena.width: arena width") && err.contains("out of range"),
+            "{err}"
+        );
     }
     // An explicit scale that would make a gigapixel figure is refused first.
     let out = d.join("big.png");
