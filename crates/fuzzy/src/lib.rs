@@ -142,6 +142,7 @@ pub use variable::{InputVariable, NamedTerm, OutputVariable};
 pub mod fcl;
 pub mod fis;
 mod interchange;
+pub mod names;
 pub mod syntax;
 
 pub use interchange::{

@@ -65,10 +65,27 @@ impl Default for MissionOptions {
 }
 
 /// Time limit for a path: generous enough for detours round unmapped
-/// obstacles, short enough that a lost robot does not run forever.
+/// obstacles, short enough that a lost robot does not run forever — and
+/// never more than [`MAX_DEFAULT_TIME_LIMIT_S`], so that a huge arena
+/// cannot make a run go on for days.
 pub fn default_time_limit(path_length_m: f64) -> f64 {
-    (120.0 + 8.0 * path_length_m / fuzzynav_hal::constants::MAX_SPEED).max(120.0)
+    (120.0 + 8.0 * path_length_m / fuzzynav_hal::constants::MAX_SPEED)
+        .clamp(120.0, MAX_DEFAULT_TIME_LIMIT_S)
 }
+
+/// Longest default time limit, simulated seconds: two hours, in which the
+/// Tag robot drives 2 km, more than the longest path a 1000 m arena
+/// (`fuzzynav_world::limits::MAX_ARENA_SIDE`) holds without detours.
+pub const MAX_DEFAULT_TIME_LIMIT_S: f64 = 7200.0;
+
+/// Longest time limit a caller may ask for, simulated seconds (a day).
+pub const MAX_TIME_LIMIT_S: f64 = 86_400.0;
+
+/// Most rows a mission keeps in memory. Past it every other row is
+/// dropped and only every second cycle (then fourth …) is recorded, so a
+/// long run keeps its whole trail at a coarser step in bounded memory;
+/// the first and the last cycle are always kept.
+pub const MAX_RECORDED_ROWS: usize = 50_000;
 
 /// A mission in progress.
 pub struct Mission {
@@ -84,6 +101,9 @@ pub struct Mission {
     seed: u64,
     time_limit: f64,
     rows: Vec<TrajectoryRow>,
+    /// Record every `stride`-th cycle (doubles each time the rows reach
+    /// [`MAX_RECORDED_ROWS`]).
+    stride: u64,
     outcome: Outcome,
     // Running statistics (kept even when rows are not recorded).
     cycles: u64,
@@ -146,6 +166,11 @@ impl Mission {
         if !(time_limit.is_finite() && time_limit > 0.0) {
             bail!("the time limit must be a positive number of seconds, got {time_limit}");
         }
+        if time_limit > MAX_TIME_LIMIT_S {
+            bail!(
+                "the time limit {time_limit} s is more than a day of simulated time (at most {MAX_TIME_LIMIT_S} s)"
+            );
+        }
         let truth = sim.true_pose();
         let replan = options.replan && options.guard;
         let mut mission = Mission {
@@ -161,6 +186,7 @@ impl Mission {
             seed,
             time_limit,
             rows: Vec::new(),
+            stride: 1,
             outcome: Outcome::Running,
             cycles: 0,
             avoiding_cycles: 0,
@@ -286,13 +312,23 @@ impl Mission {
             collisions: self.sim.collisions().len(),
         };
         if self.options.record {
-            self.rows.push(row);
-            Ok(self.rows.last())
+            self.record(row);
         } else {
             self.rows.clear();
             self.rows.push(row);
-            Ok(self.rows.last())
         }
+        Ok(self.rows.last())
+    }
+
+    /// Keep `row` in the bounded record ([`record_bounded`]).
+    fn record(&mut self, row: TrajectoryRow) {
+        record_bounded(
+            &mut self.rows,
+            &mut self.stride,
+            row,
+            MAX_RECORDED_ROWS,
+            |r| r.report.cycle,
+        );
     }
 
     /// Beyond the thesis: build a sonar local map as the robot drives and
@@ -447,5 +483,72 @@ impl Mission {
             controllers: self.navigator.pilot().source().to_string(),
             seed: self.seed,
         }
+    }
+}
+
+/// Push `row` onto `rows`, keeping at most `cap` of them: every
+/// `stride`-th cycle and the latest (a row kept only for being the latest
+/// is replaced by the next). On reaching `cap` the stride doubles and the
+/// rows off it are dropped, the first and the latest always kept. With
+/// fewer than `cap` cycles every row is kept, as before the cap.
+fn record_bounded<T>(
+    rows: &mut Vec<T>,
+    stride: &mut u64,
+    row: T,
+    cap: usize,
+    cycle: impl Fn(&T) -> u64,
+) {
+    let on_stride = |c: u64, s: u64| c % s == 0;
+    if rows.len() > 1 && rows.last().is_some_and(|l| !on_stride(cycle(l), *stride)) {
+        rows.pop();
+    }
+    rows.push(row);
+    if rows.len() >= cap.max(3) {
+        *stride *= 2;
+        let last = rows.len() - 1;
+        let mut i = 0;
+        rows.retain(|r| {
+            let keep = i == 0 || i == last || on_stride(cycle(r), *stride);
+            i += 1;
+            keep
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_record_stays_bounded_and_keeps_the_whole_run_coarser() {
+        let (mut rows, mut stride) = (Vec::new(), 1);
+        for c in 0..10_000u64 {
+            record_bounded(&mut rows, &mut stride, c, 64, |&c| c);
+            assert!(rows.len() < 64, "{} rows at cycle {c}", rows.len());
+            assert_eq!(rows[0], 0);
+            assert_eq!(*rows.last().unwrap(), c);
+            assert!(rows.windows(2).all(|w| w[0] < w[1]));
+        }
+        assert_eq!(stride, 256);
+        // Evenly spread: every kept row but the last on the stride.
+        assert!(rows[..rows.len() - 1].iter().all(|c| c % stride == 0));
+        // Below the cap nothing is dropped.
+        let (mut few, mut s) = (Vec::new(), 1);
+        for c in 0..63u64 {
+            record_bounded(&mut few, &mut s, c, 64, |&c| c);
+        }
+        assert_eq!(few, (0..63).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn the_default_time_limit_is_capped() {
+        // Issue #15 item 11: a 1.27e9 m path gave a limit of 3.6e10 s.
+        assert_eq!(default_time_limit(1.27e9), MAX_DEFAULT_TIME_LIMIT_S);
+        assert_eq!(default_time_limit(0.0), 120.0);
+        let ordinary = default_time_limit(10.0);
+        assert!(
+            (ordinary - (120.0 + 80.0 / 0.28)).abs() < 1e-9,
+            "{ordinary}"
+        );
     }
 }
