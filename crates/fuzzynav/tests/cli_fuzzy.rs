@@ -213,7 +213,9 @@ fn convert_round_trip_keeps_the_outputs() {
         (fcl.clone(), &fis),
         (fis.clone(), &fll),
     ] {
-        let out = fuzzynav(&["fuzzy", "convert", path(&from), path(to)]);
+        // Lossless through fuzzynav's own extensions (the FIS `Resolution`
+        // key keeps the sampled centroid).
+        let out = fuzzynav(&["fuzzy", "convert", "--extensions", path(&from), path(to)]);
         assert!(out.status.success(), "{}", text(&out.stderr));
         assert!(to.is_file());
     }
