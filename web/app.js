@@ -461,7 +461,7 @@
   $("plan").addEventListener("click", () => { clearError(); send({ type: "plan", scene: currentScene() }); });
   $("run").addEventListener("click", () => {
     clearError();
-    send({ type: "run", scene: currentScene(), speed: Number($("speed").value) });
+    send({ type: "run", scene: currentScene(), speed: Number($("speed").value), profile: $("profile").value });
   });
   $("stop").addEventListener("click", () => send({ type: "stop" }));
   $("export-run").addEventListener("click", () => {
@@ -505,6 +505,7 @@
     const r = state.run;
     const f = r.frames.length ? r.frames[r.frames.length - 1] : null;
     $("run").disabled = r.running;
+    $("profile").disabled = r.running;
     $("stop").disabled = !r.running;
     $("plan").disabled = r.running;
     $("export-run").disabled = !r.frames.length;

@@ -37,6 +37,9 @@ enum Command {
     Campaign(cmd::campaign::CampaignArgs),
     /// Run the thesis experiments (figs. 23–32) and write their figures.
     Figures(cmd::figures::FiguresArgs),
+    /// The thesis experiments with both profiles over many seeds: the
+    /// reproduction table of docs/pilot.md.
+    Reproduce(cmd::figures::ReproduceArgs),
     /// The robot side: a daemon that takes paths over the link.
     Robot(cmd::robot::RobotArgs),
     /// The PC side: plan, download to a robot, track it.
@@ -101,6 +104,7 @@ fn main() {
         Command::Run(a) => cmd::run::run(a),
         Command::Campaign(a) => cmd::campaign::run(a),
         Command::Figures(a) => cmd::figures::run(a),
+        Command::Reproduce(a) => cmd::figures::reproduce(a),
         Command::Robot(a) => cmd::robot::run(a),
         Command::Pc(a) => cmd::pc::run(a),
         Command::Gui(a) => cmd::gui::run(a),

@@ -48,6 +48,16 @@ pub trait Backend: Send + Sync {
     /// Plan and set up a robot to drive the path; returns the path it
     /// will drive.
     fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String>;
+    /// As [`Backend::start`], driven by `profile` (`None`: the scene's own,
+    /// default fuzzynav). A backend with one system ignores it.
+    fn start_as(
+        &self,
+        scene: &Scene,
+        profile: Option<fuzzynav_nav::Profile>,
+    ) -> Result<(PlanMsg, Box<dyn Drive>), String> {
+        let _ = profile;
+        self.start(scene)
+    }
     /// Read scenario TOML into a scene (it becomes the base for the parts
     /// of a scenario the page does not edit).
     fn import_toml(&self, name: &str, text: &str) -> Result<Scene, String>;

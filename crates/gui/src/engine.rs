@@ -150,7 +150,16 @@ impl Backend for Engine {
         plan_scenario(&self.scenario(scene)?)
     }
     fn start(&self, scene: &Scene) -> Result<(PlanMsg, Box<dyn Drive>), String> {
-        let s = self.scenario(scene)?;
+        self.start_as(scene, None)
+    }
+    fn start_as(
+        &self,
+        scene: &Scene,
+        profile: Option<fuzzynav_nav::Profile>,
+    ) -> Result<(PlanMsg, Box<dyn Drive>), String> {
+        // The profile's planner settings; the mission (or the robot's
+        // daemon) applies the rest.
+        let s = fuzzynav_mission::with_profile(&self.scenario(scene)?, profile);
         let t0 = Instant::now();
         if let Some(addr) = &self.robot {
             // The PC plans; the robot gets the known map and the path.

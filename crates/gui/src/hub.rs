@@ -114,10 +114,21 @@ impl Hub {
     /// Plan, then start driving on a background thread. Fails (changing
     /// nothing) when a run is already going or planning fails.
     pub fn start(self: &Arc<Self>, scene: Scene, speed: f64) -> Result<(), String> {
+        self.start_as(scene, speed, None)
+    }
+
+    /// As [`Hub::start`], driven by `profile` (the page's profile select;
+    /// `None`: the scene's own).
+    pub fn start_as(
+        self: &Arc<Self>,
+        scene: Scene,
+        speed: f64,
+        profile: Option<fuzzynav_nav::Profile>,
+    ) -> Result<(), String> {
         if self.lock().run.running {
             return Err("the robot is already running: stop it first".into());
         }
-        let (plan, drive) = self.backend.start(&scene)?;
+        let (plan, drive) = self.backend.start_as(&scene, profile)?;
         let speed = if drive.realtime() { 1.0 } else { speed };
         let stop = Arc::new(AtomicBool::new(false));
         {

@@ -14,43 +14,57 @@ use super::protocol::{Frame, PodMsg, PoseMsg, RunSummary};
 use fuzzynav_geom::{Shape, Vec2};
 use fuzzynav_link::transport::tcp::TcpTransport;
 use fuzzynav_link::{
-    ArqConfig, Client, MapObject, Message, Mode as WireMode, ObjectKind, Sensors, Version,
-    WirePoint,
+    ArqConfig, Client, MapObject, Message, Mode as WireMode, ObjectKind, Rounding, Sensors,
+    Version, WirePoint,
 };
 use fuzzynav_world::Scenario;
 use std::time::Instant;
 
-fn dm(v: f64) -> i16 {
-    (v * 10.0).round().clamp(i16::MIN as f64, i16::MAX as f64) as i16
+/// A point as the link carries it: the link's one conversion, with the
+/// profile's rounding (the thesis's truncation, or to the nearest dm).
+fn wire(p: Vec2, rounding: Rounding, what: &str) -> Result<WirePoint, String> {
+    fuzzynav_link::decimetres::wire_point([p.x, p.y], rounding, what).map_err(|e| e.to_string())
 }
 
-fn wire(p: Vec2) -> WirePoint {
-    WirePoint::new(dm(p.x), dm(p.y))
+fn rounding(s: &Scenario) -> Rounding {
+    fuzzynav_nav::ProfileSettings::of(s.navigator.profile).path_rounding
 }
 
 /// The scenario's known obstacles as the map message carries them.
-pub fn map_objects(s: &Scenario) -> Vec<MapObject> {
+pub fn map_objects(s: &Scenario) -> Result<Vec<MapObject>, String> {
+    let r = rounding(s);
+    let wire = |p: Vec2| wire(p, r, "a known obstacle's point");
     s.known
         .iter()
-        .map(|o| match &o.shape {
-            Shape::Circle(c) => MapObject {
-                kind: ObjectKind::Circle,
-                // Eight perimeter points and the first again (put_circle_on_pkt).
-                points: (0..=8)
-                    .map(|i| {
-                        let a = std::f64::consts::TAU * (i % 8) as f64 / 8.0;
-                        wire(c.center + Vec2::new(a.cos(), a.sin()) * c.radius)
-                    })
-                    .collect(),
-            },
-            Shape::Polygon(p) => MapObject {
-                kind: ObjectKind::Polygon,
-                points: p.vertices().iter().map(|v| wire(*v)).collect(),
-            },
-            Shape::Rect(r) => MapObject {
-                kind: ObjectKind::Polygon,
-                points: r.corners().iter().map(|v| wire(*v)).collect(),
-            },
+        .map(|o| {
+            Ok(match &o.shape {
+                Shape::Circle(c) => MapObject {
+                    kind: ObjectKind::Circle,
+                    // Eight perimeter points and the first again (put_circle_on_pkt).
+                    points: (0..=8)
+                        .map(|i| {
+                            let a = std::f64::consts::TAU * (i % 8) as f64 / 8.0;
+                            wire(c.center + Vec2::new(a.cos(), a.sin()) * c.radius)
+                        })
+                        .collect::<Result<_, String>>()?,
+                },
+                Shape::Polygon(p) => MapObject {
+                    kind: ObjectKind::Polygon,
+                    points: p
+                        .vertices()
+                        .iter()
+                        .map(|v| wire(*v))
+                        .collect::<Result<_, String>>()?,
+                },
+                Shape::Rect(r) => MapObject {
+                    kind: ObjectKind::Polygon,
+                    points: r
+                        .corners()
+                        .iter()
+                        .map(|v| wire(*v))
+                        .collect::<Result<_, String>>()?,
+                },
+            })
         })
         .collect()
 }
@@ -78,9 +92,10 @@ impl LinkDrive {
             .map_err(|e| format!("cannot reach the robot at {addr}: {e}"))?;
         let mut client = Client::new(transport, ArqConfig::tcp(Version::V2));
         client
-            .download_map(&map_objects(s))
+            .download_map(&map_objects(s)?)
             .map_err(|e| format!("robot {addr}: map download failed: {e}"))?;
-        let points: Vec<WirePoint> = path.iter().map(|p| wire(*p)).collect();
+        let points = fuzzynav_link::decimetres::wire_path(path.iter().map(|p| [p.x, p.y]), rounding(s))
+            .map_err(|e| e.to_string())?;
         client
             .download_path(&points)
             .map_err(|e| format!("robot {addr}: path download failed: {e}"))?;
@@ -369,7 +384,7 @@ mod tests {
 
     #[test]
     fn circles_go_on_the_wire_as_nine_points() {
-        let objects = map_objects(&scenario());
+        let objects = map_objects(&scenario()).unwrap();
         assert_eq!(objects.len(), 1);
         assert_eq!(objects[0].kind, ObjectKind::Circle);
         assert_eq!(objects[0].points.len(), 9);

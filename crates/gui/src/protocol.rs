@@ -121,6 +121,10 @@ pub enum ClientMsg {
         scene: Scene,
         /// Simulation speed-up (1 = real time); ignored for a real robot.
         speed: f64,
+        /// `thesis` or `fuzzynav`; absent: the scene's own (default
+        /// fuzzynav).
+        #[serde(default)]
+        profile: Option<String>,
     },
     /// Stop the robot.
     Stop {},
@@ -179,8 +183,20 @@ impl ClientMsg {
     pub fn validate(&self) -> Result<(), String> {
         match self {
             ClientMsg::Plan { scene } | ClientMsg::ExportToml { scene } => scene.validate(),
-            ClientMsg::Run { scene, speed } => {
+            ClientMsg::Run {
+                scene,
+                speed,
+                profile,
+            } => {
                 scene.validate()?;
+                if let Some(p) = profile {
+                    if fuzzynav_nav::Profile::from_name(p).is_none() {
+                        return Err(format!(
+                            "unknown profile `{}` (use thesis or fuzzynav)",
+                            p.chars().take(32).collect::<String>()
+                        ));
+                    }
+                }
                 if !(SPEED_RANGE.0..=SPEED_RANGE.1).contains(speed) {
                     return Err(format!(
                         "speed {} is outside {}..={}",

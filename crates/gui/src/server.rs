@@ -189,7 +189,14 @@ pub async fn handle(app: &App, text: &str) -> Option<ServerMsg> {
     let result = tokio::task::spawn_blocking(move || -> Result<Option<ServerMsg>, String> {
         match msg {
             ClientMsg::Plan { scene } => hub.plan(scene).map(|_| None),
-            ClientMsg::Run { scene, speed } => hub.start(scene, speed).map(|_| None),
+            ClientMsg::Run {
+                scene,
+                speed,
+                profile,
+            } => {
+                let profile = profile.as_deref().and_then(fuzzynav_nav::Profile::from_name);
+                hub.start_as(scene, speed, profile).map(|_| None)
+            }
             ClientMsg::Stop {} => {
                 if hub.stop() {
                     Ok(None)

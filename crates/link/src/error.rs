@@ -67,6 +67,28 @@ pub enum EncodeError {
     /// The message does not exist in this protocol version.
     #[error("message type 0x{0:02X} does not exist in this protocol version")]
     WrongVersion(u8),
+    /// More items than the thesis's robot has room for (v1).
+    #[error("{count} {what}s exceed the thesis robot's {max} (protocol v1; v2 has no such limit)")]
+    Limit {
+        /// What is counted.
+        what: &'static str,
+        /// The count.
+        count: usize,
+        /// The limit (e.g. `MAXPATHLEN` = 200).
+        max: usize,
+    },
+    /// A negative coordinate, which v1's unsigned decimetres cannot carry.
+    #[error("{what} {index} has a negative coordinate ({x}, {y}) dm: protocol v1 carries unsigned decimetres")]
+    Negative {
+        /// What holds the coordinate.
+        what: &'static str,
+        /// Its index.
+        index: usize,
+        /// East, decimetres.
+        x: i16,
+        /// North, decimetres.
+        y: i16,
+    },
 }
 
 /// Failure of a request over the link.

@@ -44,6 +44,7 @@
 pub mod arq;
 pub mod client;
 pub mod crc;
+pub mod decimetres;
 pub mod error;
 pub mod frame;
 pub mod message;
@@ -54,6 +55,7 @@ pub mod v2;
 
 pub use arq::ArqConfig;
 pub use client::{Client, ClientStats};
+pub use decimetres::{DecimetreError, Rounding};
 pub use error::{EncodeError, LinkError, PayloadError};
 pub use frame::{Decoder, DecoderStats, Event, Frame};
 pub use message::{

@@ -33,7 +33,9 @@ pub mod kind {
     pub const REFUSED: u8 = 0x15;
 }
 
-/// The most path points a path message may hold.
+/// The most path points a path message may hold in v2, which fragments
+/// long payloads; v1 holds [`crate::v1::MAX_PATH_POINTS`] (the thesis's
+/// `MAXPATHLEN`, 200), refused with a clear error beyond.
 pub const MAX_PATH_POINTS: usize = 1024;
 /// The most objects a map message may hold.
 pub const MAX_MAP_OBJECTS: usize = 255;
@@ -364,6 +366,9 @@ impl Message {
                         count: points.len(),
                     });
                 }
+                if version == Version::V1 {
+                    check_v1_path(points)?;
+                }
                 for p in points {
                     put_point(out, *p);
                 }
@@ -648,6 +653,27 @@ pub fn type_name(type_byte: u8) -> &'static str {
         kind::REFUSED => "REFUSED",
         _ => "UNKNOWN",
     }
+}
+
+/// What the thesis's robot can store: at most `MAXPATHLEN` points, each
+/// coordinate an `unsigned int`.
+fn check_v1_path(points: &[WirePoint]) -> Result<(), EncodeError> {
+    if points.len() > crate::v1::MAX_PATH_POINTS {
+        return Err(EncodeError::Limit {
+            what: "path point",
+            count: points.len(),
+            max: crate::v1::MAX_PATH_POINTS,
+        });
+    }
+    if let Some((index, p)) = points.iter().enumerate().find(|(_, p)| p.x < 0 || p.y < 0) {
+        return Err(EncodeError::Negative {
+            what: "path point",
+            index,
+            x: p.x,
+            y: p.y,
+        });
+    }
+    Ok(())
 }
 
 fn put_u16(out: &mut Vec<u8>, v: u16) {

@@ -22,6 +22,21 @@ use crate::message::kind;
 pub const MAX_PAYLOAD: usize = 1024;
 /// Bytes a frame adds around its data: DLE STX type count(2) sum(2).
 pub const OVERHEAD: usize = 7;
+/// The most path points the thesis's robot stores (`MAXPATHLEN`, the
+/// size of `ppath`); a v1 DOWNLOAD_PATH with more is refused before it is
+/// sent (the robot would overrun `ppath`).
+pub const MAX_PATH_POINTS: usize = 200;
+/// Payload of the sensor reply `'d'`: nine sensor bytes and `Xn`, `Yn`.
+pub const SENSOR_REPLY_PAYLOAD: usize = 13;
+
+/// How long the robot's sensor reply takes on a line of `bit_rate` bit/s
+/// (8 data bits, a start and a stop bit per byte), seconds: 20 bytes, about
+/// 0.167 s at the thesis's 1200 bit/s. The thesis's control loop waits
+/// `delay(200)` *after* `get_pkt()` answers, so its real cycle was 200 ms
+/// plus this.
+pub fn sensor_reply_time(bit_rate: u32) -> f64 {
+    ((SENSOR_REPLY_PAYLOAD + OVERHEAD) * 10) as f64 / f64::from(bit_rate.max(1))
+}
 
 /// The thesis's checksum: the 16-bit wrapping sum of the data bytes.
 pub fn checksum(data: &[u8]) -> u16 {

@@ -47,6 +47,9 @@ pub struct BarnBench {
     pub seed: u64,
     /// The pilot.
     pub pilot: Pilot,
+    /// Which system drives the robot (`--profile`); the thesis profile
+    /// never re-plans, also on an unknown map.
+    pub profile: fuzzynav_nav::Profile,
     /// Keep the trajectories of failed runs (for the contact sheet).
     pub keep_failures: bool,
     /// Only this many worlds, evenly spaced through the folder's file-name
@@ -181,6 +184,7 @@ pub fn run_world(world: &BarnWorld, run: u32, seed: u64, bench: &BarnBench) -> B
         // may still find its way.
         stuck_after_s: limit,
         record: bench.keep_failures,
+        profile: Some(bench.profile),
         guard: true,
         // Enabled below for an unknown map, where a failure to set it up
         // is scored as no path.
@@ -201,7 +205,8 @@ pub fn run_world(world: &BarnWorld, run: u32, seed: u64, bench: &BarnBench) -> B
         Ok(m) => m,
         Err(e) => return no_path(e),
     };
-    if bench.map == BarnMap::Unknown {
+    let may_replan = fuzzynav_nav::ProfileSettings::of(bench.profile).replanning;
+    if bench.map == BarnMap::Unknown && may_replan {
         if let Err(e) = m.enable_replanning() {
             return no_path(e);
         }

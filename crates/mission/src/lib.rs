@@ -43,6 +43,7 @@ mod measure;
 mod mission;
 mod outcome;
 mod outputs;
+pub mod reproduce;
 mod scenario;
 mod setup;
 mod summary;
@@ -55,6 +56,9 @@ pub use measure::{
 pub use mission::{default_time_limit, Mission, MissionOptions};
 pub use outcome::{obstacle_kind, Outcome, GOAL_TOLERANCE};
 pub use scenario::{load_scenario, DEFAULT_SCENARIO};
-pub use setup::{known_map, load_pilot, navigator_config, plan_path, plan_space, scenario_planner};
+pub use setup::{
+    known_map, load_pilot, load_profile_pilot, navigator_config, plan_path, plan_space,
+    scenario_planner, with_profile,
+};
 pub use summary::{format_summary, Summary};
 pub use trajectory::{write_trajectory, TrajectoryRow, TRAJECTORY_HEADER};

@@ -36,10 +36,16 @@ pub struct MissionOptions {
     pub stuck_after_s: f64,
     /// Keep every cycle's row (figures and CSV need it; campaigns do not).
     pub record: bool,
+    /// Which system drives the robot; `None`: the scenario's
+    /// `[navigator] profile` (default fuzzynav). The profile's settings
+    /// ([`fuzzynav_nav::ProfileSettings`]) set up the planner, the
+    /// navigator and — where the pilot passed in is a built-in one — its
+    /// rule bases (a `--controller` folder is used as given).
+    pub profile: Option<fuzzynav_nav::Profile>,
     /// The footprint guard with its remembered infrared contacts
-    /// (`fuzzynav_nav::guard`) and the infrared reflex
-    /// (`fuzzynav_nav::reflex`), all beyond the thesis. `false` runs the
-    /// thesis's pilot alone (`--no-guard`).
+    /// (`fuzzynav_nav::guard`), where the profile has it. `false` is
+    /// exactly the profile minus the guard (`--no-guard`); the
+    /// map-explained echoes, which apply only with the guard, go with it.
     pub guard: bool,
     /// Beyond the thesis: the sonar local map and re-planning when the
     /// robot is blocked ([`Mission::enable_replanning`],
@@ -58,6 +64,7 @@ impl Default for MissionOptions {
             max_time_s: None,
             stuck_after_s: 40.0,
             record: true,
+            profile: None,
             guard: true,
             replan: false,
         }
@@ -115,6 +122,15 @@ impl Mission {
         pilot: Pilot,
         options: MissionOptions,
     ) -> anyhow::Result<Mission> {
+        let owned = crate::setup::with_profile(scenario, options.profile);
+        let scenario = &owned;
+        let profile = scenario.navigator.profile;
+        let settings = fuzzynav_nav::ProfileSettings::of(profile);
+        let pilot = if pilot.is_built_in() {
+            Pilot::of_profile(profile)
+        } else {
+            pilot
+        };
         let space = plan_space(scenario)?;
         let (planner, path) = plan_path(scenario, &space)?;
         let path_length = path.windows(2).map(|w| w[0].distance(w[1])).sum::<f64>();
@@ -135,7 +151,6 @@ impl Mission {
         let mut config = navigator_config(scenario);
         if !options.guard {
             config.guard = None;
-            config.infrared_reflex = None;
         }
         let navigator = Navigator::new(pilot, &path, start, config)
             .with_context(|| format!("cannot start the navigator on {name}"))?
@@ -147,7 +162,7 @@ impl Mission {
             bail!("the time limit must be a positive number of seconds, got {time_limit}");
         }
         let truth = sim.true_pose();
-        let replan = options.replan && options.guard;
+        let replan = options.replan && options.guard && settings.replanning;
         let mut mission = Mission {
             name: name.to_string(),
             scenario: scenario.clone(),
@@ -358,7 +373,12 @@ impl Mission {
         &self.name
     }
 
-    /// The scenario.
+    /// The profile driving the robot.
+    pub fn profile(&self) -> fuzzynav_nav::Profile {
+        self.scenario.navigator.profile
+    }
+
+    /// The scenario, with the profile's planner settings applied.
     pub fn scenario(&self) -> &Scenario {
         &self.scenario
     }
@@ -445,6 +465,7 @@ impl Mission {
             planner: self.planner.clone(),
             path: self.path.iter().map(|p| [p.x, p.y]).collect(),
             controllers: self.navigator.pilot().source().to_string(),
+            profile: self.scenario.navigator.profile.name().to_string(),
             seed: self.seed,
         }
     }

@@ -6,9 +6,20 @@ use std::path::Path;
 
 use anyhow::{bail, Context};
 use fuzzynav_geom::Vec2;
-use fuzzynav_nav::{NavigatorConfig, Pilot};
+use fuzzynav_nav::{NavigatorConfig, Pilot, Profile};
 use fuzzynav_plan::PlanSpace;
 use fuzzynav_world::Scenario;
+
+/// `scenario` as `profile` (default: its own `[navigator] profile`) runs
+/// it: the profile named in it, and the profile's planner settings applied
+/// ([`fuzzynav_nav::ProfileSettings::apply_to_planner`]: the thesis's
+/// ε = 0.2 m and fixed margin replace the scenario's own).
+pub fn with_profile(scenario: &Scenario, profile: Option<Profile>) -> Scenario {
+    let mut s = scenario.clone();
+    s.navigator.profile = profile.unwrap_or(scenario.navigator.profile);
+    fuzzynav_nav::ProfileSettings::of(s.navigator.profile).apply_to_planner(&mut s.planner);
+    s
+}
 
 /// The configuration space of the scenario's known map
 /// ([`fuzzynav_plan::cspace::ConfigSpace`]: every known obstacle grown by
@@ -82,11 +93,18 @@ pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_
         .with_context(|| format!("cannot build the {} planner", kind.name()))
 }
 
-/// The pilot: the built-in thesis controllers, or the three rule bases in
-/// `dir`.
+/// The pilot: the improved profile's built-in controllers, or the three
+/// rule bases in `dir` (a mission swaps a built-in pilot for its
+/// profile's own, [`crate::MissionOptions::profile`]).
 pub fn load_pilot(dir: Option<&Path>) -> anyhow::Result<Pilot> {
+    load_profile_pilot(dir, Profile::Fuzzynav)
+}
+
+/// The pilot of `profile`: its built-in controllers (`controllers/thesis/`
+/// or `controllers/`), or the three rule bases in `dir`.
+pub fn load_profile_pilot(dir: Option<&Path>, profile: Profile) -> anyhow::Result<Pilot> {
     match dir {
-        None => Ok(Pilot::thesis()),
+        None => Ok(Pilot::of_profile(profile)),
         Some(d) => {
             if !d.is_dir() {
                 bail!(
@@ -106,11 +124,14 @@ pub fn known_map(scenario: &Scenario) -> fuzzynav_nav::guard::KnownMap {
     fuzzynav_nav::guard::KnownMap::new(scenario.known.iter().map(|o| &o.shape), walls)
 }
 
-/// The navigator's settings for this scenario's robot: the Tag robot's
-/// defaults, with dead reckoning using the robot's own track width (a
-/// robot knows its build; the simulator drives with the same width).
+/// The navigator's settings for this scenario's robot: its profile's
+/// (`[navigator] profile`, [`fuzzynav_nav::ProfileSettings`]), with dead
+/// reckoning using the robot's own track width (a robot knows its build;
+/// the simulator drives with the same width) and the guard sized to its
+/// footprint and infrared range.
 pub fn navigator_config(scenario: &Scenario) -> NavigatorConfig {
-    let mut config = NavigatorConfig::default();
+    let mut config =
+        fuzzynav_nav::ProfileSettings::of(scenario.navigator.profile).navigator_config();
     config.odometry.track_separation = scenario.robot.track_width;
     if let Some(g) = &mut config.guard {
         g.footprint = scenario.robot.footprint.bounding_box();

@@ -51,6 +51,8 @@ pub struct Summary {
     pub path: Vec<[f64; 2]>,
     /// Where the rule bases came from.
     pub controllers: String,
+    /// The profile that drove the robot (`thesis` or `fuzzynav`).
+    pub profile: String,
     /// Simulator seed.
     pub seed: u64,
 }

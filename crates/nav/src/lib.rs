@@ -39,6 +39,8 @@
 //! * [`expected`] — beyond the thesis: expected readings from the known
 //!   map; echoes it explains are not shown to the pilot while the robot
 //!   follows its path (on by default; [`NavigatorConfig::map_echoes`]).
+//! * [`profile`] — the two systems, the thesis's and the improved one:
+//!   every setting in which they differ, by name.
 //! * [`reflex`] — beyond the thesis: the infrared reflex, never steering
 //!   towards a side whose infrared detector sees something (on by default;
 //!   [`NavigatorConfig::infrared_reflex`]).
@@ -85,8 +87,10 @@ pub mod motor;
 pub mod navigator;
 pub mod odometry;
 pub mod pilot;
+pub mod profile;
 pub mod reflex;
 pub mod replan;
 
-pub use navigator::{CycleReport, Mode, NavError, Navigator, NavigatorConfig};
+pub use navigator::{CycleReport, Mode, NavError, Navigator, NavigatorConfig, SegmentSwitching};
+pub use profile::{Profile, ProfileSettings};
 pub use pilot::{Pilot, PilotError, PilotInputs, PilotOutputs};

@@ -81,6 +81,40 @@ pub struct NavigatorConfig {
     /// footprint guard is on (it keeps the robot off what it is no longer
     /// shown). `None` feeds every echo to the pilot, as the thesis did.
     pub map_echoes: Option<MapEchoConfig>,
+    /// Infrared fusion (beyond the thesis, [`crate::input::fused_reading`]):
+    /// a pod whose infrared detector sees something reads 255 to the rule
+    /// bases. `false` gives them the sonar alone, as the thesis did (the
+    /// guard and the reflex still use the detectors).
+    pub infrared_fusion: bool,
+    /// When the navigator moves on to the next segment.
+    pub segment_switching: SegmentSwitching,
+}
+
+/// When the navigator leaves a segment for the next.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SegmentSwitching {
+    /// Within the arrival radius of the segment's end, or once the
+    /// robot's projection onto the segment has passed its end; tested on
+    /// this cycle's pose. A robot pushed aside past the end of the final
+    /// segment gets one extra leg back to the goal.
+    Projection,
+    /// The listing's `run_controller`: within the arrival radius (2 dm)
+    /// of the next point, or nearer the next point than the current one
+    /// *and* farther from the current one than the segment is long;
+    /// tested at the top of the loop, on the pose of the previous cycle's
+    /// `updateposn`. Leaving the final segment is arrival, wherever the
+    /// robot is.
+    Listing,
+}
+
+impl SegmentSwitching {
+    /// Lower-case name, as in docs and tables.
+    pub fn name(self) -> &'static str {
+        match self {
+            SegmentSwitching::Projection => "projection",
+            SegmentSwitching::Listing => "listing",
+        }
+    }
 }
 
 impl Default for NavigatorConfig {
@@ -96,6 +130,8 @@ impl Default for NavigatorConfig {
             guard: Some(GuardConfig::default()),
             infrared_reflex: Some(DEFAULT_INFRARED_REFLEX),
             map_echoes: Some(MapEchoConfig::default()),
+            infrared_fusion: true,
+            segment_switching: SegmentSwitching::Projection,
         }
     }
 }
@@ -333,15 +369,25 @@ impl Navigator {
             self.layout = Some(layout);
         }
 
+        // The listing switches segments (and re-chooses the nearest one in
+        // avoidance) at the top of its loop, on the pose of the previous
+        // cycle's `updateposn`.
+        let listing = self.config.segment_switching == SegmentSwitching::Listing;
+        let previous = self.odometry.pose();
+        if listing && self.mode != Mode::Arrived {
+            self.switch_segment(previous);
+        }
+
         // 1. Position estimation.
         let counts = io.read_and_clear_encoders()?;
         self.odometry.update(counts, &self.command);
         let pose = self.odometry.pose();
 
         // 2.–3. Segment switching and goal arrival.
-        if self.mode != Mode::Arrived {
+        if !listing && self.mode != Mode::Arrived {
             self.switch_segment(pose);
         }
+        let switch_pose = if listing { previous } else { pose };
 
         // 5. Sensors (read even after arrival, for the telemetry).
         let layout = self.layout.as_ref().expect("layout set above");
@@ -394,6 +440,12 @@ impl Navigator {
             }
         }
         let (left_sees, right_sees) = layout.infrared_sides(&self.readings);
+        if !self.config.infrared_fusion {
+            // The rule bases get the sonar alone (the thesis's pilot).
+            for r in &mut self.readings {
+                r.infrared = false;
+            }
+        }
         self.hold.apply(&mut self.readings);
         let sonar = layout.inputs(&self.readings);
 
@@ -421,7 +473,7 @@ impl Navigator {
         } else {
             // 4. Avoidance: resume from the nearest segment; leave at K < 0.4.
             if self.mode == Mode::Avoiding {
-                self.segment = self.nearest_segment(pose);
+                self.segment = self.nearest_segment(switch_pose);
                 if self.k < self.config.avoid_exit_k {
                     self.mode = Mode::Tracing;
                 }
@@ -492,6 +544,14 @@ impl Navigator {
         while self.segment < last {
             let (a, b) = (self.path[self.segment], self.path[self.segment + 1]);
             let near = dist(here, b) < self.config.arrival_radius;
+            if self.config.segment_switching == SegmentSwitching::Listing {
+                let beyond = dist(here, b) < dist(here, a) && dist(here, a) > dist(a, b);
+                if !(near || beyond) {
+                    break;
+                }
+                self.segment += 1;
+                continue;
+            }
             let passed = projection(here, a, b) > 1.0;
             if !(near || passed) {
                 break;

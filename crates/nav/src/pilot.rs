@@ -30,6 +30,18 @@ pub const AVOIDANCE_FCL: &str = include_str!("../../../controllers/avoidance.fcl
 /// The thesis's weight (K) rule base (ch. 5 §4.4), as shipped.
 pub const WEIGHT_FCL: &str = include_str!("../../../controllers/weight.fcl");
 
+/// The thesis profile's tracing rule base (`controllers/thesis/`).
+pub const THESIS_TRACING_FCL: &str = include_str!("../../../controllers/thesis/tracing.fcl");
+/// The thesis profile's avoidance rule base (`controllers/thesis/`).
+pub const THESIS_AVOIDANCE_FCL: &str = include_str!("../../../controllers/thesis/avoidance.fcl");
+/// The thesis profile's weight rule base: the same families of sets as
+/// its avoidance rule base (`controllers/thesis/`).
+pub const THESIS_WEIGHT_FCL: &str = include_str!("../../../controllers/thesis/weight.fcl");
+/// What [`Pilot::source`] says of the improved profile's built-in rule bases.
+pub const BUILT_IN: &str = "built-in controllers";
+/// What [`Pilot::source`] says of the thesis profile's built-in rule bases.
+pub const BUILT_IN_THESIS: &str = "built-in controllers/thesis";
+
 /// File names a controller folder must hold.
 pub const FILE_NAMES: [&str; 3] = ["tracing.fcl", "avoidance.fcl", "weight.fcl"];
 
@@ -188,15 +200,39 @@ pub struct Pilot {
 }
 
 impl Pilot {
-    /// The thesis's pilot, from the rule bases built into the crate.
+    /// The improved profile's pilot: the thesis's rules with the sets of
+    /// `controllers/` (built into the crate). The thesis profile's own
+    /// sets are [`Pilot::of_profile`]`(Profile::Thesis)`.
     pub fn thesis() -> Pilot {
         Pilot::from_fcl(
             TRACING_FCL,
             AVOIDANCE_FCL,
             WEIGHT_FCL,
-            "built-in controllers",
+            BUILT_IN,
         )
         .expect("the shipped controllers load (tested)")
+    }
+
+    /// The built-in rule bases of `profile`: `controllers/thesis/` (one
+    /// family of sets per input, shared by the rule bases) for the thesis
+    /// profile, `controllers/` for the improved one.
+    pub fn of_profile(profile: crate::Profile) -> Pilot {
+        match profile {
+            crate::Profile::Fuzzynav => Pilot::thesis(),
+            crate::Profile::Thesis => Pilot::from_fcl(
+                THESIS_TRACING_FCL,
+                THESIS_AVOIDANCE_FCL,
+                THESIS_WEIGHT_FCL,
+                BUILT_IN_THESIS,
+            )
+            .expect("the shipped thesis controllers load (tested)"),
+        }
+    }
+
+    /// Whether these are one of the built-in sets of rule bases (not a
+    /// `--controller` folder).
+    pub fn is_built_in(&self) -> bool {
+        self.source == BUILT_IN || self.source == BUILT_IN_THESIS
     }
 
     /// Build a pilot from the three rule bases' FCL texts.

@@ -142,6 +142,9 @@ pub fn run(
         bail!("--poll-ms must be at least 1");
     }
     fuzzynav_figure::files::check_out_dir(&cfg.out, "--out")?;
+    // The profile's planner settings (the thesis's ε, fixed margin).
+    let profiled = fuzzynav_mission::with_profile(scenario, None);
+    let scenario = &profiled;
     let space = fuzzynav_mission::plan_space(scenario)?;
     let (planner, path) = fuzzynav_mission::plan_path(scenario, &space)?;
     let max_time = cfg.max_time.unwrap_or_else(|| {
@@ -155,7 +158,7 @@ pub fn run(
         name,
         planner: &planner,
         path: &path,
-        wpath: wire_path(&path)?,
+        wpath: wire_path(&path, crate::wire::rounding(scenario))?,
         wmap: wire_map(scenario)?,
         max_time,
     };

@@ -91,7 +91,7 @@ impl Robot {
         log: bool,
     ) -> anyhow::Result<Robot> {
         // Fail at start, not at the first path, on bad controllers.
-        mission::load_pilot(controller.as_deref())?;
+        mission::load_profile_pilot(controller.as_deref(), scenario.navigator.profile)?;
         let sim = Simulator::new(&scenario, seed.unwrap_or(scenario.seed))
             .map_err(|e| anyhow::anyhow!("cannot simulate the robot: {e}"))?;
         let pose = scenario.start();
@@ -223,7 +223,8 @@ impl Robot {
         let Some(path) = self.pending_path.take() else {
             return Message::Ack;
         };
-        let pilot = match mission::load_pilot(self.controller.as_deref()) {
+        let profile = self.scenario.navigator.profile;
+        let pilot = match mission::load_profile_pilot(self.controller.as_deref(), profile) {
             Ok(p) => p,
             Err(e) => return Message::Refused(Refusal::new(RefusalCode::NotNow, format!("{e:#}"))),
         };

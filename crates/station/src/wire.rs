@@ -5,61 +5,61 @@
 
 use anyhow::bail;
 use fuzzynav_geom::{Shape, Vec2};
+use fuzzynav_link::decimetres::{self, Rounding};
 use fuzzynav_link::{MapObject, ObjectKind, WirePoint};
 use fuzzynav_world::Scenario;
 
-/// Metres to wire decimetres (16-bit), or an error naming the value.
-pub fn to_dm(v: f64, what: &str) -> anyhow::Result<i16> {
-    let d = (v * 10.0).round();
-    if !(d.is_finite() && d >= f64::from(i16::MIN) && d <= f64::from(i16::MAX)) {
-        bail!(
-            "{what} = {} m does not fit the link's 16-bit decimetres (±3276.7 m)",
-            fuzzynav_world::number::num(v)
-        );
-    }
-    Ok(d as i16)
+/// The link's rounding for `scenario`'s profile: the thesis's truncation
+/// for the thesis profile, rounding otherwise
+/// ([`fuzzynav_nav::ProfileSettings::path_rounding`]).
+pub fn rounding(scenario: &Scenario) -> Rounding {
+    fuzzynav_nav::ProfileSettings::of(scenario.navigator.profile).path_rounding
+}
+
+/// Metres to wire decimetres (16-bit), or an error naming the value
+/// (the link's one conversion, [`fuzzynav_link::decimetres`]).
+pub fn to_dm(v: f64, rounding: Rounding, what: &str) -> anyhow::Result<i16> {
+    Ok(decimetres::to_decimetres(v, rounding, what)?)
 }
 
 /// A point in metres as a wire point.
-pub fn wire_point(p: Vec2, what: &str) -> anyhow::Result<WirePoint> {
-    Ok(WirePoint::new(to_dm(p.x, what)?, to_dm(p.y, what)?))
+pub fn wire_point(p: Vec2, rounding: Rounding, what: &str) -> anyhow::Result<WirePoint> {
+    Ok(decimetres::wire_point([p.x, p.y], rounding, what)?)
 }
 
 /// A wire point in metres.
 pub fn from_wire(p: WirePoint) -> Vec2 {
-    Vec2::new(f64::from(p.x) / 10.0, f64::from(p.y) / 10.0)
+    let [x, y] = decimetres::to_metres(p);
+    Vec2::new(x, y)
 }
 
-/// The planned path as DOWNLOAD_PATH points.
-pub fn wire_path(path: &[Vec2]) -> anyhow::Result<Vec<WirePoint>> {
-    let mut out: Vec<WirePoint> = Vec::with_capacity(path.len());
-    for (i, p) in path.iter().enumerate() {
-        let w = wire_point(*p, &format!("path point {i}"))?;
-        // Rounding to decimetres can merge close way-points.
-        if out.last() != Some(&w) {
-            out.push(w);
-        }
-    }
-    Ok(out)
+/// The planned path as DOWNLOAD_PATH points (way-points on the same
+/// decimetre merged).
+pub fn wire_path(path: &[Vec2], rounding: Rounding) -> anyhow::Result<Vec<WirePoint>> {
+    Ok(decimetres::wire_path(
+        path.iter().map(|p| [p.x, p.y]),
+        rounding,
+    )?)
 }
 
 /// The scenario's known obstacles as DOWNLOAD_MAP objects (circles as the
 /// thesis's nine points, rectangles as their corners).
 pub fn wire_map(scenario: &Scenario) -> anyhow::Result<Vec<MapObject>> {
+    let rounding = rounding(scenario);
     let mut out = Vec::new();
     for o in &scenario.known {
         let what = format!("obstacle `{}`", o.id);
         let object = match &o.shape {
             Shape::Circle(c) => {
-                let r = to_dm(c.radius, &what)?.max(1);
-                MapObject::circle(wire_point(c.center, &what)?, r)
+                let r = to_dm(c.radius, rounding, &what)?.max(1);
+                MapObject::circle(wire_point(c.center, rounding, &what)?, r)
             }
             Shape::Polygon(p) => MapObject {
                 kind: ObjectKind::Polygon,
                 points: p
                     .vertices()
                     .iter()
-                    .map(|v| wire_point(*v, &what))
+                    .map(|v| wire_point(*v, rounding, &what))
                     .collect::<anyhow::Result<_>>()?,
             },
             Shape::Rect(r) => MapObject {
@@ -67,7 +67,7 @@ pub fn wire_map(scenario: &Scenario) -> anyhow::Result<Vec<MapObject>> {
                 points: r
                     .corners()
                     .iter()
-                    .map(|v| wire_point(*v, &what))
+                    .map(|v| wire_point(*v, rounding, &what))
                     .collect::<anyhow::Result<_>>()?,
             },
         };
@@ -109,10 +109,12 @@ mod tests {
 
     #[test]
     fn decimetres_round_and_range_check() {
-        assert_eq!(to_dm(1.04, "x").unwrap(), 10);
-        assert_eq!(to_dm(-0.26, "x").unwrap(), -3);
-        assert!(to_dm(4000.0, "x").is_err());
-        assert!(to_dm(f64::NAN, "x").is_err());
+        assert_eq!(to_dm(1.04, Rounding::Round, "x").unwrap(), 10);
+        assert_eq!(to_dm(1.06, Rounding::Truncate, "x").unwrap(), 10);
+        assert_eq!(to_dm(-0.26, Rounding::Round, "x").unwrap(), -3);
+        assert!(to_dm(-0.26, Rounding::Truncate, "x").is_err());
+        assert!(to_dm(4000.0, Rounding::Round, "x").is_err());
+        assert!(to_dm(f64::NAN, Rounding::Round, "x").is_err());
     }
 
     #[test]
@@ -123,7 +125,7 @@ mod tests {
             Vec2::new(2.0, 1.0),
         ];
         assert_eq!(
-            wire_path(&p).unwrap(),
+            wire_path(&p, Rounding::Round).unwrap(),
             vec![WirePoint::new(10, 10), WirePoint::new(20, 10)]
         );
     }

@@ -318,6 +318,7 @@ impl BarnWorld {
             robot,
             waypoints: vec![goal],
             planner: PlannerSettings::new(PlannerKind::Visibility),
+            navigator: crate::NavigatorSettings::default(),
             sim: SimSettings::default(),
         };
         Ok(BarnWorld {

@@ -59,12 +59,14 @@ mod error;
 mod model;
 pub mod number;
 pub mod pods;
+mod profile;
 mod raw;
 mod sim;
 mod spans;
 mod validate;
 
 pub use error::{Location, Problem, ScenarioError};
+pub use profile::{NavigatorSettings, Profile, UnknownProfile};
 pub use model::{
     Arena, CircleGrowth, Motion, MovingObstacle, Obstacle, PlannerKind, PlannerSettings, Repeat,
     Robot, Scenario, SensorPod, UnknownPlanner,

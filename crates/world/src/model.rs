@@ -386,6 +386,8 @@ pub struct Scenario {
     pub waypoints: Vec<Vec2>,
     /// Planner choice and parameters.
     pub planner: PlannerSettings,
+    /// Navigator settings (`[navigator]`: the profile).
+    pub navigator: crate::NavigatorSettings,
     /// Simulator settings.
     pub sim: SimSettings,
 }

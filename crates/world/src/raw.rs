@@ -20,6 +20,8 @@ pub(crate) struct RawScenario {
     #[serde(default)]
     pub planner: RawPlanner,
     #[serde(default)]
+    pub navigator: RawNavigator,
+    #[serde(default)]
     pub sim: SimSettings,
     #[serde(default)]
     pub known: Vec<RawObstacle>,
@@ -151,6 +153,12 @@ pub(crate) struct RawRing {
     pub beam_width: Option<f64>,
     pub range: Option<f64>,
     pub infrared_range: Option<f64>,
+}
+
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(crate) struct RawNavigator {
+    pub profile: Option<String>,
 }
 
 #[derive(Debug, Default, Deserialize)]

@@ -153,12 +153,13 @@ impl Validator<'_, '_> {
         let moving = self.moving(&raw.moving, &mut ids);
         let robot = self.robot(&raw.robot);
         let planner = self.planner(&raw.planner);
+        let navigator = self.navigator(&raw.navigator);
         for (field, message, hint) in raw.sim.check() {
             self.problem(&format!("sim.{field}"), message, hint);
         }
         let waypoints = self.waypoints(&raw);
 
-        let (arena, robot, planner) = (arena?, robot?, planner?);
+        let (arena, robot, planner, navigator) = (arena?, robot?, planner?, navigator?);
         // With an adaptive margin the margin gives way round starts and
         // way-points: they need the robot's clearance only.
         let (growth, growth_name) = if planner.adaptive_margin {
@@ -200,8 +201,27 @@ impl Validator<'_, '_> {
             robot,
             waypoints: waypoints.into_iter().map(|(_, p)| p).collect(),
             planner,
+            navigator,
             sim: raw.sim,
         })
+    }
+
+    fn navigator(&mut self, n: &crate::raw::RawNavigator) -> Option<crate::NavigatorSettings> {
+        let profile = match n.profile.as_deref() {
+            None => crate::Profile::default(),
+            Some(name) => match crate::Profile::from_name(name) {
+                Some(p) => p,
+                None => {
+                    self.problem(
+                        "navigator.profile",
+                        format!("unknown profile `{name}`"),
+                        "use \"thesis\" (the thesis's system exactly) or \"fuzzynav\" (the improved one, the default)",
+                    );
+                    return None;
+                }
+            },
+        };
+        Some(crate::NavigatorSettings { profile })
     }
 
     fn arena(&mut self, a: &RawArena) -> Option<Arena> {

@@ -52,6 +52,10 @@ pub struct BarnArgs {
     /// built-in thesis controllers.
     #[arg(long, value_name = "DIR")]
     pub controller: Option<PathBuf>,
+    /// Which system drives the robot: `thesis` (never re-plans, also with
+    /// no map) or `fuzzynav` (the default).
+    #[arg(long, value_name = "thesis|fuzzynav", default_value = "fuzzynav")]
+    pub profile: fuzzynav_nav::Profile,
 }
 
 /// Run `bench barn`.
@@ -69,6 +73,7 @@ pub fn run_barn(a: BarnArgs) -> anyhow::Result<()> {
         runs: a.runs,
         seed: a.seed,
         pilot: fuzzynav_mission::load_pilot(a.controller.as_deref())?,
+        profile: a.profile,
         keep_failures: a.out.is_some(),
         sample: a.sample,
     };

@@ -37,8 +37,10 @@ pub struct CampaignArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
-    /// The thesis's pilot alone: no footprint guard, no remembered
-    /// infrared contacts, no infrared reflex (as `run --no-guard`).
+    /// Which system drives the robot: `thesis` or `fuzzynav` (the default).
+    #[arg(long, value_name = "thesis|fuzzynav", default_value = "fuzzynav")]
+    pub profile: fuzzynav_nav::Profile,
+    /// Exactly the profile minus the footprint guard (as `run --no-guard`).
     #[arg(long)]
     pub no_guard: bool,
 }
@@ -56,6 +58,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
         scenes: args.n,
         pilot: fuzzynav_mission::load_pilot(args.controller.as_deref())?,
         guard: !args.no_guard,
+        profile: args.profile,
         jobs: args.jobs,
     };
     let bar = if args.quiet || args.json {

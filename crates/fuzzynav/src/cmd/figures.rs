@@ -62,6 +62,43 @@ pub struct FiguresArgs {
     /// of the built-in thesis controllers.
     #[arg(long, value_name = "DIR")]
     pub controller: Option<PathBuf>,
+    /// Which system drives the robot: `thesis` or `fuzzynav` (default:
+    /// each scenario's `[navigator] profile`, else fuzzynav).
+    #[arg(long, value_name = "thesis|fuzzynav")]
+    pub profile: Option<fuzzynav_nav::Profile>,
+}
+
+/// Arguments of `fuzzynav reproduce`.
+#[derive(clap::Args)]
+pub struct ReproduceArgs {
+    /// Simulator seeds 0 … N−1 for every experiment and profile.
+    #[arg(long, default_value_t = 10)]
+    pub seeds: u64,
+    /// Worker threads (default: one per core).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+}
+
+/// The thesis experiments, parsed.
+fn thesis_scenarios() -> anyhow::Result<Vec<fuzzynav_world::Scenario>> {
+    THESIS_SCENARIOS
+        .iter()
+        .map(|(name, text)| {
+            fuzzynav_world::Scenario::from_toml_str(text, &format!("scenarios/{name}.toml"))
+                .map_err(|e| anyhow::anyhow!("{e}"))
+        })
+        .collect()
+}
+
+/// `fuzzynav reproduce`: figs. 23–32 with both profiles over `--seeds`
+/// seeds, printed as the reproduction table of `docs/pilot.md`.
+pub fn reproduce(args: ReproduceArgs) -> anyhow::Result<()> {
+    anyhow::ensure!(args.seeds > 0, "--seeds must be at least 1");
+    let experiments = thesis_scenarios()?;
+    let pool = fuzzynav_mission::campaign::thread_pool(args.jobs, usize::MAX)?;
+    let rows = pool.install(|| fuzzynav_mission::reproduce::reproduce(&experiments, args.seeds))?;
+    print!("{}", fuzzynav_mission::reproduce::markdown_table(&rows));
+    Ok(())
 }
 
 /// Run the subcommand.
@@ -71,16 +108,12 @@ pub fn run(args: FiguresArgs) -> anyhow::Result<()> {
     // Plan every scenario first: a broken one stops the command before any
     // figure is written.
     let mut missions = Vec::new();
-    for (name, text) in THESIS_SCENARIOS {
-        let scenario =
-            fuzzynav_world::Scenario::from_toml_str(text, &format!("scenarios/{name}.toml"))
-                .map_err(|e| anyhow::anyhow!("{e}"))?;
-        missions.push(Mission::new(
-            &scenario,
-            name,
-            pilot.clone(),
-            MissionOptions::default(),
-        )?);
+    for ((name, _), scenario) in THESIS_SCENARIOS.iter().zip(thesis_scenarios()?) {
+        let options = MissionOptions {
+            profile: args.profile,
+            ..MissionOptions::default()
+        };
+        missions.push(Mission::new(&scenario, name, pilot.clone(), options)?);
     }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;

@@ -47,6 +47,12 @@ pub struct PcArgs {
     /// Print only the result, not the trail.
     #[arg(long)]
     pub quiet: bool,
+    /// Which system: `thesis` (Warren's ε = 0.2 m, fixed margin, the
+    /// thesis's truncating decimetres) or `fuzzynav`; default: the
+    /// scenario's `[navigator] profile`, else fuzzynav. Give the robot
+    /// daemon the same.
+    #[arg(long, value_name = "thesis|fuzzynav")]
+    pub profile: Option<fuzzynav_nav::Profile>,
 }
 
 /// Raise the returned flag on Ctrl-C (a small signal thread).
@@ -84,7 +90,10 @@ pub fn run(args: PcArgs) -> anyhow::Result<()> {
         bail!("--poll-ms must be at least 1");
     }
     fuzzynav_figure::files::check_out_dir(&args.out, "--out")?;
-    let (scenario, name) = fuzzynav_mission::load_scenario(args.scenario.as_deref(), None)?;
+    let (mut scenario, name) = fuzzynav_mission::load_scenario(args.scenario.as_deref(), None)?;
+    if let Some(p) = args.profile {
+        scenario.navigator.profile = p;
+    }
     let quiet = args.quiet;
     let mut print = |e: PcEvent<'_>| {
         if quiet {

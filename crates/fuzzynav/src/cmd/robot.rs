@@ -49,6 +49,10 @@ pub struct RobotArgs {
     /// a mission has ended and the line has been quiet for 5 s.
     #[arg(long)]
     pub once: bool,
+    /// Which system drives the robot: `thesis` or `fuzzynav`; default:
+    /// the scenario's `[navigator] profile`, else fuzzynav.
+    #[arg(long, value_name = "thesis|fuzzynav")]
+    pub profile: Option<fuzzynav_nav::Profile>,
 }
 
 /// Run the subcommand.
@@ -66,7 +70,10 @@ pub fn run(args: RobotArgs) -> anyhow::Result<()> {
         protocol: args.protocol,
         once: args.once,
     };
-    let (scenario, name) = fuzzynav_mission::load_scenario(args.scenario.as_deref(), None)?;
+    let (mut scenario, name) = fuzzynav_mission::load_scenario(args.scenario.as_deref(), None)?;
+    if let Some(p) = args.profile {
+        scenario.navigator.profile = p;
+    }
     let mut robot = Robot::new(scenario, args.controller.clone(), args.seed, true)?;
     serve(&mut robot, &name, &config, &mut |line| {
         println!("{line}");

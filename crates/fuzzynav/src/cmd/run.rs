@@ -41,8 +41,14 @@ pub struct RunArgs {
     /// is blocked (docs/replanning.md).
     #[arg(long)]
     pub replan: bool,
-    /// The thesis's pilot alone: no footprint guard, no remembered
-    /// infrared contacts, no infrared reflex (docs/pilot.md).
+    /// Which system drives the robot: `thesis` (the thesis's, exactly) or
+    /// `fuzzynav` (the improved one); default: the scenario's
+    /// `[navigator] profile`, else fuzzynav (docs/pilot.md).
+    #[arg(long, value_name = "thesis|fuzzynav")]
+    pub profile: Option<fuzzynav_nav::Profile>,
+    /// Exactly the profile minus the footprint guard (and the
+    /// map-explained echoes, which apply only with it); the infrared
+    /// reflex stays (docs/pilot.md).
     #[arg(long)]
     pub no_guard: bool,
 }
@@ -60,12 +66,16 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         seed: args.seed,
         max_time_s: args.max_time,
         guard: !args.no_guard,
+        profile: args.profile,
         ..MissionOptions::default()
     };
     // Everything that can be wrong with the input fails here, before any
     // file is written.
     let mut mission = Mission::new(&scenario, &name, pilot, options)?;
     fuzzynav_figure::files::check_out_dir(&args.out, "--out")?;
+    if args.replan && !fuzzynav_nav::ProfileSettings::of(mission.profile()).replanning {
+        anyhow::bail!("--replan: the thesis profile never re-plans (use --profile fuzzynav)");
+    }
     if args.replan {
         mission.enable_replanning()?;
     }

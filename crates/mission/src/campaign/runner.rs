@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::ops::Range;
 
 use anyhow::Context;
-use fuzzynav_nav::Pilot;
+use fuzzynav_nav::{Pilot, Profile};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -180,12 +180,18 @@ fn tally(failures: &[SceneResult]) -> (BTreeMap<String, u64>, BTreeMap<String, u
 
 /// Run one scene of the default class, `rooms` ([`run_scene_of`]).
 pub fn run_scene(seed: u64, pilot: &Pilot, guard: bool) -> SceneResult {
-    run_scene_of(SceneClass::Rooms, seed, pilot, guard)
+    run_scene_of(SceneClass::Rooms, seed, pilot, guard, Profile::Fuzzynav)
 }
 
 /// Run scene `seed` of `class` (also what `run --campaign-seed S --class
 /// C` replays).
-pub fn run_scene_of(class: SceneClass, seed: u64, pilot: &Pilot, guard: bool) -> SceneResult {
+pub fn run_scene_of(
+    class: SceneClass,
+    seed: u64,
+    pilot: &Pilot,
+    guard: bool,
+    profile: Profile,
+) -> SceneResult {
     let failed = |outcome: &str, cause: String| SceneResult {
         class,
         seed,
@@ -208,6 +214,7 @@ pub fn run_scene_of(class: SceneClass, seed: u64, pilot: &Pilot, guard: bool) ->
     let options = MissionOptions {
         record: false,
         guard,
+        profile: Some(profile),
         ..MissionOptions::default()
     };
     let mut m = match Mission::new(&scenario, &name, pilot.clone(), options) {
@@ -268,9 +275,11 @@ pub struct Campaign {
     pub scenes: u64,
     /// The pilot every scene is driven with.
     pub pilot: Pilot,
-    /// The footprint guard and infrared reflex on (see
+    /// The footprint guard on, where the profile has one (see
     /// [`MissionOptions::guard`]).
     pub guard: bool,
+    /// Which system drives every scene (`--profile`).
+    pub profile: Profile,
     /// Worker threads; `None`: one per core.
     pub jobs: Option<usize>,
 }
@@ -285,6 +294,7 @@ impl Campaign {
             scenes,
             pilot: Pilot::thesis(),
             guard: true,
+            profile: Profile::Fuzzynav,
             jobs: None,
         }
     }
@@ -306,7 +316,13 @@ impl Campaign {
         range
             .into_par_iter()
             .map(|i| {
-                let r = run_scene_of(self.class, self.scene_seed(i), &self.pilot, self.guard);
+                let r = run_scene_of(
+                    self.class,
+                    self.scene_seed(i),
+                    &self.pilot,
+                    self.guard,
+                    self.profile,
+                );
                 each(&r);
                 r
             })
