@@ -1,8 +1,9 @@
 //! The footprint guard with its remembered infrared contacts
 //! (`fuzzynav_nav::guard`) and the infrared reflex
 //! (`NavigatorConfig::infrared_reflex`), end to end: campaign scenes in
-//! which the thesis's pilot alone (`--no-guard`) collides with an unmapped
-//! obstacle are reached, collision-free, with the default robot.
+//! which the improved system without its guard (`--no-guard`), or the
+//! thesis's system (`--profile thesis`), collides are reached,
+//! collision-free, with the default robot.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -14,9 +15,10 @@ struct Outcome {
     reflex_cycles: usize,
 }
 
-fn replay(seed: u64, no_guard: bool) -> Outcome {
+fn replay(seed: u64, flags: &[&str]) -> Outcome {
     let out: PathBuf = std::env::temp_dir().join(format!(
-        "fuzzynav-guard-{seed}-{no_guard}-{}",
+        "fuzzynav-guard-{seed}-{}-{}",
+        flags.join("").replace('-', ""),
         std::process::id()
     ));
     let _ = std::fs::remove_dir_all(&out);
@@ -28,10 +30,8 @@ fn replay(seed: u64, no_guard: bool) -> Outcome {
         "--quiet",
         "--out",
     ])
-    .arg(&out);
-    if no_guard {
-        cmd.arg("--no-guard");
-    }
+    .arg(&out)
+    .args(flags);
     let status = cmd.output().expect("fuzzynav runs");
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
@@ -60,35 +60,39 @@ fn replay(seed: u64, no_guard: bool) -> Outcome {
 }
 
 #[test]
-fn the_guard_turns_collisions_of_the_thesis_pilot_into_arrivals() {
+fn the_guard_turns_collisions_without_it_into_arrivals() {
     // 118 and 122: the swept-footprint check replaces commands that would
-    // have put the robot into an unmapped obstacle; 32: the guard never
-    // has to act — the infrared reflex (and an obstacle felt once staying
-    // in the pilot's readings) keeps the robot off it. (32 and 16 were the
-    // guard's scenes until the map-explained echoes, which changed every
-    // run near known obstacles: 32 no longer needs the guard, 16 now does.)
-    for (seed, overrides) in [(118, true), (122, true), (32, false)] {
-        let alone = replay(seed, true);
+    // have put the robot into an obstacle; without it (`--no-guard`, which
+    // is exactly the default minus the guard: the reflex still acts) the
+    // robot collides.
+    for seed in [118, 122] {
+        let bare = replay(seed, &["--no-guard"]);
         assert!(
-            !alone.reached && alone.collisions > 0,
+            !bare.reached && bare.collisions > 0,
             "scene {seed} without the guard no longer collides: pick another"
         );
-        assert_eq!(alone.guarded_cycles, 0, "scene {seed}: --no-guard guarded");
-        assert_eq!(alone.reflex_cycles, 0, "scene {seed}: --no-guard reflex");
-        let guarded = replay(seed, false);
+        assert_eq!(bare.guarded_cycles, 0, "scene {seed}: --no-guard guarded");
+        assert!(bare.reflex_cycles > 0, "scene {seed}: --no-guard lost the reflex");
+        let guarded = replay(seed, &[]);
         assert!(guarded.reached, "scene {seed} not reached with the guard");
         assert_eq!(guarded.collisions, 0);
-        if overrides {
-            assert!(
-                guarded.guarded_cycles > 0,
-                "scene {seed}: guard never acted"
-            );
-        } else {
-            assert_eq!(guarded.guarded_cycles, 0, "scene {seed}: guard acted");
-            assert!(
-                guarded.reflex_cycles > 0,
-                "scene {seed}: reflex never acted"
-            );
-        }
+        assert!(guarded.guarded_cycles > 0, "scene {seed}: guard never acted");
+    }
+}
+
+#[test]
+fn the_reflex_turns_a_collision_of_the_thesis_system_into_an_arrival() {
+    // 32: the thesis's system collides; the improved one without its
+    // guard reaches the goal, the infrared reflex (and an obstacle felt
+    // once staying in the pilot's readings) keeping the robot off it, and
+    // with the guard the guard never has to act.
+    let thesis = replay(32, &["--profile", "thesis"]);
+    assert!(!thesis.reached && thesis.collisions > 0, "scene 32: pick another");
+    assert_eq!((thesis.guarded_cycles, thesis.reflex_cycles), (0, 0));
+    for flags in [&["--no-guard"][..], &[]] {
+        let r = replay(32, flags);
+        assert!(r.reached && r.collisions == 0, "scene 32 {flags:?}");
+        assert_eq!(r.guarded_cycles, 0, "scene 32 {flags:?}: guard acted");
+        assert!(r.reflex_cycles > 0, "scene 32 {flags:?}: reflex never acted");
     }
 }

@@ -1,6 +1,10 @@
 //! The thesis's experiments (ch. 5 §5, figs. 23–32), run end to end through
-//! `fuzzynav run`: plan on the known map, drive the simulated Tag robot, and
-//! check what the thesis reports.
+//! `fuzzynav run` with both profiles: plan on the known map, drive the
+//! simulated Tag robot, and check what the thesis reports — which the
+//! improved profile (`fuzzynav`) does throughout, and the thesis's own
+//! system (`--profile thesis`) does except round unmapped obstacles, where
+//! the simulator's specular drop-outs make it collide (docs/pilot.md,
+//! "Reproducing the thesis's experiments").
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -18,12 +22,22 @@ struct Run {
     path: Vec<Vec2>,
 }
 
+const PROFILES: [&str; 2] = ["fuzzynav", "thesis"];
+
 fn run(scenario: &Path, tag: &str) -> Run {
-    let out = std::env::temp_dir().join(format!("fuzzynav-thesis-{tag}-{}", std::process::id()));
+    run_as(scenario, tag, "fuzzynav")
+}
+
+fn run_as(scenario: &Path, tag: &str, profile: &str) -> Run {
+    let out = std::env::temp_dir().join(format!(
+        "fuzzynav-thesis-{tag}-{profile}-{}",
+        std::process::id()
+    ));
     let _ = std::fs::remove_dir_all(&out);
     let status = Command::new(env!("CARGO_BIN_EXE_fuzzynav"))
         .arg("run")
         .arg(scenario)
+        .args(["--profile", profile])
         .arg("--out")
         .arg(&out)
         .arg("--quiet")
@@ -31,8 +45,10 @@ fn run(scenario: &Path, tag: &str) -> Run {
         .expect("fuzzynav runs");
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    assert!(
+    assert_eq!(summary["profile"], profile, "{tag}");
+    assert_eq!(
         status.status.success(),
+        summary["reached"] == true,
         "{tag}: {}",
         String::from_utf8_lossy(&status.stderr)
     );
@@ -94,22 +110,76 @@ fn scenario(name: &str) -> PathBuf {
     root().join("scenarios").join(format!("{name}.toml"))
 }
 
+const ROOMS_AND_STARTS: [&str; 6] = [
+    "fig23_room",
+    "fig28_room",
+    "fig29_room",
+    "fig30_room",
+    "fig31_start_145",
+    "fig32_room_start_over_90",
+];
+const UNMAPPED: [&str; 4] = [
+    "fig24_unmapped_box",
+    "fig25_two_unmapped",
+    "fig26_unmapped_box_room",
+    "fig27_unmapped_cylinder",
+];
+
 #[test]
 fn every_thesis_scenario_reaches_its_goal_without_collision() {
-    for name in [
-        "fig23_room",
-        "fig24_unmapped_box",
-        "fig25_two_unmapped",
-        "fig26_unmapped_box_room",
-        "fig27_unmapped_cylinder",
-        "fig28_room",
-        "fig29_room",
-        "fig30_room",
-        "fig31_start_145",
-        "fig32_room_start_over_90",
-    ] {
+    for name in ROOMS_AND_STARTS.iter().chain(&UNMAPPED) {
         let r = run(&scenario(name), name);
         reached(&r, name);
+    }
+}
+
+/// The thesis's own system reaches every goal where no unmapped obstacle
+/// stands on the path, but collides with the unmapped boxes of figs.
+/// 24–26 (the simulator's specular drop-outs: a lost echo drops K and the
+/// path follower turns the robot into the box).
+#[test]
+fn the_thesis_profile_reaches_the_rooms_and_collides_with_unmapped_boxes() {
+    for name in ROOMS_AND_STARTS {
+        let r = run_as(&scenario(name), name, "thesis");
+        reached(&r, &format!("{name} (thesis profile)"));
+        // Beside known obstacles it swings further off the path than the
+        // improved profile, which ignores the echoes the map explains.
+        let thesis = r.summary["max_deviation_m"].as_f64().unwrap();
+        let improved = run(&scenario(name), name).summary["max_deviation_m"]
+            .as_f64()
+            .unwrap();
+        assert!(thesis + 0.01 >= improved, "{name}: {thesis} < {improved}");
+    }
+    for name in &UNMAPPED[..3] {
+        let r = run_as(&scenario(name), name, "thesis");
+        assert_eq!(r.summary["reached"], false, "{name}: now reached");
+        assert_eq!(r.summary["outcome"]["kind"], "collided", "{name}");
+        assert!(
+            r.summary["outcome"]["obstacle"]
+                .as_str()
+                .unwrap()
+                .contains("unmapped"),
+            "{name}: {}",
+            r.summary["outcome"]
+        );
+    }
+}
+
+/// The likely model assumption behind those collisions is the specular
+/// model: with it off, the thesis's system passes each unmapped obstacle.
+#[test]
+fn without_specular_drop_outs_the_thesis_profile_passes_the_unmapped_obstacles() {
+    for name in UNMAPPED {
+        let text = std::fs::read_to_string(scenario(name)).unwrap();
+        assert!(!text.contains("[sim]"), "{name} has its own [sim]");
+        let file = std::env::temp_dir().join(format!(
+            "fuzzynav-nospecular-{name}-{}.toml",
+            std::process::id()
+        ));
+        std::fs::write(&file, format!("{text}\n[sim]\nspecular_angle = 90\n")).unwrap();
+        let r = run_as(&file, &format!("{name}-nospecular"), "thesis");
+        std::fs::remove_file(&file).ok();
+        reached(&r, &format!("{name} (thesis profile, no specular model)"));
     }
 }
 
@@ -121,15 +191,18 @@ fn every_thesis_scenario_reaches_its_goal_without_collision() {
 /// position within 10 cm, odometry drift included).
 #[test]
 fn slows_down_round_unmapped_obstacles_and_is_back_on_the_path_within_1_5_m() {
-    for name in [
-        "fig24_unmapped_box",
-        "fig25_two_unmapped",
-        "fig26_unmapped_box_room",
-        "fig27_unmapped_cylinder",
-    ] {
+    for (name, profile) in UNMAPPED
+        .iter()
+        .flat_map(|n| PROFILES.iter().map(move |p| (*n, *p)))
+    {
         let sc = fuzzynav_world::Scenario::load(scenario(name)).unwrap();
-        let r = run(&scenario(name), name);
-        reached(&r, name);
+        let r = run_as(&scenario(name), name, profile);
+        // The thesis profile slows down too, but collides in figs. 24–26
+        // (above): only the slow-down is checked where it does not arrive.
+        let arrived = r.summary["reached"] == true;
+        if profile == "fuzzynav" {
+            reached(&r, name);
+        }
         let length = r.summary["path_length_m"].as_f64().unwrap();
         let along: Vec<f64> = r
             .rows
@@ -163,9 +236,12 @@ fn slows_down_round_unmapped_obstacles_and_is_back_on_the_path_within_1_5_m() {
             let passing = mean_v(s_obs - 1.0, s_obs + 0.5);
             assert!(
                 passing < 0.8 * approach,
-                "{name}/{}: V {passing:.1} while passing, {approach:.1} on the approach",
+                "{name}/{} ({profile}): V {passing:.1} while passing, {approach:.1} on the approach",
                 o.id
             );
+            if !arrived {
+                continue;
+            }
             let back = s_obs + 0.35 + 1.5;
             let upto = if next < length {
                 next - 1.5
@@ -199,7 +275,8 @@ fn slows_down_round_unmapped_obstacles_and_is_back_on_the_path_within_1_5_m() {
 /// deviations around the path before the robot converges".
 #[test]
 fn from_a_start_rotated_145_degrees_the_robot_converges() {
-    let r = run(&scenario("fig31_start_145"), "fig31");
+    for profile in PROFILES {
+    let r = run_as(&scenario("fig31_start_145"), "fig31", profile);
     reached(&r, "fig31");
     let early = r.rows[..25]
         .iter()
@@ -213,10 +290,11 @@ fn from_a_start_rotated_145_degrees_the_robot_converges() {
         if s > 2.5 && s < length - 0.3 && mode != "arrived" {
             assert!(
                 row["est_deviation_m"] < 0.05,
-                "{} m off at {s:.2} m",
+                "{profile}: {} m off at {s:.2} m",
                 row["est_deviation_m"]
             );
         }
+    }
     }
 }
 
@@ -225,7 +303,10 @@ fn from_a_start_rotated_145_degrees_the_robot_converges() {
 /// very quickly with little or no deviation from the path."
 #[test]
 fn from_starts_under_90_degrees_the_robot_converges_with_little_deviation() {
-    for angle in [0, 30, 60, 85] {
+    for (angle, profile) in [0, 30, 60, 85]
+        .into_iter()
+        .flat_map(|a| PROFILES.map(|p| (a, p)))
+    {
         // Robot heading 0 (as in the thesis); the path leaves at `angle`.
         let a = f64::from(angle).to_radians();
         let (sx, sy) = (1.0, 1.0);
@@ -236,22 +317,22 @@ fn from_starts_under_90_degrees_the_robot_converges_with_little_deviation() {
              [robot]\nstart = {{ x = {sx}, y = {sy}, heading = 0 }}\n"
         );
         let file = std::env::temp_dir().join(format!(
-            "fuzzynav-start-{angle}-{}.toml",
+            "fuzzynav-start-{angle}-{profile}-{}.toml",
             std::process::id()
         ));
         std::fs::write(&file, text).unwrap();
-        let r = run(&file, &format!("start{angle}"));
+        let r = run_as(&file, &format!("start{angle}"), profile);
         std::fs::remove_file(&file).ok();
-        reached(&r, &format!("start {angle}°"));
+        reached(&r, &format!("start {angle}° ({profile})"));
         let max = r.summary["max_deviation_m"].as_f64().unwrap();
-        assert!(max < 0.15, "start {angle}°: deviated {max:.3} m");
+        assert!(max < 0.15, "start {angle}° ({profile}): deviated {max:.3} m");
         // Converged within the first 1.5 m of path.
         for row in &r.rows {
             let s = arc(&r.path, Vec2::new(row["true_x_m"], row["true_y_m"]));
             if s > 1.5 && s < 6.5 {
                 assert!(
                     row["est_deviation_m"] < 0.05,
-                    "start {angle}°: {} m at {s:.2} m",
+                    "start {angle}° ({profile}): {} m at {s:.2} m",
                     row["est_deviation_m"]
                 );
             }

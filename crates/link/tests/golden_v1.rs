@@ -178,3 +178,41 @@ fn client_sends_the_thesis_bytes_and_takes_the_ack() {
         ]]
     );
 }
+
+#[test]
+fn v1_paths_stay_within_the_thesis_robots_types_and_sizes() {
+    use fuzzynav_link::{EncodeError, Version};
+    let at = |i: usize| WirePoint::new(i as i16, 1);
+    // MAXPATHLEN = 200 points of unsigned decimetres: 800 payload bytes.
+    let full = Message::DownloadPath((0..200).map(at).collect());
+    assert_eq!(full.payload(Version::V1).unwrap().len(), 800);
+    let over = Message::DownloadPath((0..201).map(at).collect());
+    let e = over.payload(Version::V1).unwrap_err();
+    assert_eq!(
+        e,
+        EncodeError::Limit {
+            what: "path point",
+            count: 201,
+            max: 200
+        }
+    );
+    assert!(e.to_string().contains("200"), "{e}");
+    // v2 fragments: it carries more, and signed coordinates.
+    assert!(over.payload(Version::V2).is_ok());
+    let negative = Message::DownloadPath(vec![WirePoint::new(5, 5), WirePoint::new(-1, 5)]);
+    let e = negative.payload(Version::V1).unwrap_err();
+    assert!(matches!(e, EncodeError::Negative { index: 1, .. }), "{e:?}");
+    assert!(e.to_string().contains("unsigned"), "{e}");
+    assert!(negative.payload(Version::V2).is_ok());
+    // The sensor reply is 20 bytes on the wire: 167 ms at 1200 bit/s.
+    let reply = Message::SensorReply(fuzzynav_link::SensorReport::default());
+    assert_eq!(
+        reply.payload(Version::V1).unwrap().len() + fuzzynav_link::v1::OVERHEAD,
+        20
+    );
+    assert_eq!(
+        reply.payload(Version::V1).unwrap().len(),
+        fuzzynav_link::v1::SENSOR_REPLY_PAYLOAD
+    );
+    assert!((fuzzynav_link::v1::sensor_reply_time(1200) - 20.0 * 10.0 / 1200.0).abs() < 1e-12);
+}

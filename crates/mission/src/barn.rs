@@ -185,6 +185,7 @@ pub fn run_world(world: &BarnWorld, run: u32, seed: u64, bench: &BarnBench) -> B
         stuck_after_s: limit,
         record: bench.keep_failures,
         profile: Some(bench.profile),
+        settings: None,
         guard: true,
         // Enabled below for an unknown map, where a failure to set it up
         // is scored as no path.

@@ -19,7 +19,7 @@ use fuzzynav_world::Scenario;
 
 use crate::measure::{arc_length_at, clearance, distance_to_path};
 use crate::outcome::{obstacle_name, robot_part};
-use crate::setup::{known_map, navigator_config, plan_path, plan_space, scenario_planner};
+use crate::setup::{known_map, plan_path, plan_space, scenario_planner};
 use crate::{Outcome, Summary, TrajectoryRow, GOAL_TOLERANCE};
 
 /// Settings of a mission that are not part of the scenario.
@@ -42,6 +42,10 @@ pub struct MissionOptions {
     /// navigator and — where the pilot passed in is a built-in one — its
     /// rule bases (a `--controller` folder is used as given).
     pub profile: Option<fuzzynav_nav::Profile>,
+    /// Settings that replace the profile's (one setting changed, to
+    /// measure what it does: `fuzzynav reproduce --ablation`); `None`: the
+    /// profile's own.
+    pub settings: Option<fuzzynav_nav::ProfileSettings>,
     /// The footprint guard with its remembered infrared contacts
     /// (`fuzzynav_nav::guard`), where the profile has it. `false` is
     /// exactly the profile minus the guard (`--no-guard`); the
@@ -65,6 +69,7 @@ impl Default for MissionOptions {
             stuck_after_s: 40.0,
             record: true,
             profile: None,
+            settings: None,
             guard: true,
             replan: false,
         }
@@ -122,14 +127,18 @@ impl Mission {
         pilot: Pilot,
         options: MissionOptions,
     ) -> anyhow::Result<Mission> {
-        let owned = crate::setup::with_profile(scenario, options.profile);
+        let profile = options.profile.unwrap_or(scenario.navigator.profile);
+        let settings = options
+            .settings
+            .unwrap_or_else(|| fuzzynav_nav::ProfileSettings::of(profile));
+        let mut owned = scenario.clone();
+        owned.navigator.profile = settings.profile;
+        settings.apply_to_planner(&mut owned.planner);
         let scenario = &owned;
-        let profile = scenario.navigator.profile;
-        let settings = fuzzynav_nav::ProfileSettings::of(profile);
-        let pilot = if pilot.is_built_in() {
-            Pilot::of_profile(profile)
-        } else {
-            pilot
+        let pilot = match (pilot.is_built_in(), settings.shared_sets) {
+            (false, _) => pilot,
+            (true, true) => Pilot::of_profile(fuzzynav_nav::Profile::Thesis),
+            (true, false) => Pilot::of_profile(fuzzynav_nav::Profile::Fuzzynav),
         };
         let space = plan_space(scenario)?;
         let (planner, path) = plan_path(scenario, &space)?;
@@ -148,7 +157,7 @@ impl Mission {
             }
         }
         let start = scenario.start();
-        let mut config = navigator_config(scenario);
+        let mut config = crate::setup::navigator_config_with(scenario, &settings);
         if !options.guard {
             config.guard = None;
         }

@@ -5,7 +5,7 @@
 //! reproduction table of `docs/pilot.md` is [`markdown_table`] of
 //! [`reproduce`] (`fuzzynav reproduce`).
 
-use fuzzynav_nav::{Mode, Pilot, Profile};
+use fuzzynav_nav::{Mode, Pilot, Profile, ProfileSettings};
 use fuzzynav_world::Scenario;
 use rayon::prelude::*;
 
@@ -86,12 +86,23 @@ fn mean(values: impl Iterator<Item = f64>) -> Option<f64> {
 
 /// Run `scenario` once with `profile` and simulator seed `seed`.
 pub fn measure_run(scenario: &Scenario, profile: Profile, seed: u64) -> anyhow::Result<RunMeasure> {
+    measure_with(scenario, ProfileSettings::of(profile), seed)
+}
+
+/// Run `scenario` once with `settings` (a profile, or one with a setting
+/// switched) and simulator seed `seed`.
+pub fn measure_with(
+    scenario: &Scenario,
+    settings: ProfileSettings,
+    seed: u64,
+) -> anyhow::Result<RunMeasure> {
     let options = MissionOptions {
         seed: Some(seed),
-        profile: Some(profile),
+        profile: Some(settings.profile),
+        settings: Some(settings),
         ..MissionOptions::default()
     };
-    let mut m = Mission::new(scenario, &scenario.name, Pilot::of_profile(profile), options)?;
+    let mut m = Mission::new(scenario, &scenario.name, Pilot::thesis(), options)?;
     m.run_to_end(|_| {})?;
     let s = m.summary();
     let path = m.path().to_vec();
@@ -130,10 +141,13 @@ pub fn measure_run(scenario: &Scenario, profile: Profile, seed: u64) -> anyhow::
         starts
             .iter()
             .map(|&from| {
+                // Up to 1.5 m before the next obstacle (where the next
+                // avoidance begins), or 0.3 m before the goal.
                 let upto = obstacles
                     .iter()
                     .copied()
                     .filter(|&o| o > from)
+                    .map(|o| o - 1.5)
                     .fold(length - 0.3, f64::min);
                 m.rows()
                     .iter()
@@ -222,6 +236,206 @@ pub fn markdown_table(rows: &[ExperimentRow]) -> String {
             r.collided(),
             r.mean_max_deviation_m(),
         );
+    }
+    out
+}
+
+/// Totals of many runs: reached, collided, and the mean largest deviation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Totals {
+    /// Runs.
+    pub runs: usize,
+    /// Runs that reached the goal without a collision.
+    pub reached: usize,
+    /// Runs with a collision.
+    pub collided: usize,
+    /// Mean of the runs' largest deviation while tracing, metres.
+    pub mean_max_deviation_m: f64,
+}
+
+impl Totals {
+    fn of(runs: &[RunMeasure]) -> Totals {
+        Totals {
+            runs: runs.len(),
+            reached: runs.iter().filter(|r| r.reached).count(),
+            collided: runs.iter().filter(|r| r.collided).count(),
+            mean_max_deviation_m: mean(runs.iter().map(|r| r.max_deviation_m)).unwrap_or(0.0),
+        }
+    }
+
+    fn cell(&self) -> String {
+        format!(
+            "{}/{} reached, {} collided, {:.3} m",
+            self.reached, self.runs, self.collided, self.mean_max_deviation_m
+        )
+    }
+}
+
+/// Every experiment, every seed `0..seeds`, with `settings`.
+pub fn totals(
+    experiments: &[Scenario],
+    settings: ProfileSettings,
+    seeds: u64,
+) -> anyhow::Result<Totals> {
+    let jobs: Vec<(usize, u64)> = (0..experiments.len())
+        .flat_map(|i| (0..seeds).map(move |s| (i, s)))
+        .collect();
+    let runs = jobs
+        .par_iter()
+        .map(|&(i, s)| measure_with(&experiments[i], settings, s))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    Ok(Totals::of(&runs))
+}
+
+/// One setting's measured effect: the improved profile without it (the
+/// setting at the thesis's value) and the thesis profile with it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ablation {
+    /// The setting's name ([`ProfileSettings::rows`]).
+    pub setting: &'static str,
+    /// fuzzynav with this setting at the thesis's value.
+    pub fuzzynav_without: Totals,
+    /// thesis with this setting at fuzzynav's value.
+    pub thesis_with: Totals,
+}
+
+/// Each setting switched alone, both ways, over `experiments` and seeds
+/// `0..seeds`; the first row (setting `none`) is the two profiles as they
+/// are.
+pub fn ablation(experiments: &[Scenario], seeds: u64) -> anyhow::Result<Vec<Ablation>> {
+    let t = ProfileSettings::of(Profile::Thesis);
+    let f = ProfileSettings::of(Profile::Fuzzynav);
+    let mut out = vec![Ablation {
+        setting: "none",
+        fuzzynav_without: totals(experiments, f, seeds)?,
+        thesis_with: totals(experiments, t, seeds)?,
+    }];
+    for (name, _) in f.rows() {
+        let (Some(fw), Some(tw)) = (f.with_setting_of(name, &t), t.with_setting_of(name, &f)) else {
+            continue;
+        };
+        out.push(Ablation {
+            setting: name,
+            fuzzynav_without: totals(experiments, fw, seeds)?,
+            thesis_with: totals(experiments, tw, seeds)?,
+        });
+    }
+    Ok(out)
+}
+
+/// The ablation as a markdown table.
+pub fn ablation_table(rows: &[Ablation]) -> String {
+    let mut out = String::from(
+        "| setting switched | fuzzynav with the thesis's value | thesis with fuzzynav's value |\n|---|---|---|\n",
+    );
+    for r in rows {
+        out += &format!(
+            "| `{}` | {} | {} |\n",
+            r.setting,
+            r.fuzzynav_without.cell(),
+            r.thesis_with.cell()
+        );
+    }
+    out
+}
+
+/// A model assumption of the simulator or of our reconstruction that may
+/// be why the thesis profile fails where the thesis's robot passed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Assumption {
+    /// None changed: the thesis profile as it is.
+    AsIs,
+    /// The simulator's specular model: faces struck at more than 30° to
+    /// the normal return no echo (or a multipath one). Probe: off.
+    Specular,
+    /// The lost pod angles: we put the side pods on the front corners
+    /// looking 30° out. Probe: 45° out, the first guess.
+    PodAngles,
+    /// The lost membership functions: appendix B's sets are redesigned.
+    /// Probe: the improved profile's rule bases (weight.fcl's side sets
+    /// starting at ~1 m).
+    MembershipFunctions,
+}
+
+impl Assumption {
+    /// All probes, the unchanged run first.
+    pub const ALL: [Assumption; 4] = [
+        Assumption::AsIs,
+        Assumption::Specular,
+        Assumption::PodAngles,
+        Assumption::MembershipFunctions,
+    ];
+
+    /// What the probe changes, for the table.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Assumption::AsIs => "thesis profile as it is",
+            Assumption::Specular => "specular model off (`sim.specular_angle = 90`)",
+            Assumption::PodAngles => "side pods looking 45° out instead of 30°",
+            Assumption::MembershipFunctions => {
+                "controllers/ (weight.fcl's side sets from ~1 m) instead of controllers/thesis/"
+            }
+        }
+    }
+
+    /// The scenario and settings of the probe.
+    pub fn apply(self, scenario: &Scenario) -> (Scenario, ProfileSettings) {
+        let mut s = scenario.clone();
+        let mut settings = ProfileSettings::of(Profile::Thesis);
+        match self {
+            Assumption::AsIs => {}
+            Assumption::Specular => s.sim.specular_angle = std::f64::consts::FRAC_PI_2,
+            Assumption::PodAngles => {
+                for p in &mut s.robot.pods {
+                    let d = p.direction.to_degrees();
+                    if d.abs() > 1.0 {
+                        p.direction = 45f64.to_radians().copysign(d);
+                    }
+                }
+            }
+            Assumption::MembershipFunctions => settings.shared_sets = false,
+        }
+        (s, settings)
+    }
+}
+
+/// The thesis profile on `experiments` with each [`Assumption`] probed:
+/// for each probe, each experiment's runs reaching the goal (seeds
+/// `0..seeds`).
+pub fn probe_assumptions(
+    experiments: &[Scenario],
+    seeds: u64,
+) -> anyhow::Result<Vec<(Assumption, Vec<Totals>)>> {
+    Assumption::ALL
+        .iter()
+        .map(|&a| {
+            let per = experiments
+                .iter()
+                .map(|e| {
+                    let (s, settings) = a.apply(e);
+                    totals(std::slice::from_ref(&s), settings, seeds)
+                })
+                .collect::<anyhow::Result<Vec<_>>>()?;
+            Ok((a, per))
+        })
+        .collect()
+}
+
+/// The probes as a markdown table, one column per experiment.
+pub fn probe_table(experiments: &[Scenario], rows: &[(Assumption, Vec<Totals>)]) -> String {
+    let mut out = String::from("| thesis profile, probe |");
+    for e in experiments {
+        out += &format!(" {} |", e.name);
+    }
+    out += "\n|---|";
+    out += &"---|".repeat(experiments.len());
+    out += "\n";
+    for (a, per) in rows {
+        out += &format!("| {} |", a.describe());
+        for t in per {
+            out += &format!(" {}/{} reached, {} collided |", t.reached, t.runs, t.collided);
+        }
+        out += "\n";
     }
     out
 }

@@ -130,8 +130,19 @@ pub fn known_map(scenario: &Scenario) -> fuzzynav_nav::guard::KnownMap {
 /// the simulator drives with the same width) and the guard sized to its
 /// footprint and infrared range.
 pub fn navigator_config(scenario: &Scenario) -> NavigatorConfig {
-    let mut config =
-        fuzzynav_nav::ProfileSettings::of(scenario.navigator.profile).navigator_config();
+    navigator_config_with(
+        scenario,
+        &fuzzynav_nav::ProfileSettings::of(scenario.navigator.profile),
+    )
+}
+
+/// As [`navigator_config`], with `settings` instead of the scenario's
+/// profile's.
+pub fn navigator_config_with(
+    scenario: &Scenario,
+    settings: &fuzzynav_nav::ProfileSettings,
+) -> NavigatorConfig {
+    let mut config = settings.navigator_config();
     config.odometry.track_separation = scenario.robot.track_width;
     if let Some(g) = &mut config.guard {
         g.footprint = scenario.robot.footprint.bounding_box();

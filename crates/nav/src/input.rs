@@ -6,8 +6,14 @@
 //! *left* of the path; and **A**, the robot's heading minus the segment's
 //! direction, in degrees in (−180, 180], positive when the robot is rotated
 //! *counter-clockwise* from the path. These are DESIGN.md's signs (the
-//! thesis text's); appendix C's `getangleA` uses the direction of the last
-//! motion and the opposite sign, and is not copied.
+//! thesis text's). Appendix C's `getangleA` computes A = path angle −
+//! direction of motion in the PC screen's y-down frame, where angles grow
+//! clockwise: flipped to our y-up frame that is heading − path, the same A
+//! and the same sign. It differs in one thing: it takes the direction of
+//! the last motion (from the previous position), which a robot turning on
+//! the spot does not have; we take the estimated heading. Its
+//! `LeftorRight_disD` likewise puts the right-hand point at
+//! (−sin, +cos)·W/2, which is the right in a y-down frame: the same D.
 //!
 //! The thesis finds left/right by comparing the path distance of two
 //! points half a robot width either side of the centre (Xl, Yl / Xr, Yr);

@@ -16,10 +16,16 @@
 //! ```
 //!
 //! With Δθ = 0 the factor is taken as its limit 1 (straight motion), as the
-//! robot code's `else` branch does. The heading is kept in (−π, π]. The
-//! appendix C `updateposn` computes Δθ with the opposite sign (eq. 2) but
-//! adds Δθ/2 as in eq. 1, mixing the two conventions; following DESIGN.md we
-//! use eq. 1 throughout, so Δθ > 0 is a counter-clockwise turn.
+//! robot code's `else` branch does. The heading is kept in (−π, π].
+//!
+//! The appendix C `updateposn` computes Δθ = (ΔDl − ΔDr)/W (eq. 2's sign)
+//! and adds Δθ/2 to the heading (eq. 1's form). That is not a mix-up: the
+//! C works in the PC screen's y-down frame, where a clockwise turn on the
+//! floor (left track faster) is a *positive* angle, so eq. 2's Δθ is the
+//! counter-clockwise-positive Δθ of eq. 1 written in that frame, and the
+//! listing is consistent. Flipped to DESIGN.md's y-up frame (y → −y,
+//! angles negated) it is exactly the update below: eq. 1, Δθ > 0 a
+//! counter-clockwise turn.
 
 use fuzzynav_geom::Pose;
 use fuzzynav_hal::{constants, EncoderCounts, MotorCommand};

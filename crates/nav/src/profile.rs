@@ -141,6 +141,29 @@ impl ProfileSettings {
         }
     }
 
+    /// These settings with the one named `name` (as in
+    /// [`ProfileSettings::rows`]) taken from `other`: one difference
+    /// switched, to measure what it does. `None` for an unknown name.
+    pub fn with_setting_of(&self, name: &str, other: &ProfileSettings) -> Option<ProfileSettings> {
+        let mut s = *self;
+        match name {
+            "infrared_fusion" => s.infrared_fusion = other.infrared_fusion,
+            "echo_hold" => s.echo_hold = other.echo_hold,
+            "guard" => s.guard = other.guard,
+            "infrared_reflex" => s.infrared_reflex = other.infrared_reflex,
+            "map_echoes" => s.map_echoes = other.map_echoes,
+            "replanning" => s.replanning = other.replanning,
+            "controllers" => s.shared_sets = other.shared_sets,
+            "segment_switching" => s.segment_switching = other.segment_switching,
+            "cycle" => s.link_exchange = other.link_exchange,
+            "adaptive_margin" => s.adaptive_margin = other.adaptive_margin,
+            "warren_epsilon" => s.warren_epsilon = other.warren_epsilon,
+            "path_rounding" => s.path_rounding = other.path_rounding,
+            _ => return None,
+        }
+        Some(s)
+    }
+
     /// Each setting's name and value, in the order of the table in
     /// `docs/pilot.md` (for printing and for checking the table).
     pub fn rows(&self) -> Vec<(&'static str, String)> {
@@ -231,6 +254,21 @@ mod tests {
             assert_eq!(a.0, b.0);
             assert_ne!(a.1, b.1, "{} is the same in both profiles", a.0);
         }
+    }
+
+    #[test]
+    fn each_named_setting_switches_exactly_one_row() {
+        let t = ProfileSettings::of(Profile::Thesis);
+        let f = ProfileSettings::of(Profile::Fuzzynav);
+        let rows = f.rows();
+        for (i, (name, _)) in rows.iter().enumerate() {
+            let one = f.with_setting_of(name, &t).unwrap().rows();
+            for (j, (row, value)) in one.iter().enumerate() {
+                let expected = if i == j { &t.rows()[j].1 } else { &rows[j].1 };
+                assert_eq!(value, expected, "switching {name} changed {row}");
+            }
+        }
+        assert_eq!(f.with_setting_of("no such setting", &t), None);
     }
 
     #[test]

@@ -427,3 +427,17 @@ fn binary_data_and_folders_are_named_not_parsed() {
     assert!(e.ends_with("it is a folder, not a file"), "{e}");
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+#[test]
+fn the_navigator_profile_is_read_and_an_unknown_one_is_refused() {
+    use fuzzynav_world::Profile;
+    assert_eq!(load(BASE).unwrap().navigator.profile, Profile::Fuzzynav);
+    let thesis = format!("{BASE}[navigator]\nprofile = \"thesis\"\n");
+    assert_eq!(load(&thesis).unwrap().navigator.profile, Profile::Thesis);
+    let bad = format!("{BASE}[navigator]\nprofile = \"hunt\"\n");
+    let (msg, at) = one_problem(&bad);
+    assert!(msg.contains("navigator.profile") && msg.contains("`hunt`"), "{msg}");
+    assert_eq!(at.map(|l| l.line), Some(line_of(&bad, "hunt")));
+    let unknown_key = format!("{BASE}[navigator]\nprofil = \"thesis\"\n");
+    assert!(load(&unknown_key).is_err());
+}

@@ -77,6 +77,15 @@ pub struct ReproduceArgs {
     /// Worker threads (default: one per core).
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// Instead: each profile setting switched alone, both ways, over all
+    /// ten experiments (docs/pilot.md's settings table).
+    #[arg(long)]
+    pub ablation: bool,
+    /// Instead: the thesis profile on figs. 24–27 with each model
+    /// assumption probed (specular model, pod angles, membership
+    /// functions).
+    #[arg(long, conflicts_with = "ablation")]
+    pub probes: bool,
 }
 
 /// The thesis experiments, parsed.
@@ -96,8 +105,22 @@ pub fn reproduce(args: ReproduceArgs) -> anyhow::Result<()> {
     anyhow::ensure!(args.seeds > 0, "--seeds must be at least 1");
     let experiments = thesis_scenarios()?;
     let pool = fuzzynav_mission::campaign::thread_pool(args.jobs, usize::MAX)?;
-    let rows = pool.install(|| fuzzynav_mission::reproduce::reproduce(&experiments, args.seeds))?;
-    print!("{}", fuzzynav_mission::reproduce::markdown_table(&rows));
+    use fuzzynav_mission::reproduce as r;
+    let table = pool.install(|| -> anyhow::Result<String> {
+        if args.ablation {
+            Ok(r::ablation_table(&r::ablation(&experiments, args.seeds)?))
+        } else if args.probes {
+            let unmapped: Vec<_> = experiments
+                .into_iter()
+                .filter(|e| !e.unmapped.is_empty())
+                .collect();
+            let rows = r::probe_assumptions(&unmapped, args.seeds)?;
+            Ok(r::probe_table(&unmapped, &rows))
+        } else {
+            Ok(r::markdown_table(&r::reproduce(&experiments, args.seeds)?))
+        }
+    })?;
+    print!("{table}");
     Ok(())
 }
 
