@@ -443,6 +443,7 @@ mod tests {
             runs: 1,
             seed: 1,
             pilot: Pilot::thesis(),
+            profile: fuzzynav_nav::Profile::Fuzzynav,
             keep_failures: true,
             sample: None,
         }
