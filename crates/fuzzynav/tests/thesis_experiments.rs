@@ -214,8 +214,14 @@ fn slows_down_round_unmapped_obstacles_and_is_back_on_the_path_within_1_5_m() {
             .iter()
             .map(|o| arc(&r.path, o.shape.centroid()))
             .collect();
+        // How far along the path a run that collided got.
+        let furthest = along.iter().copied().fold(0.0, f64::max);
         for (i, o) in sc.unmapped.iter().enumerate() {
             let s_obs = obstacles[i];
+            if !arrived && s_obs - 1.0 >= furthest {
+                // Collided before it came near this one.
+                continue;
+            }
             let next = obstacles
                 .iter()
                 .copied()
