@@ -72,11 +72,17 @@ fn the_guard_turns_collisions_without_it_into_arrivals() {
             "scene {seed} without the guard no longer collides: pick another"
         );
         assert_eq!(bare.guarded_cycles, 0, "scene {seed}: --no-guard guarded");
-        assert!(bare.reflex_cycles > 0, "scene {seed}: --no-guard lost the reflex");
+        assert!(
+            bare.reflex_cycles > 0,
+            "scene {seed}: --no-guard lost the reflex"
+        );
         let guarded = replay(seed, &[]);
         assert!(guarded.reached, "scene {seed} not reached with the guard");
         assert_eq!(guarded.collisions, 0);
-        assert!(guarded.guarded_cycles > 0, "scene {seed}: guard never acted");
+        assert!(
+            guarded.guarded_cycles > 0,
+            "scene {seed}: guard never acted"
+        );
     }
 }
 
@@ -87,12 +93,18 @@ fn the_reflex_turns_a_collision_of_the_thesis_system_into_an_arrival() {
     // once staying in the pilot's readings) keeping the robot off it, and
     // with the guard the guard never has to act.
     let thesis = replay(32, &["--profile", "thesis"]);
-    assert!(!thesis.reached && thesis.collisions > 0, "scene 32: pick another");
+    assert!(
+        !thesis.reached && thesis.collisions > 0,
+        "scene 32: pick another"
+    );
     assert_eq!((thesis.guarded_cycles, thesis.reflex_cycles), (0, 0));
     for flags in [&["--no-guard"][..], &[]] {
         let r = replay(32, flags);
         assert!(r.reached && r.collisions == 0, "scene 32 {flags:?}");
         assert_eq!(r.guarded_cycles, 0, "scene 32 {flags:?}: guard acted");
-        assert!(r.reflex_cycles > 0, "scene 32 {flags:?}: reflex never acted");
+        assert!(
+            r.reflex_cycles > 0,
+            "scene 32 {flags:?}: reflex never acted"
+        );
     }
 }

@@ -282,25 +282,25 @@ fn slows_down_round_unmapped_obstacles_and_is_back_on_the_path_within_1_5_m() {
 #[test]
 fn from_a_start_rotated_145_degrees_the_robot_converges() {
     for profile in PROFILES {
-    let r = run_as(&scenario("fig31_start_145"), "fig31", profile);
-    reached(&r, "fig31");
-    let early = r.rows[..25]
-        .iter()
-        .map(|row| row["deviation_m"])
-        .fold(0.0, f64::max);
-    assert!(early > 0.1, "no initial excursion from 145°: {early}");
-    // After the first 2.5 m along the path the robot stays within 5 cm.
-    let length = r.summary["path_length_m"].as_f64().unwrap();
-    for (row, mode) in r.rows.iter().zip(&r.modes) {
-        let s = arc(&r.path, Vec2::new(row["true_x_m"], row["true_y_m"]));
-        if s > 2.5 && s < length - 0.3 && mode != "arrived" {
-            assert!(
-                row["est_deviation_m"] < 0.05,
-                "{profile}: {} m off at {s:.2} m",
-                row["est_deviation_m"]
-            );
+        let r = run_as(&scenario("fig31_start_145"), "fig31", profile);
+        reached(&r, "fig31");
+        let early = r.rows[..25]
+            .iter()
+            .map(|row| row["deviation_m"])
+            .fold(0.0, f64::max);
+        assert!(early > 0.1, "no initial excursion from 145°: {early}");
+        // After the first 2.5 m along the path the robot stays within 5 cm.
+        let length = r.summary["path_length_m"].as_f64().unwrap();
+        for (row, mode) in r.rows.iter().zip(&r.modes) {
+            let s = arc(&r.path, Vec2::new(row["true_x_m"], row["true_y_m"]));
+            if s > 2.5 && s < length - 0.3 && mode != "arrived" {
+                assert!(
+                    row["est_deviation_m"] < 0.05,
+                    "{profile}: {} m off at {s:.2} m",
+                    row["est_deviation_m"]
+                );
+            }
         }
-    }
     }
 }
 
@@ -331,7 +331,10 @@ fn from_starts_under_90_degrees_the_robot_converges_with_little_deviation() {
         std::fs::remove_file(&file).ok();
         reached(&r, &format!("start {angle}° ({profile})"));
         let max = r.summary["max_deviation_m"].as_f64().unwrap();
-        assert!(max < 0.15, "start {angle}° ({profile}): deviated {max:.3} m");
+        assert!(
+            max < 0.15,
+            "start {angle}° ({profile}): deviated {max:.3} m"
+        );
         // Converged within the first 1.5 m of path.
         for row in &r.rows {
             let s = arc(&r.path, Vec2::new(row["true_x_m"], row["true_y_m"]));

@@ -94,8 +94,9 @@ impl LinkDrive {
         client
             .download_map(&map_objects(s)?)
             .map_err(|e| format!("robot {addr}: map download failed: {e}"))?;
-        let points = fuzzynav_link::decimetres::wire_path(path.iter().map(|p| [p.x, p.y]), rounding(s))
-            .map_err(|e| e.to_string())?;
+        let points =
+            fuzzynav_link::decimetres::wire_path(path.iter().map(|p| [p.x, p.y]), rounding(s))
+                .map_err(|e| e.to_string())?;
         client
             .download_path(&points)
             .map_err(|e| format!("robot {addr}: path download failed: {e}"))?;

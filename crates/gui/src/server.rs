@@ -194,7 +194,9 @@ pub async fn handle(app: &App, text: &str) -> Option<ServerMsg> {
                 speed,
                 profile,
             } => {
-                let profile = profile.as_deref().and_then(fuzzynav_nav::Profile::from_name);
+                let profile = profile
+                    .as_deref()
+                    .and_then(fuzzynav_nav::Profile::from_name);
                 hub.start_as(scene, speed, profile).map(|_| None)
             }
             ClientMsg::Stop {} => {

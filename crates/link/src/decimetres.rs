@@ -64,7 +64,11 @@ pub fn to_decimetres(value: f64, rounding: Rounding, what: &str) -> Result<i16, 
 }
 
 /// A point `[x, y]` in metres as a wire point.
-pub fn wire_point(p: [f64; 2], rounding: Rounding, what: &str) -> Result<WirePoint, DecimetreError> {
+pub fn wire_point(
+    p: [f64; 2],
+    rounding: Rounding,
+    what: &str,
+) -> Result<WirePoint, DecimetreError> {
     Ok(WirePoint::new(
         to_decimetres(p[0], rounding, what)?,
         to_decimetres(p[1], rounding, what)?,

@@ -311,7 +311,8 @@ pub fn ablation(experiments: &[Scenario], seeds: u64) -> anyhow::Result<Vec<Abla
         thesis_with: totals(experiments, t, seeds)?,
     }];
     for (name, _) in f.rows() {
-        let (Some(fw), Some(tw)) = (f.with_setting_of(name, &t), t.with_setting_of(name, &f)) else {
+        let (Some(fw), Some(tw)) = (f.with_setting_of(name, &t), t.with_setting_of(name, &f))
+        else {
             continue;
         };
         out.push(Ablation {
@@ -433,7 +434,10 @@ pub fn probe_table(experiments: &[Scenario], rows: &[(Assumption, Vec<Totals>)])
     for (a, per) in rows {
         out += &format!("| {} |", a.describe());
         for t in per {
-            out += &format!(" {}/{} reached, {} collided |", t.reached, t.runs, t.collided);
+            out += &format!(
+                " {}/{} reached, {} collided |",
+                t.reached, t.runs, t.collided
+            );
         }
         out += "\n";
     }

@@ -8,7 +8,10 @@ use fuzzynav_nav::{Profile, SegmentSwitching};
 use fuzzynav_world::Scenario;
 
 fn fig24() -> Scenario {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/fig24_unmapped_box.toml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/fig24_unmapped_box.toml"
+    );
     Scenario::load(path).unwrap()
 }
 
@@ -35,7 +38,11 @@ fn the_thesis_profile_runs_the_thesis_system() {
     assert_eq!(m.navigator().pilot().source(), BUILT_IN_THESIS);
     // One cycle: 200 ms plus the 20-byte reply at 1200 bit/s.
     m.step().unwrap();
-    assert!((m.time_s() - (0.2 + 200.0 / 1200.0)).abs() < 0.011, "{}", m.time_s());
+    assert!(
+        (m.time_s() - (0.2 + 200.0 / 1200.0)).abs() < 0.011,
+        "{}",
+        m.time_s()
+    );
     assert_eq!(m.summary().profile, "thesis");
 }
 
@@ -52,7 +59,10 @@ fn the_default_is_the_improved_profile_and_a_scenario_may_name_the_thesis() {
     s.navigator.profile = Profile::Thesis;
     assert_eq!(mission(&s, None).profile(), Profile::Thesis);
     // The command line's profile wins over the scenario's.
-    assert_eq!(mission(&s, Some(Profile::Fuzzynav)).profile(), Profile::Fuzzynav);
+    assert_eq!(
+        mission(&s, Some(Profile::Fuzzynav)).profile(),
+        Profile::Fuzzynav
+    );
 }
 
 #[test]
@@ -65,6 +75,10 @@ fn a_controller_folder_is_driven_as_given_by_either_profile() {
         ..MissionOptions::default()
     };
     let m = Mission::new(&s, &s.name, pilot, options).unwrap();
-    assert!(m.navigator().pilot().source().ends_with("controllers/thesis"));
+    assert!(m
+        .navigator()
+        .pilot()
+        .source()
+        .ends_with("controllers/thesis"));
     assert!(m.navigator().config().guard.is_some());
 }

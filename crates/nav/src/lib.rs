@@ -92,5 +92,5 @@ pub mod reflex;
 pub mod replan;
 
 pub use navigator::{CycleReport, Mode, NavError, Navigator, NavigatorConfig, SegmentSwitching};
-pub use profile::{Profile, ProfileSettings};
 pub use pilot::{Pilot, PilotError, PilotInputs, PilotOutputs};
+pub use profile::{Profile, ProfileSettings};

@@ -204,13 +204,8 @@ impl Pilot {
     /// `controllers/` (built into the crate). The thesis profile's own
     /// sets are [`Pilot::of_profile`]`(Profile::Thesis)`.
     pub fn thesis() -> Pilot {
-        Pilot::from_fcl(
-            TRACING_FCL,
-            AVOIDANCE_FCL,
-            WEIGHT_FCL,
-            BUILT_IN,
-        )
-        .expect("the shipped controllers load (tested)")
+        Pilot::from_fcl(TRACING_FCL, AVOIDANCE_FCL, WEIGHT_FCL, BUILT_IN)
+            .expect("the shipped controllers load (tested)")
     }
 
     /// The built-in rule bases of `profile`: `controllers/thesis/` (one

@@ -9,8 +9,8 @@ use std::time::Duration;
 
 use fuzzynav_hal::constants;
 use fuzzynav_link::Rounding;
-pub use fuzzynav_world::Profile;
 use fuzzynav_world::PlannerSettings;
+pub use fuzzynav_world::Profile;
 
 use crate::expected::MapEchoConfig;
 use crate::guard::GuardConfig;
@@ -184,7 +184,10 @@ impl ProfileSettings {
                 }
                 .to_string(),
             ),
-            ("segment_switching", self.segment_switching.name().to_string()),
+            (
+                "segment_switching",
+                self.segment_switching.name().to_string(),
+            ),
             (
                 "cycle",
                 format!("{:.0} ms", self.cycle().as_secs_f64() * 1000.0),

@@ -3,8 +3,8 @@
 //! improved profile's weight rule base, whose side sets differ on purpose
 //! (controllers/weight.fcl says why).
 
-use fuzzynav_nav::{Pilot, PilotInputs, Profile};
 use fuzzynav_nav::input::SonarInputs;
+use fuzzynav_nav::{Pilot, PilotInputs, Profile};
 
 /// The largest difference in membership between the two rule bases' sets
 /// of `variable`, over every term the weight rule base has.

@@ -66,11 +66,11 @@ mod spans;
 mod validate;
 
 pub use error::{Location, Problem, ScenarioError};
-pub use profile::{NavigatorSettings, Profile, UnknownProfile};
 pub use model::{
     Arena, CircleGrowth, Motion, MovingObstacle, Obstacle, PlannerKind, PlannerSettings, Repeat,
     Robot, Scenario, SensorPod, UnknownPlanner,
 };
+pub use profile::{NavigatorSettings, Profile, UnknownProfile};
 pub use sim::{
     degrees, physics_step_ok, SimSettings, SpecularMode, MAX_PHYSICS_STEP, MIN_PHYSICS_STEP,
 };

@@ -436,7 +436,10 @@ fn the_navigator_profile_is_read_and_an_unknown_one_is_refused() {
     assert_eq!(load(&thesis).unwrap().navigator.profile, Profile::Thesis);
     let bad = format!("{BASE}[navigator]\nprofile = \"hunt\"\n");
     let (msg, at) = one_problem(&bad);
-    assert!(msg.contains("navigator.profile") && msg.contains("`hunt`"), "{msg}");
+    assert!(
+        msg.contains("navigator.profile") && msg.contains("`hunt`"),
+        "{msg}"
+    );
     assert_eq!(at.map(|l| l.line), Some(line_of(&bad, "hunt")));
     let unknown_key = format!("{BASE}[navigator]\nprofil = \"thesis\"\n");
     assert!(load(&unknown_key).is_err());
