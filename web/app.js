@@ -875,6 +875,7 @@
     plan: () => state.plan,
     frames: () => state.run.frames.length,
     modes: () => [...new Set(state.run.frames.map((f) => f.mode))],
+    times: () => state.run.frames.map((f) => [f.cycle, f.t]),
   };
 
   setTool("select");

@@ -77,6 +77,28 @@ test("draw an unmapped box on the path, plan, run: the robot reaches the goal wi
   }
 });
 
+test("the System select runs the thesis's system: its 367 ms cycle, and the improved one's 200 ms", { timeout: 120000 }, async () => {
+  const server = await startServer([join(here, "fixtures/open_room.toml")]);
+  try {
+    const { page, problems } = await openPage(server);
+    await page.getByTestId("speed").selectOption("100");
+    for (const [profile, cycle] of [["thesis", 0.2 + 200 / 1200], ["fuzzynav", 0.2]]) {
+      await page.getByTestId("profile").selectOption(profile);
+      await page.getByTestId("run").click();
+      await settled(page, "run-outcome", /^(reached|collided|stuck|timeout|stopped|failed)$/, 90000);
+      assert.equal(await page.getByTestId("run-outcome").textContent(), "reached", profile);
+      const t = await page.evaluate(() => window.fuzzynav.times());
+      assert.ok(t.length > 10, `${profile}: ${t.length} frames`);
+      const [[c0, t0], [c1, t1]] = [t[0], t[t.length - 1]];
+      const mean = (t1 - t0) / (c1 - c0);
+      assert.ok(Math.abs(mean - cycle) < 0.02, `${profile}: cycle ${mean} s, expected ${cycle}`);
+    }
+    assert.deepEqual(problems, []);
+  } finally {
+    server.stop();
+  }
+});
+
 test("a malformed scenario file shows its error on the page", { timeout: 30000 }, async () => {
   const server = await startServer([join(here, "fixtures/open_room.toml")]);
   try {

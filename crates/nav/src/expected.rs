@@ -22,8 +22,8 @@
 //! explained only while the footprint guard ([`crate::guard`]) is on: it
 //! still checks every command against the known map, so a few centimetres
 //! of drift cannot drive the robot into a wall the pilot was told to
-//! ignore (and with the guard off, as with `--no-guard`, the pilot is the
-//! thesis's).
+//! ignore (with the guard off, as with `--no-guard` or the thesis profile,
+//! every echo goes to the pilot).
 //!
 //! Only the estimated pose, the robot's own pod mounts and the downloaded
 //! map are used; nothing here sees the true world.

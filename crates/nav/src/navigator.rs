@@ -6,9 +6,11 @@
 //! One [`Navigator::step`] is one 200 ms control cycle of the robot code:
 //!
 //! 1. read and clear the encoders, update the dead-reckoning pose;
-//! 2. segment switching: the next way-point is reached when the robot is
-//!    within the arrival radius (0.2 m, the listing's `2.0` decimetres) of
-//!    it, or has passed the end of the current segment;
+//! 2. segment switching ([`SegmentSwitching`]): the next way-point is
+//!    reached when the robot is within the arrival radius (0.2 m, the
+//!    listing's `2.0` decimetres) of it, or has passed the end of the
+//!    current segment (the thesis profile: the listing's own test, on the
+//!    previous cycle's pose);
 //! 3. when the last way-point is reached: stop the motors, report arrival.
 //!    A robot pushed aside that passes the end of the final segment outside
 //!    the arrival radius gets one extra leg from where it is back to the
@@ -46,7 +48,9 @@ use crate::odometry::{Odometry, OdometryConfig};
 use crate::pilot::{Pilot, PilotInputs, PilotOutputs};
 use crate::reflex::{infrared_reflex, DEFAULT_INFRARED_REFLEX};
 
-/// Tunable constants of the navigator; the defaults are the thesis's.
+/// Tunable constants of the navigator. The defaults are the improved
+/// profile's; [`crate::ProfileSettings::navigator_config`] gives either
+/// profile's (the thesis's has every addition off).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NavigatorConfig {
     /// A way-point (and the goal) counts as reached within this distance of

@@ -368,7 +368,9 @@ pub fn serve(
 ) -> anyhow::Result<()> {
     check_speed(cfg.speed)?;
     let args = cfg;
-    let cycle = Duration::from_secs_f64(fuzzynav_hal::constants::CONTROL_PERIOD / args.speed);
+    // The profile's cycle: 200 ms, or the thesis's 200 ms + link reply.
+    let period = fuzzynav_nav::ProfileSettings::of(robot.scenario.navigator.profile).cycle();
+    let cycle = Duration::from_secs_f64(period.as_secs_f64() / args.speed);
     let max_message = 8192;
     match &cfg.endpoint {
         Endpoint::Tcp(addr) => {
