@@ -112,6 +112,7 @@ mod chain;
 pub mod conformance;
 mod defuzz;
 mod engine;
+pub mod explain;
 pub mod fld;
 pub mod fll;
 pub mod function;
@@ -143,5 +144,7 @@ pub mod fis;
 mod interchange;
 pub mod syntax;
 
-pub use interchange::{load_file, load_str, save_file, save_str, Format, LoadError, SaveError};
+pub use interchange::{
+    load_file, load_str, save_file, save_str, save_str_for_peers, Format, LoadError, SaveError,
+};
 pub use syntax::{FormatError, Pos, WriteError};

@@ -24,19 +24,19 @@ use crate::input::SonarInputs;
 use crate::motor::{S_MAX, V_MAX};
 
 /// The thesis's tracing rule base (ch. 5 §4.4), as shipped.
-pub const TRACING_FCL: &str = include_str!("../../../controllers/tracing.fcl");
+pub const TRACING_FCL: &str = include_str!("../controllers/tracing.fcl");
 /// The thesis's avoidance rule base (ch. 5 §4.4), as shipped.
-pub const AVOIDANCE_FCL: &str = include_str!("../../../controllers/avoidance.fcl");
+pub const AVOIDANCE_FCL: &str = include_str!("../controllers/avoidance.fcl");
 /// The thesis's weight (K) rule base (ch. 5 §4.4), as shipped.
-pub const WEIGHT_FCL: &str = include_str!("../../../controllers/weight.fcl");
+pub const WEIGHT_FCL: &str = include_str!("../controllers/weight.fcl");
 
 /// The thesis profile's tracing rule base (`controllers/thesis/`).
-pub const THESIS_TRACING_FCL: &str = include_str!("../../../controllers/thesis/tracing.fcl");
+pub const THESIS_TRACING_FCL: &str = include_str!("../controllers/thesis/tracing.fcl");
 /// The thesis profile's avoidance rule base (`controllers/thesis/`).
-pub const THESIS_AVOIDANCE_FCL: &str = include_str!("../../../controllers/thesis/avoidance.fcl");
+pub const THESIS_AVOIDANCE_FCL: &str = include_str!("../controllers/thesis/avoidance.fcl");
 /// The thesis profile's weight rule base: the same families of sets as
 /// its avoidance rule base (`controllers/thesis/`).
-pub const THESIS_WEIGHT_FCL: &str = include_str!("../../../controllers/thesis/weight.fcl");
+pub const THESIS_WEIGHT_FCL: &str = include_str!("../controllers/thesis/weight.fcl");
 /// What [`Pilot::source`] says of the improved profile's built-in rule bases.
 pub const BUILT_IN: &str = "built-in controllers";
 /// What [`Pilot::source`] says of the thesis profile's built-in rule bases.

@@ -276,7 +276,8 @@ mod tests {
 
     #[test]
     fn every_setting_is_in_the_table_of_docs_pilot_md() {
-        let doc = include_str!("../../../docs/pilot.md");
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/pilot.md");
+        let doc = std::fs::read_to_string(path).unwrap();
         for (name, _) in ProfileSettings::of(Profile::Thesis).rows() {
             assert!(
                 doc.contains(&format!("| `{name}` |")),

@@ -12,43 +12,43 @@ use fuzzynav_mission::{Mission, MissionOptions};
 pub const THESIS_SCENARIOS: [(&str, &str); 10] = [
     (
         "fig23_room",
-        include_str!("../../../../scenarios/fig23_room.toml"),
+        include_str!("../../scenarios/fig23_room.toml"),
     ),
     (
         "fig24_unmapped_box",
-        include_str!("../../../../scenarios/fig24_unmapped_box.toml"),
+        include_str!("../../scenarios/fig24_unmapped_box.toml"),
     ),
     (
         "fig25_two_unmapped",
-        include_str!("../../../../scenarios/fig25_two_unmapped.toml"),
+        include_str!("../../scenarios/fig25_two_unmapped.toml"),
     ),
     (
         "fig26_unmapped_box_room",
-        include_str!("../../../../scenarios/fig26_unmapped_box_room.toml"),
+        include_str!("../../scenarios/fig26_unmapped_box_room.toml"),
     ),
     (
         "fig27_unmapped_cylinder",
-        include_str!("../../../../scenarios/fig27_unmapped_cylinder.toml"),
+        include_str!("../../scenarios/fig27_unmapped_cylinder.toml"),
     ),
     (
         "fig28_room",
-        include_str!("../../../../scenarios/fig28_room.toml"),
+        include_str!("../../scenarios/fig28_room.toml"),
     ),
     (
         "fig29_room",
-        include_str!("../../../../scenarios/fig29_room.toml"),
+        include_str!("../../scenarios/fig29_room.toml"),
     ),
     (
         "fig30_room",
-        include_str!("../../../../scenarios/fig30_room.toml"),
+        include_str!("../../scenarios/fig30_room.toml"),
     ),
     (
         "fig31_start_145",
-        include_str!("../../../../scenarios/fig31_start_145.toml"),
+        include_str!("../../scenarios/fig31_start_145.toml"),
     ),
     (
         "fig32_room_start_over_90",
-        include_str!("../../../../scenarios/fig32_room_start_over_90.toml"),
+        include_str!("../../scenarios/fig32_room_start_over_90.toml"),
     ),
 ];
 
@@ -56,8 +56,12 @@ pub const THESIS_SCENARIOS: [(&str, &str); 10] = [
 #[derive(clap::Args)]
 pub struct FiguresArgs {
     /// Folder for the figures.
-    #[arg(long, default_value = "docs/figures")]
+    #[arg(long, default_value = "out/figures")]
     pub out: PathBuf,
+    /// Write into the repository's `docs/figures` instead (run from the
+    /// repository's root), refreshing the figures the documentation shows.
+    #[arg(long, conflicts_with = "out")]
+    pub docs: bool,
     /// Folder with tracing.fcl, avoidance.fcl and weight.fcl to use instead
     /// of the built-in thesis controllers.
     #[arg(long, value_name = "DIR")]
@@ -125,7 +129,13 @@ pub fn reproduce(args: ReproduceArgs) -> anyhow::Result<()> {
 }
 
 /// Run the subcommand.
-pub fn run(args: FiguresArgs) -> anyhow::Result<()> {
+pub fn run(mut args: FiguresArgs) -> anyhow::Result<()> {
+    if args.docs {
+        if !std::path::Path::new("docs/figures").is_dir() {
+            anyhow::bail!("--docs: no docs/figures folder here; run from the repository's root");
+        }
+        args.out = PathBuf::from("docs/figures");
+    }
     fuzzynav_figure::files::check_out_dir(&args.out, "--out")?;
     let pilot = fuzzynav_mission::load_pilot(args.controller.as_deref())?;
     // Plan every scenario first: a broken one stops the command before any
