@@ -61,11 +61,12 @@ fn replay(seed: u64, flags: &[&str]) -> Outcome {
 
 #[test]
 fn the_guard_turns_collisions_without_it_into_arrivals() {
-    // 118 and 122: the swept-footprint check replaces commands that would
+    // 118 and 17: the swept-footprint check replaces commands that would
     // have put the robot into an obstacle; without it (`--no-guard`, which
     // is exactly the default minus the guard: the reflex still acts) the
-    // robot collides.
-    for seed in [118, 122] {
+    // robot collides. (122 was one until paths were pushed clear of the
+    // known obstacles, `mission::setup::PATH_CLEARANCE`.)
+    for seed in [118, 17] {
         let bare = replay(seed, &["--no-guard"]);
         assert!(
             !bare.reached && bare.collisions > 0,

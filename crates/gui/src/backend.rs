@@ -110,6 +110,9 @@ pub(crate) mod tests {
         cycles: u64,
         cycle_s: f64,
         pub realtime: bool,
+        /// After this many frames, each further step takes this long (a
+        /// long run's trail made at once, then live telemetry).
+        pub slow_after: Option<(u64, std::time::Duration)>,
     }
 
     impl FakeBackend {
@@ -118,6 +121,7 @@ pub(crate) mod tests {
                 cycles,
                 cycle_s: 0.2,
                 realtime: false,
+                slow_after: None,
             }
         }
 
@@ -127,6 +131,7 @@ pub(crate) mod tests {
                 cycles,
                 cycle_s: 0.0002,
                 realtime: false,
+                slow_after: None,
             }
         }
     }
@@ -136,6 +141,7 @@ pub(crate) mod tests {
         n: u64,
         cycle_s: f64,
         realtime: bool,
+        slow_after: Option<(u64, std::time::Duration)>,
     }
 
     impl FakeDrive {
@@ -170,6 +176,11 @@ pub(crate) mod tests {
             }
             self.left -= 1;
             self.n += 1;
+            if let Some((after, wait)) = self.slow_after {
+                if self.n > after {
+                    std::thread::sleep(wait);
+                }
+            }
             Step::Frame(Frame {
                 cycle: self.n,
                 t: self.n as f64 * 0.2,
@@ -231,6 +242,7 @@ pub(crate) mod tests {
                     n: 0,
                     cycle_s: self.cycle_s,
                     realtime: self.realtime,
+                    slow_after: self.slow_after,
                 }),
             ))
         }

@@ -43,6 +43,7 @@ mod measure;
 mod mission;
 mod outcome;
 mod outputs;
+pub mod replay;
 pub mod reproduce;
 mod scenario;
 mod setup;

@@ -41,7 +41,23 @@ pub fn plan_space(scenario: &Scenario) -> anyhow::Result<PlanSpace> {
 
 /// Plan start → way-points → goal with the scenario's planner.
 pub fn plan_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<(String, Vec<Vec2>)> {
-    let planner = scenario_planner(scenario)?;
+    plan_path_with(scenario, space, scenario_planner(scenario)?)
+}
+
+/// The path [`plan_path`] plans before it is pushed clear of the obstacles
+/// ([`PATH_CLEARANCE`]): the campaign's generators place obstacles on it,
+/// so their scenes do not depend on how the mission post-processes its
+/// path.
+pub fn shortest_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<Vec<Vec2>> {
+    let planner = planner_with_clearance(scenario, 0.0)?;
+    plan_path_with(scenario, space, planner).map(|(_, p)| p)
+}
+
+fn plan_path_with(
+    scenario: &Scenario,
+    space: &PlanSpace,
+    planner: Box<dyn fuzzynav_plan::Planner>,
+) -> anyhow::Result<(String, Vec<Vec2>)> {
     let mut points = vec![scenario.start().position()];
     for (i, &goal) in scenario.waypoints.iter().enumerate() {
         let from = *points.last().expect("never empty");
@@ -68,9 +84,27 @@ pub fn plan_path(scenario: &Scenario, space: &PlanSpace) -> anyhow::Result<(Stri
     Ok((planner.name().to_string(), points))
 }
 
+/// How far a mission pushes its path clear of the grown obstacles where
+/// there is room, metres (`[planner.options] clearance` overrides it; 0
+/// keeps the shortest path). The pilot cuts each corner by switching
+/// segments 0.2 m early and swings its outer corners when it turns: on
+/// the BARN courses a path touching the grown cylinders took them with a
+/// corner (see `docs/benchmarks/nav.md`). Not used for Warren's method,
+/// which stays the thesis's.
+pub const PATH_CLEARANCE: f64 = 0.1;
+
 /// The scenario's planner with its settings, as [`plan_path`] builds it
 /// (for re-planning).
 pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_plan::Planner>> {
+    planner_with_clearance(scenario, PATH_CLEARANCE)
+}
+
+/// The scenario's planner, pushing its paths `clearance` clear unless the
+/// scenario's `[planner.options]` say otherwise.
+fn planner_with_clearance(
+    scenario: &Scenario,
+    clearance: f64,
+) -> anyhow::Result<Box<dyn fuzzynav_plan::Planner>> {
     use fuzzynav_plan::planner::PlannerKind;
     let settings = &scenario.planner;
     let kind = settings.name;
@@ -88,6 +122,11 @@ pub fn scenario_planner(scenario: &Scenario) -> anyhow::Result<Box<dyn fuzzynav_
             params.push(("resolution".into(), settings.resolution));
         }
         _ => {}
+    }
+    // Warren's method stays the thesis's; the others' paths touch the
+    // obstacles they turn round, and are pushed clear where there is room.
+    if kind != PlannerKind::Warren && !has("clearance", &params) {
+        params.push(("clearance".into(), clearance));
     }
     fuzzynav_plan::planner::build_planner(kind, &params)
         .with_context(|| format!("cannot build the {} planner", kind.name()))
@@ -163,6 +202,50 @@ pub fn navigator_config_with(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn round_a_box(planner: &str, options: &str) -> Scenario {
+        Scenario::from_toml_str(
+            &format!(
+                "goal = [5.0, 2.0]\n[arena]\nwidth = 6.0\nheight = 4.0\n\
+                 [robot]\nstart = {{ x = 1.0, y = 2.0 }}\nradius = 0.2\n\
+                 [planner]\nname = \"{planner}\"\n{options}\n\
+                 [[known]]\nid = \"crate\"\nrectangle = {{ center = [3.0, 2.0], size = [1.0, 1.0] }}\n"
+            ),
+            "t.toml",
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn missions_push_their_paths_clear_but_not_warrens_or_when_told_not_to() {
+        let s = round_a_box("visibility", "");
+        let space = plan_space(&s).unwrap();
+        let (_, path) = plan_path(&s, &space).unwrap();
+        let shortest = shortest_path(&s, &space).unwrap();
+        assert_eq!(path.len(), shortest.len());
+        let least = |p: &[Vec2]| {
+            p[1..p.len() - 1]
+                .iter()
+                .map(|&q| space.clearance(q))
+                .fold(f64::INFINITY, f64::min)
+        };
+        // The shortest path touches the grown crate at its corners; the
+        // mission's way-points stand off them (here 2.3 cm: the turning
+        // rule of `fuzzynav_plan::clear` stops the corners' moves early,
+        // as they tilt the legs between them).
+        assert!(least(&shortest) < 1e-6, "{}", least(&shortest));
+        assert!(least(&path) > 0.2 * PATH_CLEARANCE, "{}", least(&path));
+        // `[planner.options] clearance = 0` keeps the shortest path.
+        let off = round_a_box("visibility", "[planner.options]\nclearance = 0.0");
+        assert_eq!(plan_path(&off, &space).unwrap().1, shortest);
+        // Warren's method stays the thesis's.
+        let w = round_a_box("warren", "");
+        let space = plan_space(&w).unwrap();
+        assert_eq!(
+            plan_path(&w, &space).unwrap().1,
+            shortest_path(&w, &space).unwrap()
+        );
+    }
 
     #[test]
     fn dead_reckoning_uses_the_scenarios_track_width() {
