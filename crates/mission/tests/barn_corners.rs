@@ -42,6 +42,7 @@ fn tight_turns_past_the_narrow_exit_are_driven_without_touching_a_cylinder() {
         runs: 1,
         seed: 1,
         pilot: fuzzynav_nav::Pilot::thesis(),
+        profile: fuzzynav_nav::Profile::Fuzzynav,
         keep_failures: false,
         sample: None,
     };
