@@ -89,23 +89,24 @@ fn the_guard_turns_collisions_without_it_into_arrivals() {
 
 #[test]
 fn the_reflex_turns_a_collision_of_the_thesis_system_into_an_arrival() {
-    // 32: the thesis's system collides; the improved one without its
+    // 19: the thesis's system collides; the improved one without its
     // guard reaches the goal, the infrared reflex (and an obstacle felt
     // once staying in the pilot's readings) keeping the robot off it, and
-    // with the guard the guard never has to act.
-    let thesis = replay(32, &["--profile", "thesis"]);
+    // with the guard the guard never has to act. (32 was this scene until
+    // paths were pushed clear of the known obstacles.)
+    let thesis = replay(19, &["--profile", "thesis"]);
     assert!(
         !thesis.reached && thesis.collisions > 0,
-        "scene 32: pick another"
+        "scene 19: pick another"
     );
     assert_eq!((thesis.guarded_cycles, thesis.reflex_cycles), (0, 0));
     for flags in [&["--no-guard"][..], &[]] {
-        let r = replay(32, flags);
-        assert!(r.reached && r.collisions == 0, "scene 32 {flags:?}");
-        assert_eq!(r.guarded_cycles, 0, "scene 32 {flags:?}: guard acted");
+        let r = replay(19, flags);
+        assert!(r.reached && r.collisions == 0, "scene 19 {flags:?}");
+        assert_eq!(r.guarded_cycles, 0, "scene 19 {flags:?}: guard acted");
         assert!(
             r.reflex_cycles > 0,
-            "scene 32 {flags:?}: reflex never acted"
+            "scene 19 {flags:?}: reflex never acted"
         );
     }
 }
