@@ -45,6 +45,7 @@ mod outcome;
 mod outputs;
 pub mod pipeline;
 pub mod replay;
+pub mod reproduce;
 mod scenario;
 mod setup;
 mod summary;
@@ -60,6 +61,9 @@ pub use mission::{
 };
 pub use outcome::{obstacle_kind, Outcome, GOAL_TOLERANCE};
 pub use scenario::{load_scenario, DEFAULT_SCENARIO};
-pub use setup::{known_map, load_pilot, navigator_config, plan_path, plan_space, scenario_planner};
+pub use setup::{
+    known_map, load_pilot, load_profile_pilot, navigator_config, plan_path, plan_space,
+    scenario_planner, with_profile,
+};
 pub use summary::{format_summary, Summary};
 pub use trajectory::{write_trajectory, TrajectoryRow, TRAJECTORY_HEADER};

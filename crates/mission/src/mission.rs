@@ -19,7 +19,7 @@ use fuzzynav_world::Scenario;
 
 use crate::measure::{arc_length_at, clearance, distance_to_path};
 use crate::outcome::{obstacle_name, robot_part};
-use crate::setup::{known_map, navigator_config, plan_path, plan_space, scenario_planner};
+use crate::setup::{known_map, plan_path, plan_space, scenario_planner};
 use crate::{Outcome, Summary, TrajectoryRow, GOAL_TOLERANCE};
 
 /// Settings of a mission that are not part of the scenario.
@@ -36,10 +36,20 @@ pub struct MissionOptions {
     pub stuck_after_s: f64,
     /// Keep every cycle's row (figures and CSV need it; campaigns do not).
     pub record: bool,
+    /// Which system drives the robot; `None`: the scenario's
+    /// `[navigator] profile` (default fuzzynav). The profile's settings
+    /// ([`fuzzynav_nav::ProfileSettings`]) set up the planner, the
+    /// navigator and — where the pilot passed in is a built-in one — its
+    /// rule bases (a `--controller` folder is used as given).
+    pub profile: Option<fuzzynav_nav::Profile>,
+    /// Settings that replace the profile's (one setting changed, to
+    /// measure what it does: `fuzzynav reproduce --ablation`); `None`: the
+    /// profile's own.
+    pub settings: Option<fuzzynav_nav::ProfileSettings>,
     /// The footprint guard with its remembered infrared contacts
-    /// (`fuzzynav_nav::guard`) and the infrared reflex
-    /// (`fuzzynav_nav::reflex`), all beyond the thesis. `false` runs the
-    /// thesis's pilot alone (`--no-guard`).
+    /// (`fuzzynav_nav::guard`), where the profile has it. `false` is
+    /// exactly the profile minus the guard (`--no-guard`); the
+    /// map-explained echoes, which apply only with the guard, go with it.
     pub guard: bool,
     /// Beyond the thesis: the sonar local map and re-planning when the
     /// robot is blocked ([`Mission::enable_replanning`],
@@ -58,6 +68,8 @@ impl Default for MissionOptions {
             max_time_s: None,
             stuck_after_s: 40.0,
             record: true,
+            profile: None,
+            settings: None,
             guard: true,
             replan: false,
         }
@@ -135,6 +147,19 @@ impl Mission {
         pilot: Pilot,
         options: MissionOptions,
     ) -> anyhow::Result<Mission> {
+        let profile = options.profile.unwrap_or(scenario.navigator.profile);
+        let settings = options
+            .settings
+            .unwrap_or_else(|| fuzzynav_nav::ProfileSettings::of(profile));
+        let mut owned = scenario.clone();
+        owned.navigator.profile = settings.profile;
+        settings.apply_to_planner(&mut owned.planner);
+        let scenario = &owned;
+        let pilot = match (pilot.is_built_in(), settings.shared_sets) {
+            (false, _) => pilot,
+            (true, true) => Pilot::of_profile(fuzzynav_nav::Profile::Thesis),
+            (true, false) => Pilot::of_profile(fuzzynav_nav::Profile::Fuzzynav),
+        };
         let space = plan_space(scenario)?;
         let (planner, path) = plan_path(scenario, &space)?;
         let path_length = path.windows(2).map(|w| w[0].distance(w[1])).sum::<f64>();
@@ -152,10 +177,9 @@ impl Mission {
             }
         }
         let start = scenario.start();
-        let mut config = navigator_config(scenario);
+        let mut config = crate::setup::navigator_config_with(scenario, &settings);
         if !options.guard {
             config.guard = None;
-            config.infrared_reflex = None;
         }
         let navigator = Navigator::new(pilot, &path, start, config)
             .with_context(|| format!("cannot start the navigator on {name}"))?
@@ -172,7 +196,7 @@ impl Mission {
             );
         }
         let truth = sim.true_pose();
-        let replan = options.replan && options.guard;
+        let replan = options.replan && options.guard && settings.replanning;
         let mut mission = Mission {
             name: name.to_string(),
             scenario: scenario.clone(),
@@ -394,7 +418,12 @@ impl Mission {
         &self.name
     }
 
-    /// The scenario.
+    /// The profile driving the robot.
+    pub fn profile(&self) -> fuzzynav_nav::Profile {
+        self.scenario.navigator.profile
+    }
+
+    /// The scenario, with the profile's planner settings applied.
     pub fn scenario(&self) -> &Scenario {
         &self.scenario
     }
@@ -481,6 +510,7 @@ impl Mission {
             planner: self.planner.clone(),
             path: self.path.iter().map(|p| [p.x, p.y]).collect(),
             controllers: self.navigator.pilot().source().to_string(),
+            profile: self.scenario.navigator.profile.name().to_string(),
             seed: self.seed,
         }
     }

@@ -260,8 +260,9 @@ impl Daemon {
     /// The control loop: one robot step per control cycle (scaled by the
     /// speed), the watchdog checked before each; never touches a socket.
     fn control_loop(&self) {
-        let cycle =
-            Duration::from_secs_f64(fuzzynav_hal::constants::CONTROL_PERIOD / self.cfg.speed);
+        // The profile's cycle: 200 ms, or the thesis's 200 ms + link reply.
+        let period = self.lock().robot.cycle();
+        let cycle = Duration::from_secs_f64(period.as_secs_f64() / self.cfg.speed);
         let mut next = Instant::now() + cycle;
         while !self.stopping() {
             let now = Instant::now();

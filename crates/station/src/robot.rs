@@ -61,7 +61,7 @@ impl Robot {
         log: bool,
     ) -> anyhow::Result<Robot> {
         // Fail at start, not at the first path, on bad controllers.
-        mission::load_pilot(controller.as_deref())?;
+        mission::load_profile_pilot(controller.as_deref(), scenario.navigator.profile)?;
         let sim = Simulator::new(&scenario, seed.unwrap_or(scenario.seed))
             .map_err(|e| anyhow::anyhow!("cannot simulate the robot: {e}"))?;
         let pose = scenario.start();
@@ -82,6 +82,12 @@ impl Robot {
     }
 
     /// Tell the operator (stderr) what the robot does, when logging.
+    /// The control cycle of the robot's profile (`[navigator] profile`):
+    /// 200 ms, or the thesis's 200 ms plus its sensor reply at 1200 bit/s.
+    pub fn cycle(&self) -> Duration {
+        fuzzynav_nav::ProfileSettings::of(self.scenario.navigator.profile).cycle()
+    }
+
     pub(crate) fn say(&self, what: std::fmt::Arguments<'_>) {
         if self.log {
             eprintln!("[robot {:8.1} s] {what}", self.sim.time());
@@ -220,7 +226,8 @@ impl Robot {
         let Some(path) = self.pending_path.take() else {
             return Message::Ack;
         };
-        let pilot = match mission::load_pilot(self.controller.as_deref()) {
+        let profile = self.scenario.navigator.profile;
+        let pilot = match mission::load_profile_pilot(self.controller.as_deref(), profile) {
             Ok(p) => p,
             Err(e) => return Message::Refused(Refusal::new(RefusalCode::NotNow, format!("{e:#}"))),
         };

@@ -60,6 +60,7 @@ pub mod limits;
 mod model;
 pub mod number;
 pub mod pods;
+mod profile;
 mod raw;
 mod sim;
 mod spans;
@@ -70,6 +71,7 @@ pub use model::{
     Arena, CircleGrowth, Motion, MovingObstacle, Obstacle, PlannerKind, PlannerSettings, Repeat,
     Robot, Scenario, SensorPod, UnknownPlanner,
 };
+pub use profile::{NavigatorSettings, Profile, UnknownProfile};
 pub use sim::{
     degrees, physics_step_ok, SimSettings, SpecularMode, MAX_PHYSICS_STEP, MIN_PHYSICS_STEP,
 };

@@ -58,6 +58,10 @@ pub struct RobotArgs {
     /// seconds while the robot drives (link-loss watchdog).
     #[arg(long, value_name = "SECONDS", default_value_t = 3.0)]
     pub watchdog: f64,
+    /// Which system drives the robot: `thesis` or `fuzzynav`; default:
+    /// the scenario's `[navigator] profile`, else fuzzynav.
+    #[arg(long, value_name = "thesis|fuzzynav")]
+    pub profile: Option<fuzzynav_nav::Profile>,
 }
 
 /// Run the subcommand.
@@ -81,7 +85,10 @@ pub fn run(args: RobotArgs) -> anyhow::Result<()> {
             "--listen",
         )?)
     };
-    let (scenario, name) = fuzzynav_mission::load_scenario(args.scenario.as_deref(), None)?;
+    let (mut scenario, name) = fuzzynav_mission::load_scenario(args.scenario.as_deref(), None)?;
+    if let Some(p) = args.profile {
+        scenario.navigator.profile = p;
+    }
     let robot = Robot::new(scenario, args.controller.clone(), args.seed, true)?;
     serve(robot, &name, &config, &mut |line| {
         println!("{line}");
