@@ -59,6 +59,10 @@ pub struct ProfileSettings {
     pub warren_epsilon: Option<f64>,
     /// Path points to decimetres on the link.
     pub path_rounding: Rounding,
+    /// Whether a mission may push its planned path clear of the obstacles
+    /// where there is room (`fuzzynav_mission::setup::PATH_CLEARANCE`; the
+    /// thesis plans the shortest path and drives it).
+    pub path_clearance: bool,
 }
 
 impl ProfileSettings {
@@ -79,6 +83,7 @@ impl ProfileSettings {
                 adaptive_margin: None,
                 warren_epsilon: None,
                 path_rounding: Rounding::Round,
+                path_clearance: true,
             },
             Profile::Thesis => ProfileSettings {
                 profile,
@@ -94,6 +99,7 @@ impl ProfileSettings {
                 adaptive_margin: Some(false),
                 warren_epsilon: Some(THESIS_EPSILON),
                 path_rounding: Rounding::Truncate,
+                path_clearance: false,
             },
         }
     }
@@ -130,7 +136,8 @@ impl ProfileSettings {
     }
 
     /// The planner settings this profile imposes on a scenario's (the
-    /// thesis profile replaces the scenario's own values of these two).
+    /// thesis profile replaces the scenario's own values of these, and
+    /// plans the shortest path).
     pub fn apply_to_planner(&self, planner: &mut PlannerSettings) {
         if let Some(a) = self.adaptive_margin {
             planner.adaptive_margin = a;
@@ -138,6 +145,9 @@ impl ProfileSettings {
         if let Some(e) = self.warren_epsilon {
             planner.epsilon = e;
             planner.merge_gap = e;
+        }
+        if !self.path_clearance {
+            planner.options.insert("clearance".to_string(), 0.0);
         }
     }
 
@@ -159,6 +169,7 @@ impl ProfileSettings {
             "adaptive_margin" => s.adaptive_margin = other.adaptive_margin,
             "warren_epsilon" => s.warren_epsilon = other.warren_epsilon,
             "path_rounding" => s.path_rounding = other.path_rounding,
+            "path_clearance" => s.path_clearance = other.path_clearance,
             _ => return None,
         }
         Some(s)
@@ -214,6 +225,15 @@ impl ProfileSettings {
                 }
                 .to_string(),
             ),
+            (
+                "path_clearance",
+                if self.path_clearance {
+                    "0.1 m where there is room (not Warren's)"
+                } else {
+                    "off"
+                }
+                .to_string(),
+            ),
         ]
     }
 }
@@ -244,6 +264,8 @@ mod tests {
         s.apply_to_planner(&mut p);
         assert!(!p.adaptive_margin);
         assert_eq!(p.epsilon, 0.2);
+        // The shortest path, never pushed clear.
+        assert_eq!(p.options.get("clearance"), Some(&0.0));
         assert_eq!(s.path_rounding, Rounding::Truncate);
         assert!(!s.replanning && s.shared_sets);
     }
