@@ -11,10 +11,12 @@ export const root = resolve(here, "../..");
 export const artifacts = join(here, "artifacts");
 mkdirSync(artifacts, { recursive: true });
 
-/** The binary under test: $FUZZYNAV_BIN, else the release build if present, else debug. */
+/** The binary under test: $FUZZYNAV_BIN, else the debug build (the one
+ * scripts/test has just built; a release build left from earlier may be
+ * stale), else the release build. */
 export function binary() {
   if (process.env.FUZZYNAV_BIN) return process.env.FUZZYNAV_BIN;
-  for (const p of ["target/release/fuzzynav", "target/debug/fuzzynav"]) {
+  for (const p of ["target/debug/fuzzynav", "target/release/fuzzynav"]) {
     if (existsSync(join(root, p))) return join(root, p);
   }
   throw new Error("no fuzzynav binary: run `cargo build -p fuzzynav` first (or set FUZZYNAV_BIN)");
