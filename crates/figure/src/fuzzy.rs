@@ -103,7 +103,7 @@ pub fn nice_ticks(min: f64, max: f64, target: usize) -> Vec<f64> {
 }
 
 /// A tick label: as few decimals as the tick step needs.
-fn tick_label(value: f64, ticks: &[f64]) -> String {
+pub(crate) fn tick_label(value: f64, ticks: &[f64]) -> String {
     let step = if ticks.len() > 1 {
         (ticks[1] - ticks[0]).abs()
     } else {

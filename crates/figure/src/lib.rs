@@ -32,6 +32,7 @@
 
 #![deny(missing_docs)]
 
+pub mod curve;
 pub mod files;
 pub mod fuzzy;
 pub mod plan;

@@ -515,3 +515,51 @@ fn rules_eval_json_and_tables() {
     );
     assert!(!never.exists());
 }
+
+#[test]
+fn plot_draws_a_curve_for_a_one_input_engine() {
+    let dir = scratch("curve");
+    let fll = dir.join("dimmer.fll");
+    std::fs::write(
+        &fll,
+        "Engine: dimmer\nInputVariable: ambient\n  range: 0 1\n  term: dark Ramp 0.5 0\n  term: bright Ramp 0.5 1\n\
+         OutputVariable: power\n  range: 0 1\n  aggregation: Maximum\n  defuzzifier: Centroid 200\n\
+         term: low Triangle 0 0.25 0.5\n  term: high Triangle 0.5 0.75 1\n\
+         RuleBlock: b\n  conjunction: Minimum\n  implication: Minimum\n\
+         rule: if ambient is dark then power is high\n  rule: if ambient is bright then power is low\n",
+    )
+    .unwrap();
+    let stem = dir.join("dimmer");
+    let out = fuzzynav(&[
+        "fuzzy",
+        "plot",
+        path(&fll),
+        "--surface",
+        "ambient",
+        "power",
+        "--out",
+        path(&stem),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let svg = std::fs::read_to_string(dir.join("dimmer-surface.svg")).unwrap();
+    assert!(svg.contains("power over ambient"), "{svg}");
+    assert!(svg.contains("<polyline"));
+    assert!(dir.join("dimmer-surface.png").is_file());
+    // A name that is not there is one clear error.
+    let out = fuzzynav(&[
+        "fuzzy",
+        "plot",
+        path(&fll),
+        "--surface",
+        "light",
+        "power",
+        "--out",
+        path(&stem),
+    ]);
+    assert!(!out.status.success());
+    assert!(
+        text(&out.stderr).contains("no input `light`"),
+        "{}",
+        text(&out.stderr)
+    );
+}

@@ -217,3 +217,26 @@ fn a_huge_arena_draws_a_bounded_figure_quickly() {
     assert!(err.contains("--scale") && err.contains("px"), "{err}");
     assert!(!out.exists());
 }
+
+#[test]
+fn run_json_prints_the_summary_and_the_files_written() {
+    let d = scratch("run-json");
+    let out = d.join("out");
+    let (ok, so, se) = run(bin().arg("run").arg("--json").arg("--out").arg(&out));
+    assert!(ok, "{se}");
+    let v: serde_json::Value = serde_json::from_str(&so).expect("stdout is one JSON document");
+    assert_eq!(v["reached"], true, "{so}");
+    let file: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(v["time_s"], file["time_s"]);
+    let written: Vec<&str> = v["written"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap())
+        .collect();
+    assert!(
+        written.iter().any(|w| w.ends_with("trajectory.csv")),
+        "{written:?}"
+    );
+}

@@ -62,6 +62,10 @@ pub struct FiguresArgs {
     /// repository's root), refreshing the figures the documentation shows.
     #[arg(long, conflicts_with = "out")]
     pub docs: bool,
+    /// Print one JSON object per experiment run (summary and files) as a
+    /// JSON array, instead of the table.
+    #[arg(long)]
+    pub json: bool,
     /// Folder with tracing.fcl, avoidance.fcl and weight.fcl to use instead
     /// of the built-in thesis controllers.
     #[arg(long, value_name = "DIR")]
@@ -151,22 +155,36 @@ pub fn run(mut args: FiguresArgs) -> anyhow::Result<()> {
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("cannot create {}", args.out.display()))?;
     let mut failed = Vec::new();
+    let mut results = Vec::new();
     for mut m in missions {
         m.run_to_end(|_| {})?;
         let svg = fuzzynav_mission::run_svg(&m);
         let [svg_path, png_path] =
             fuzzynav_figure::save::save_svg_and_png(&svg, &args.out.join(m.name()))?;
         let s = m.summary();
-        println!(
-            "{:<26} {:<40} {} {}",
-            m.name(),
-            s.outcome.describe(),
-            svg_path.display(),
-            png_path.display()
-        );
+        if args.json {
+            let mut v = serde_json::to_value(&s)?;
+            v["experiment"] = m.name().into();
+            v["written"] = serde_json::json!([
+                svg_path.display().to_string(),
+                png_path.display().to_string()
+            ]);
+            results.push(v);
+        } else {
+            println!(
+                "{:<26} {:<40} {} {}",
+                m.name(),
+                s.outcome.describe(),
+                svg_path.display(),
+                png_path.display()
+            );
+        }
         if !s.reached {
             failed.push(m.name().to_string());
         }
+    }
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&results)?);
     }
     if failed.is_empty() {
         Ok(())

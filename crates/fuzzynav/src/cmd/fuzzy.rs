@@ -106,8 +106,9 @@ pub enum DialectArg {
 pub struct PlotArgs {
     /// Engine file (.fcl, .fis or .fll).
     pub file: PathBuf,
-    /// Also draw OUTPUT over inputs X and Y as a heat map.
-    #[arg(long, num_args = 3, value_names = ["X", "Y", "OUTPUT"])]
+    /// Also draw OUTPUT over inputs X and Y as a heat map (`X Y OUTPUT`),
+    /// or over one input as a curve (`X OUTPUT`, for one-input engines).
+    #[arg(long, num_args = 2..=3, value_names = ["X", "Y", "OUTPUT"])]
     pub surface: Option<Vec<String>>,
     /// Where to write: PATH.svg and PATH.png (the surface goes to PATH-surface.*).
     /// Default: the engine file's name in the current directory.
@@ -615,23 +616,34 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
     };
     fuzzynav_figure::files::check_out_file(&stem.with_extension("svg"), "--out")?;
     // Validate everything before drawing or writing anything.
+    enum Drawn {
+        Surface(fuzzy_plot::SurfacePlot),
+        Curve(fuzzynav_figure::curve::CurvePlot),
+    }
     let surface = match &args.surface {
         Some(names) => {
-            let [x, y, z] = &names[..] else {
-                bail!("--surface takes X Y OUTPUT");
-            };
             if args.samples < 2 || args.samples > 1000 {
                 bail!("--samples must be between 2 and 1000");
             }
             let held = assignments(&engine, &args.set)?;
-            Some(fuzzy_plot::surface(
-                &mut engine,
-                x,
-                y,
-                z,
-                args.samples,
-                &held,
-            )?)
+            match &names[..] {
+                [x, y, z] => Some(Drawn::Surface(fuzzy_plot::surface(
+                    &mut engine,
+                    x,
+                    y,
+                    z,
+                    args.samples,
+                    &held,
+                )?)),
+                [x, z] => Some(Drawn::Curve(fuzzynav_figure::curve::curve(
+                    &mut engine,
+                    x,
+                    z,
+                    args.samples,
+                    &held,
+                )?)),
+                _ => bail!("--surface takes X Y OUTPUT (or X OUTPUT for a curve)"),
+            }
         }
         None => {
             if !args.set.is_empty() {
@@ -648,11 +660,17 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
     let variables = fuzzy_plot::variable_plots(&engine);
     let svg = fuzzy_plot::memberships_svg(&format!("{title}: membership functions"), &variables);
     let mut written = figure::save_svg_and_png(&svg, &stem)?.to_vec();
-    if let Some(s) = surface {
-        let svg = fuzzy_plot::surface_svg(
-            &format!("{title}: {} over {} and {}", s.z_name, s.x_name, s.y_name),
-            &s,
-        );
+    if let Some(drawn) = surface {
+        let svg = match drawn {
+            Drawn::Surface(s) => fuzzy_plot::surface_svg(
+                &format!("{title}: {} over {} and {}", s.z_name, s.x_name, s.y_name),
+                &s,
+            ),
+            Drawn::Curve(c) => fuzzynav_figure::curve::curve_svg(
+                &format!("{title}: {} over {}", c.z_name, c.x_name),
+                &c,
+            ),
+        };
         let surface_stem = PathBuf::from(format!("{}-surface", stem.display()));
         written.extend(figure::save_svg_and_png(&svg, &surface_stem)?);
     }

@@ -23,6 +23,10 @@ pub struct RunArgs {
     /// Print only the one-line result (no progress bar, no table).
     #[arg(long)]
     pub quiet: bool,
+    /// Print the summary as JSON (the contents of `summary.json`, with
+    /// the files written), and no progress bar.
+    #[arg(long, conflicts_with = "quiet")]
+    pub json: bool,
     /// Replay the random scene `fuzzynav campaign` generated from this seed.
     #[arg(long, value_name = "S", conflicts_with = "scenario")]
     pub campaign_seed: Option<u64>,
@@ -91,7 +95,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         mission.enable_replanning()?;
     }
 
-    let bar = progress_bar(args.quiet, mission.path_length());
+    let bar = progress_bar(args.quiet || args.json, mission.path_length());
     while !mission.finished() {
         mission.step()?;
         if let Some(bar) = &bar {
@@ -112,7 +116,11 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         written.push(g.clone());
     }
 
-    if args.quiet {
+    if args.json {
+        let mut v = serde_json::to_value(&summary)?;
+        v["written"] = written.iter().map(|p| p.display().to_string()).collect();
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else if args.quiet {
         println!("{}: {}", summary.scenario, summary.outcome.describe());
     } else {
         print!("{}", mission::format_summary(&summary));
