@@ -1,7 +1,8 @@
 //! `fuzzynav fuzzy ...` end to end: the binary run as a user runs it, on
-//! the conformance engines (`$FUZZYNAV_CONFORMANCE`, default
-//! `<workspace>/../shared/conformance`; missing → those tests skip, or fail
-//! when `FUZZYNAV_CONFORMANCE` is set).
+//! engines this project wrote (`tests/fixtures/`); the two tests that need
+//! fuzzylite's own engines and dataset read the conformance data
+//! (`$FUZZYNAV_CONFORMANCE`, default `<workspace>/../shared/conformance`;
+//! missing → they skip, or fail when `FUZZYNAV_CONFORMANCE` is set).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -19,7 +20,15 @@ fn no_data() -> bool {
     fuzzynav_fuzzy::conformance::for_test("fuzzylite").is_none()
 }
 
+/// The tipping problem, written by this project for these tests
+/// (`tests/fixtures/tipper.{fll,fis,fcl}`; the .fis and .fcl converted from
+/// the .fll with `fuzzy convert --extensions`).
 fn tipper(ext: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/fixtures/tipper.{ext}"))
+}
+
+/// fuzzylite's own tipper, with its reference dataset (conformance data).
+fn conformance_tipper(ext: &str) -> PathBuf {
     conformance().join(format!("fuzzylite/mamdani/matlab/tipper.{ext}"))
 }
 
@@ -65,9 +74,6 @@ fn library_tip(file: &Path, service: f64, food: f64) -> f64 {
 
 #[test]
 fn eval_prints_the_outputs_in_every_format() {
-    if no_data() {
-        return;
-    }
     for ext in ["fll", "fis", "fcl"] {
         let file = tipper(ext);
         let out = fuzzynav(&[
@@ -94,9 +100,6 @@ fn eval_prints_the_outputs_in_every_format() {
 
 #[test]
 fn eval_names_a_missing_or_unknown_input() {
-    if no_data() {
-        return;
-    }
     let file = tipper("fll");
     let out = fuzzynav(&["fuzzy", "eval", path(&file), "--set", "service=3"]);
     assert!(!out.status.success());
@@ -124,8 +127,13 @@ fn check_passes_and_fails_by_tolerance() {
     if no_data() {
         return;
     }
-    let fld = tipper("fld");
-    let out = fuzzynav(&["fuzzy", "check", path(&tipper("fll")), path(&fld)]);
+    let fld = conformance_tipper("fld");
+    let out = fuzzynav(&[
+        "fuzzy",
+        "check",
+        path(&conformance_tipper("fll")),
+        path(&fld),
+    ]);
     assert!(
         out.status.success(),
         "{}{}",
@@ -143,7 +151,7 @@ fn check_passes_and_fails_by_tolerance() {
     let out = fuzzynav(&[
         "fuzzy",
         "check",
-        path(&tipper("fcl")),
+        path(&conformance_tipper("fcl")),
         path(&fld),
         "--tolerance",
         "1e-9",
@@ -157,7 +165,7 @@ fn check_passes_and_fails_by_tolerance() {
     let out = fuzzynav(&[
         "fuzzy",
         "check",
-        path(&tipper("fcl")),
+        path(&conformance_tipper("fcl")),
         path(&fld),
         "--tolerance",
         "1e-3",
@@ -201,9 +209,6 @@ fn check_works_on_an_engine_outside_the_conformance_folder() {
 
 #[test]
 fn convert_round_trip_keeps_the_outputs() {
-    if no_data() {
-        return;
-    }
     let dir = scratch("convert");
     let fcl = dir.join("tipper.fcl");
     let fis = dir.join("tipper.fis");
@@ -270,9 +275,6 @@ fn convert_refuses_what_the_format_cannot_hold_and_writes_nothing() {
 
 #[test]
 fn plot_writes_valid_svg_and_png() {
-    if no_data() {
-        return;
-    }
     let dir = scratch("plot");
     let stem = dir.join("tipper");
     let out = fuzzynav(&[
@@ -331,9 +333,6 @@ fn plot_writes_valid_svg_and_png() {
 
 #[test]
 fn a_bad_file_gives_one_error_with_line_and_column() {
-    if no_data() {
-        return;
-    }
     let dir = scratch("bad");
     let file = dir.join("bad.fcl");
     std::fs::write(
