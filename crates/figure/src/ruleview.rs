@@ -7,7 +7,7 @@
 use crate::fuzzy::{sample_term, CurveShape};
 use crate::save::escape;
 use fuzzynav_fuzzy::explain::RuleFiring;
-use fuzzynav_fuzzy::Engine;
+use fuzzynav_fuzzy::{Engine, OutputVariable};
 use std::fmt::Write as _;
 
 const CELL_W: f64 = 150.0;
@@ -74,35 +74,13 @@ pub fn rule_view_svg(
                 // Filled up to the degree the input's value gives.
                 let mu = t.membership(inputs[c]);
                 curve(&mut svg, &shape, (v.minimum, v.maximum), x0, y0, Some(mu));
-                let x = inputs[c].clamp(v.minimum, v.maximum);
-                let px = x0 + 2.0 + (CELL_W - 4.0) * (x - v.minimum) / span(v.minimum, v.maximum);
-                let _ = writeln!(
-                    svg,
-                    "<line x1=\"{px:.1}\" y1=\"{:.1}\" x2=\"{px:.1}\" y2=\"{:.1}\" stroke=\"#c00\" stroke-width=\"1.2\"/>",
-                    y0 + 2.0,
-                    y0 + CELL_H - 2.0
-                );
+                value_line(&mut svg, inputs[c], (v.minimum, v.maximum), x0, y0, 1.2);
             }
         }
         for (k, v) in engine.outputs().iter().enumerate() {
             let x0 = LABEL_W + CELL_W * (n_in + k) as f64;
             frame(&mut svg, x0, y0);
-            for (var, term) in &f.conclusions {
-                if var != &v.name {
-                    continue;
-                }
-                if let Some(t) = v.term(term) {
-                    let shape = sample_term(&t.term, t.height, v.minimum, v.maximum);
-                    curve(
-                        &mut svg,
-                        &shape,
-                        (v.minimum, v.maximum),
-                        x0,
-                        y0,
-                        Some(f.strength),
-                    );
-                }
-            }
+            conclusions(&mut svg, f, v, x0, y0);
         }
     }
     // The last row: every output's clipped terms together, and its value.
@@ -111,33 +89,43 @@ pub fn rule_view_svg(
         let x0 = LABEL_W + CELL_W * (n_in + k) as f64;
         frame(&mut svg, x0, y0);
         for f in firings.iter().filter(|f| f.strength > 0.0) {
-            for (var, term) in &f.conclusions {
-                if let (true, Some(t)) = (var == &v.name, v.term(term)) {
-                    let shape = sample_term(&t.term, t.height, v.minimum, v.maximum);
-                    curve(
-                        &mut svg,
-                        &shape,
-                        (v.minimum, v.maximum),
-                        x0,
-                        y0,
-                        Some(f.strength),
-                    );
-                }
-            }
+            conclusions(&mut svg, f, v, x0, y0);
         }
         if outputs[k].is_finite() {
-            let x = outputs[k].clamp(v.minimum, v.maximum);
-            let px = x0 + 2.0 + (CELL_W - 4.0) * (x - v.minimum) / span(v.minimum, v.maximum);
-            let _ = writeln!(
-                svg,
-                "<line x1=\"{px:.1}\" y1=\"{:.1}\" x2=\"{px:.1}\" y2=\"{:.1}\" stroke=\"#c00\" stroke-width=\"2\"/>",
-                y0 + 2.0,
-                y0 + CELL_H - 2.0
-            );
+            value_line(&mut svg, outputs[k], (v.minimum, v.maximum), x0, y0, 2.0);
         }
     }
     svg.push_str("</svg>\n");
     svg
+}
+
+/// The terms rule `f` concludes of output `v`, clipped at its strength,
+/// in the cell at (`x0`, `y0`).
+fn conclusions(svg: &mut String, f: &RuleFiring, v: &OutputVariable, x0: f64, y0: f64) {
+    for (var, term) in &f.conclusions {
+        if let (true, Some(t)) = (var == &v.name, v.term(term)) {
+            let shape = sample_term(&t.term, t.height, v.minimum, v.maximum);
+            curve(
+                svg,
+                &shape,
+                (v.minimum, v.maximum),
+                x0,
+                y0,
+                Some(f.strength),
+            );
+        }
+    }
+}
+
+/// A variable's value as a red line across the cell at (`x0`, `y0`).
+fn value_line(svg: &mut String, value: f64, (min, max): (f64, f64), x0: f64, y0: f64, width: f64) {
+    let px = x0 + 2.0 + (CELL_W - 4.0) * (value.clamp(min, max) - min) / span(min, max);
+    let _ = writeln!(
+        svg,
+        "<line x1=\"{px:.1}\" y1=\"{:.1}\" x2=\"{px:.1}\" y2=\"{:.1}\" stroke=\"#c00\" stroke-width=\"{width}\"/>",
+        y0 + 2.0,
+        y0 + CELL_H - 2.0
+    );
 }
 
 fn span(min: f64, max: f64) -> f64 {

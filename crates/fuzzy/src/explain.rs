@@ -17,7 +17,6 @@
 //! ```
 
 use crate::engine::Engine;
-use crate::hedge::Hedge;
 use crate::rule::{Expression, Proposition};
 
 /// One rule at one point.
@@ -106,7 +105,7 @@ pub fn rule_firings(engine: &Engine, inputs: &[f64]) -> Result<Vec<RuleFiring>, 
                 };
                 // Hedges apply right to left: `very not x` is very(not(x)).
                 for h in p.hedges.iter().rev() {
-                    mu = if *h == Hedge::Any { 1.0 } else { h.apply(mu) };
+                    mu = h.apply(mu);
                 }
                 Ok(mu)
             };

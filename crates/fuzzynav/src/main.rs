@@ -59,7 +59,7 @@ fn negative_numbers(cmd: clap::Command) -> clap::Command {
 /// The error and its causes on one line, each cause once: a library error
 /// that already prints its cause in its message (thiserror's `{source}`)
 /// would otherwise show it twice.
-fn one_line(err: &anyhow::Error) -> String {
+pub(crate) fn one_line(err: &anyhow::Error) -> String {
     let mut msg = err.to_string();
     for cause in err.chain().skip(1) {
         let c = cause.to_string();

@@ -10,7 +10,6 @@
 use anyhow::Context;
 use fuzzynav_figure::scene::{styles, Layer, SceneFigure, Style};
 use fuzzynav_geom::{Polygon, Pose, Vec2};
-use fuzzynav_hal::constants::CONTROL_PERIOD;
 use fuzzynav_nav::Mode;
 
 use crate::Mission;
@@ -183,11 +182,6 @@ fn range_of(reading: f64) -> Option<f64> {
     None
 }
 
-/// Simulated seconds per frame with these options, for captions.
-pub fn seconds_per_frame(options: &GifOptions) -> f64 {
-    options.every.max(1) as f64 * CONTROL_PERIOD
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -224,7 +218,6 @@ mod tests {
             "{frames} frames for {} cycles",
             m.rows().len()
         );
-        assert!((seconds_per_frame(&GifOptions::default()) - 1.0).abs() < 1e-12);
         // The walker is drawn where it is: its layer differs between the
         // first and the last frame.
         let mut still = m.scenario().clone();

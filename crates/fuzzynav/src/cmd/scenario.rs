@@ -95,27 +95,19 @@ fn reachable(path: &std::path::Path, s: &Scenario) -> anyhow::Result<(String, Ve
             "{}: the scenario's planner ({}) finds no path ({}), although one exists: the visibility planner finds {:.2} m (hint: `[planner] name = \"visibility\"`)",
             path.display(),
             s.planner.name,
-            one_line(&err),
+            crate::one_line(&err),
             polyline_length(&pts)
         ),
         _ => bail!(
             "{}: the goal cannot be reached: no path exists in the configuration space ({})",
             path.display(),
-            one_line(&err)
+            crate::one_line(&err)
         ),
     }
 }
 
-/// An error and its causes on one line.
-fn one_line(e: &anyhow::Error) -> String {
-    e.chain()
-        .map(|c| c.to_string())
-        .collect::<Vec<_>>()
-        .join(": ")
-}
-
 fn polyline_length(pts: &[Vec2]) -> f64 {
-    pts.windows(2).map(|w| (w[1] - w[0]).length()).sum()
+    fuzzynav_plan::Path::new(pts.to_vec()).length
 }
 
 /// Validate a scenario and print a summary.
