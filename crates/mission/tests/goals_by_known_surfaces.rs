@@ -38,6 +38,7 @@ fn goals_in_front_of_a_mapped_wall_or_obstacle_are_reached_on_every_seed() {
     for file in [
         "goal_near_wall.toml",
         "goal_near_wall_close.toml",
+        "goal_near_wall_far.toml",
         "goal_near_wall_box.toml",
         "goal_near_wall_oblique.toml",
         "goal_near_obstacle.toml",
