@@ -22,7 +22,7 @@ use fuzzynav_hal::constants::MAX_SPEED;
 use fuzzynav_nav::Pilot;
 use fuzzynav_world::barn::{BarnMap, BarnOptions, BarnWorld};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::{Mission, MissionOptions, Outcome};
 
@@ -58,7 +58,7 @@ pub struct BarnBench {
 }
 
 /// How one run ended, in the challenge's terms.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum BarnStatus {
     /// Ended within the success radius, no collision, in time.
@@ -83,8 +83,9 @@ impl BarnStatus {
     }
 }
 
-/// One run of one world.
-#[derive(Debug, Clone, Serialize)]
+/// One run of one world (read back from its JSON when shards that ran
+/// elsewhere are merged).
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct BarnRun {
     /// BARN's world index.
     pub world: u32,
@@ -322,6 +323,67 @@ impl BarnBench {
     /// file, before anything runs), then run them all on the calling rayon
     /// pool, calling `each` as runs end; results in world and run order.
     pub fn run(&self, each: &(dyn Fn(&BarnRun) + Sync)) -> anyhow::Result<Vec<BarnRun>> {
+        let worlds = self.load_worlds()?;
+        let jobs = self.jobs(worlds.len());
+        Ok(self.run_jobs(&worlds, 0..jobs, each))
+    }
+
+    /// Check the settings, then read and convert the worlds this bench runs
+    /// ([`BarnBench::sample`] of the folder), failing on the first bad file.
+    pub fn load_worlds(&self) -> anyhow::Result<Vec<BarnWorld>> {
+        self.check()?;
+        let options = self.options();
+        sample(world_files(&self.dir)?, self.sample)
+            .iter()
+            .map(|f| BarnWorld::load(f, &options).map_err(anyhow::Error::from))
+            .collect()
+    }
+
+    /// Convert the worlds given as `(source name, JSON text)` pairs, as
+    /// [`BarnBench::load_worlds`] converts files: for a shard that runs
+    /// where the folder is not (a worker of a cluster).
+    pub fn worlds_from_texts(&self, texts: &[(String, String)]) -> anyhow::Result<Vec<BarnWorld>> {
+        self.check()?;
+        let options = self.options();
+        texts
+            .iter()
+            .map(|(name, text)| {
+                BarnWorld::from_json_str(text, name, &options).map_err(anyhow::Error::from)
+            })
+            .collect()
+    }
+
+    /// How many runs `worlds` worlds make: [`BarnBench::runs`] each. Job `j`
+    /// is run `j % runs` of world `j / runs`.
+    pub fn jobs(&self, worlds: usize) -> usize {
+        worlds * self.runs as usize
+    }
+
+    /// Run jobs `range` of `worlds` (see [`BarnBench::jobs`]) on the calling
+    /// rayon pool, calling `each` as runs end; results in job order. Each
+    /// run is a pure function of its world, run number and seed, so a
+    /// bench split into contiguous ranges — threads here, processes or
+    /// machines elsewhere — and concatenated gives the same runs as one.
+    pub fn run_jobs(
+        &self,
+        worlds: &[BarnWorld],
+        range: std::ops::Range<usize>,
+        each: &(dyn Fn(&BarnRun) + Sync),
+    ) -> Vec<BarnRun> {
+        let runs = self.runs.max(1) as usize;
+        let end = range.end.min(worlds.len() * runs);
+        (range.start.min(end)..end)
+            .into_par_iter()
+            .map(|j| {
+                let (w, r) = (j / runs, (j % runs) as u32);
+                let run = run_world(&worlds[w], r, self.seed.wrapping_add(u64::from(r)), self);
+                each(&run);
+                run
+            })
+            .collect()
+    }
+
+    fn check(&self) -> anyhow::Result<()> {
         if !(self.scale.is_finite() && self.scale > 0.0 && self.scale <= 10.0) {
             bail!("--scale must be in (0, 10], got {}", self.scale);
         }
@@ -331,26 +393,14 @@ impl BarnBench {
         if self.sample == Some(0) {
             bail!("--sample must be at least 1");
         }
-        let options = BarnOptions {
+        Ok(())
+    }
+
+    fn options(&self) -> BarnOptions {
+        BarnOptions {
             scale: self.scale,
             map: self.map,
-        };
-        let files = sample(world_files(&self.dir)?, self.sample);
-        let worlds = files
-            .iter()
-            .map(|f| BarnWorld::load(f, &options).map_err(anyhow::Error::from))
-            .collect::<anyhow::Result<Vec<_>>>()?;
-        let jobs: Vec<(usize, u32)> = (0..worlds.len())
-            .flat_map(|w| (0..self.runs).map(move |r| (w, r)))
-            .collect();
-        Ok(jobs
-            .into_par_iter()
-            .map(|(w, r)| {
-                let run = run_world(&worlds[w], r, self.seed.wrapping_add(u64::from(r)), self);
-                each(&run);
-                run
-            })
-            .collect())
+        }
     }
 }
 
@@ -462,6 +512,44 @@ mod tests {
         let s = BarnSummary::of(&runs, &b);
         assert_eq!(s.success, 1.0);
         assert_eq!(s.worlds, 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn job_ranges_run_the_same_runs_as_the_whole_bench() {
+        let dir = std::env::temp_dir().join(format!("fuzzynav-barn-jobs-{}", std::process::id()));
+        tiny_world(&dir);
+        let mut b = bench(dir.clone(), BarnMap::Known);
+        b.runs = 3;
+        b.keep_failures = false;
+        let whole = b.run(&|_| {}).unwrap();
+        let worlds = b.load_worlds().unwrap();
+        assert_eq!(b.jobs(worlds.len()), 3);
+        let mut parts = b.run_jobs(&worlds, 0..1, &|_| {});
+        parts.extend(b.run_jobs(&worlds, 1..9, &|_| {}));
+        let key = |r: &BarnRun| {
+            (
+                r.world,
+                r.run,
+                r.status,
+                r.time_s.to_bits(),
+                r.cause.clone(),
+            )
+        };
+        assert_eq!(
+            parts.iter().map(key).collect::<Vec<_>>(),
+            whole.iter().map(key).collect::<Vec<_>>()
+        );
+        assert_eq!(whole.iter().map(|r| r.run).collect::<Vec<_>>(), [0, 1, 2]);
+        let text = std::fs::read_to_string(dir.join("world_003.json")).unwrap();
+        let from_text = b
+            .worlds_from_texts(&[("world_003.json".into(), text)])
+            .unwrap();
+        let again = b.run_jobs(&from_text, 0..3, &|_| {});
+        assert_eq!(
+            again.iter().map(key).collect::<Vec<_>>(),
+            whole.iter().map(key).collect::<Vec<_>>()
+        );
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
