@@ -137,8 +137,20 @@ fn an_output_under_a_file_is_refused_before_any_work() {
             "afile is a file, not a folder",
         ),
         (
-            vec!["fuzzy", "plot", &f, "--out", "afile/p"],
+            vec!["fuzzy", "plot", &f, "--out", "afile/p.svg"],
             "--out afile/p.svg: afile is a file",
+        ),
+        (
+            vec!["run", &s, "--quiet", "--mcap", "afile/r.mcap"],
+            "--mcap afile/r.mcap: afile is a file",
+        ),
+        (
+            vec!["run", &s, "--quiet", "--mcap", "r.json"],
+            "--mcap r.json: use a .mcap file name",
+        ),
+        (
+            vec!["run", &s, "--quiet", "--gif", "afile/r.gif"],
+            "--gif afile/r.gif: afile is a file",
         ),
         (
             vec!["bench", "planners", "--n", "1", "--plot", "afile/p.svg"],

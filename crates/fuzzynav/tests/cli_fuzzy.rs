@@ -276,21 +276,23 @@ fn convert_refuses_what_the_format_cannot_hold_and_writes_nothing() {
 #[test]
 fn plot_writes_valid_svg_and_png() {
     let dir = scratch("plot");
-    let stem = dir.join("tipper");
-    let out = fuzzynav(&[
-        "fuzzy",
-        "plot",
-        path(&tipper("fis")),
-        "--surface",
-        "service",
-        "food",
-        "tip",
-        "--out",
-        path(&stem),
-        "--samples",
-        "21",
-    ]);
-    assert!(out.status.success(), "{}", text(&out.stderr));
+    // One figure per call, its format from --out's extension: the
+    // membership functions, or with --surface the control surface.
+    let plot = |surface: bool, file: &str| {
+        let out = dir.join(file);
+        let mut args = vec!["fuzzy", "plot", path(&tipper("fis"))];
+        if surface {
+            args.extend(["--surface", "service", "food", "tip", "--samples", "21"]);
+        }
+        args.extend(["--out", path(&out)]);
+        let o = fuzzynav(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        assert_eq!(text(&o.stdout).trim(), format!("wrote {}", out.display()));
+    };
+    plot(false, "tipper.svg");
+    plot(false, "tipper.png");
+    plot(true, "tipper-surface.svg");
+    plot(true, "tipper-surface.png");
     for name in ["tipper", "tipper-surface"] {
         let svg = std::fs::read_to_string(dir.join(format!("{name}.svg"))).unwrap();
         resvg::usvg::Tree::from_str(&svg, &resvg::usvg::Options::default()).expect("valid SVG");
@@ -311,6 +313,25 @@ fn plot_writes_valid_svg_and_png() {
         surface.matches("<rect").count() > 21 * 21,
         "one cell per sample"
     );
+    // A name without a figure's extension is refused, nothing written.
+    let o = fuzzynav(&[
+        "fuzzy",
+        "plot",
+        path(&tipper("fis")),
+        "--out",
+        path(&dir.join("stem")),
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        text(&o.stderr).contains("use a .svg or .png file name"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert!(std::fs::read_dir(&dir).unwrap().all(|e| !e
+        .unwrap()
+        .file_name()
+        .to_string_lossy()
+        .starts_with("stem")));
 
     let out = fuzzynav(&[
         "fuzzy",
@@ -321,7 +342,7 @@ fn plot_writes_valid_svg_and_png() {
         "nope",
         "tip",
         "--out",
-        path(&dir.join("bad")),
+        path(&dir.join("bad.svg")),
     ]);
     assert!(!out.status.success());
     assert!(text(&out.stderr).contains("nope"));
@@ -528,7 +549,7 @@ fn plot_draws_a_curve_for_a_one_input_engine() {
          rule: if ambient is dark then power is high\n  rule: if ambient is bright then power is low\n",
     )
     .unwrap();
-    let stem = dir.join("dimmer");
+    let stem = dir.join("dimmer-surface.svg");
     let out = fuzzynav(&[
         "fuzzy",
         "plot",
@@ -543,7 +564,6 @@ fn plot_draws_a_curve_for_a_one_input_engine() {
     let svg = std::fs::read_to_string(dir.join("dimmer-surface.svg")).unwrap();
     assert!(svg.contains("power over ambient"), "{svg}");
     assert!(svg.contains("<polyline"));
-    assert!(dir.join("dimmer-surface.png").is_file());
     // A name that is not there is one clear error.
     let out = fuzzynav(&[
         "fuzzy",

@@ -36,9 +36,11 @@
 #![deny(missing_docs)]
 
 pub mod barn;
+mod beams;
 pub mod bench;
 pub mod campaign;
 mod figure;
+pub mod mcap;
 mod measure;
 mod mission;
 mod outcome;

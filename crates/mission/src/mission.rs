@@ -106,6 +106,8 @@ pub struct Mission {
     planner: String,
     space: PlanSpace,
     path: Vec<Vec2>,
+    /// The path planned before the start (`path` changes on a re-plan).
+    planned_path: Vec<Vec2>,
     path_length: f64,
     sim: Simulator,
     navigator: Navigator,
@@ -202,6 +204,7 @@ impl Mission {
             scenario: scenario.clone(),
             planner,
             space,
+            planned_path: path.clone(),
             path,
             path_length,
             sim,
@@ -431,6 +434,12 @@ impl Mission {
     /// The planned path (way-points, metres).
     pub fn path(&self) -> &[Vec2] {
         &self.path
+    }
+
+    /// The path planned on the known map before the start; the same as
+    /// [`Mission::path`] unless the robot re-planned.
+    pub fn planned_path(&self) -> &[Vec2] {
+        &self.planned_path
     }
 
     /// Length of the planned path, metres.

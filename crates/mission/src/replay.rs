@@ -9,7 +9,7 @@
 
 use anyhow::Context;
 use fuzzynav_figure::scene::{styles, Layer, SceneFigure, Style};
-use fuzzynav_geom::{Polygon, Pose, Vec2};
+use fuzzynav_geom::Vec2;
 use fuzzynav_nav::Mode;
 
 use crate::Mission;
@@ -49,14 +49,7 @@ pub fn replay_gif(mission: &Mission, options: &GifOptions) -> anyhow::Result<Vec
     still.moving.clear();
     let side = scenario.arena.width.max(scenario.arena.height);
     let scale = options.max_side_px / side.max(1e-9);
-    let every = options
-        .every
-        .max(1)
-        .max(rows.len().div_ceil(options.max_frames.max(1)));
-    let mut indices: Vec<usize> = (0..rows.len()).step_by(every).collect();
-    if indices.last() != Some(&(rows.len() - 1)) {
-        indices.push(rows.len() - 1);
-    }
+    let indices = frame_indices(rows.len(), options.every, options.max_frames);
     let size = |w: u32, h: u32| -> anyhow::Result<(u16, u16)> {
         Ok((
             u16::try_from(w).context("frame too wide for a GIF")?,
@@ -90,6 +83,20 @@ pub fn replay_gif(mission: &Mission, options: &GifOptions) -> anyhow::Result<Vec
     Ok(out)
 }
 
+/// The recorded cycles a replay of `rows` cycles shows: every `every`-th
+/// (farther apart when that makes more than `max_frames`), and the last.
+pub(crate) fn frame_indices(rows: usize, every: usize, max_frames: usize) -> Vec<usize> {
+    if rows == 0 {
+        return Vec::new();
+    }
+    let every = every.max(1).max(rows.div_ceil(max_frames.max(1)));
+    let mut indices: Vec<usize> = (0..rows).step_by(every).collect();
+    if indices.last() != Some(&(rows - 1)) {
+        indices.push(rows - 1);
+    }
+    indices
+}
+
 /// Frame `i` (a recorded cycle) as SVG: `still` is the scenario without its
 /// moving obstacles, which are drawn where they are at the cycle's time.
 fn frame_svg(mission: &Mission, still: &fuzzynav_world::Scenario, i: usize, scale: f64) -> String {
@@ -117,7 +124,11 @@ fn frame_svg(mission: &Mission, still: &fuzzynav_world::Scenario, i: usize, scal
     if trail.len() > 1 {
         f.add_polyline(Layer::Robot, &trail, &Style::line("#e67e22", 2.0));
     }
-    for cone in sonar_cones(mission, &row.truth, &row.report.sonar) {
+    let pods = &scenario.robot.pods;
+    for cone in crate::beams::beams(pods, &row.report.sonar)
+        .iter()
+        .filter_map(|b| b.cone(&row.truth))
+    {
         f.add_polygon(
             Layer::Robot,
             &cone,
@@ -126,60 +137,6 @@ fn frame_svg(mission: &Mission, still: &fuzzynav_world::Scenario, i: usize, scal
     }
     f.add_robot(&row.truth, &scenario.robot.footprint, &styles::robot());
     f.to_svg()
-}
-
-/// The cones of the front, left and right pods, each as long as the echo
-/// its pilot input reports (full range and faint when nothing was heard).
-fn sonar_cones(
-    mission: &Mission,
-    pose: &Pose,
-    sonar: &fuzzynav_nav::input::SonarInputs,
-) -> Vec<Polygon> {
-    let pods = &mission.scenario().robot.pods;
-    let pick = |cmp: fn(f64, f64) -> bool| {
-        pods.iter()
-            .reduce(|a, b| if cmp(b.direction, a.direction) { b } else { a })
-    };
-    let front = pods
-        .iter()
-        .min_by(|a, b| a.direction.abs().total_cmp(&b.direction.abs()));
-    let left = pick(|a, b| a > b);
-    let right = pick(|a, b| a < b);
-    [(front, sonar.df), (left, sonar.dl), (right, sonar.dr)]
-        .into_iter()
-        .filter_map(|(pod, reading)| {
-            let pod = pod?;
-            let range = range_of(reading).unwrap_or(pod.range).min(pod.range);
-            let origin = pose.transform_point(pod.position);
-            let dir = pose.theta + pod.direction;
-            let half = pod.beam_width / 2.0;
-            let mut pts = vec![origin];
-            for k in 0..=8 {
-                let a = dir - half + pod.beam_width * k as f64 / 8.0;
-                pts.push(origin + Vec2::new(a.cos(), a.sin()) * range);
-            }
-            Polygon::new(pts).ok()
-        })
-        .collect()
-}
-
-/// The range a raw reading stands for (thesis table 1, midpoints of the
-/// readings seen at each range, interpolated); `None` below the table's
-/// far end (no echo).
-fn range_of(reading: f64) -> Option<f64> {
-    let table = fuzzynav_hal::sonar::TABLE_1;
-    let mid = |&(r, lo, hi): &(f64, u8, u8)| (r, (f64::from(lo) + f64::from(hi)) / 2.0);
-    let points: Vec<(f64, f64)> = table.iter().map(mid).collect();
-    if reading >= points[0].1 {
-        return Some(points[0].0);
-    }
-    for w in points.windows(2) {
-        let ((r0, v0), (r1, v1)) = (w[0], w[1]);
-        if reading <= v0 && reading >= v1 && v0 > v1 {
-            return Some(r0 + (r1 - r0) * (v0 - reading) / (v0 - v1));
-        }
-    }
-    None
 }
 
 #[cfg(test)]
@@ -229,13 +186,5 @@ mod tests {
         let first = layer(frame_svg(&m, &still, 0, 80.0));
         let last = layer(frame_svg(&m, &still, m.rows().len() - 1, 80.0));
         assert_ne!(first, last);
-    }
-
-    #[test]
-    fn readings_map_back_to_ranges() {
-        assert_eq!(range_of(255.0), Some(0.2));
-        let r = range_of(100.0).unwrap();
-        assert!(r > 0.62 && r < 2.0, "{r}");
-        assert!(range_of(0.0).is_none() || range_of(0.0).unwrap() >= 1.5);
     }
 }

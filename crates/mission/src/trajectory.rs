@@ -30,7 +30,7 @@ segment,a_deg,d_cm,df,dl,dr,df2,k,st,vt,sa,va,s,v,left_dac,right_dac,mode,deviat
 /// A track's DAC count for the trajectory: the forward channel's, or the
 /// reverse channel's negated while that one drives (the footprint guard
 /// backs off that way when `GuardConfig::back_off` is on).
-fn dac(forward: u8, reverse: u8) -> i32 {
+pub(crate) fn dac(forward: u8, reverse: u8) -> i32 {
     if reverse > forward {
         -i32::from(reverse)
     } else {

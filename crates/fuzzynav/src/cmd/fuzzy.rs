@@ -106,13 +106,15 @@ pub enum DialectArg {
 pub struct PlotArgs {
     /// Engine file (.fcl, .fis or .fll).
     pub file: PathBuf,
-    /// Also draw OUTPUT over inputs X and Y as a heat map (`X Y OUTPUT`),
-    /// or over one input as a curve (`X OUTPUT`, for one-input engines).
+    /// Draw OUTPUT over inputs X and Y as a heat map (`X Y OUTPUT`), or
+    /// over one input as a curve (`X OUTPUT`, for one-input engines),
+    /// instead of the membership functions.
     #[arg(long, num_args = 2..=3, value_names = ["X", "Y", "OUTPUT"])]
     pub surface: Option<Vec<String>>,
-    /// Where to write: PATH.svg and PATH.png (the surface goes to PATH-surface.*).
-    /// Default: the engine file's name in the current directory.
-    #[arg(long, value_name = "PATH")]
+    /// The figure's file; its extension chooses the format (.svg or
+    /// .png). Default: the engine's name in the current folder, `NAME.svg`
+    /// (`NAME-surface.svg` with --surface).
+    #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Samples per axis of the surface.
     #[arg(long, default_value_t = 61)]
@@ -607,14 +609,19 @@ fn convert(args: ConvertArgs) -> anyhow::Result<()> {
 
 fn plot(args: PlotArgs) -> anyhow::Result<()> {
     let mut engine = load(&args.file)?;
-    let stem = match &args.out {
-        Some(p) => match p.extension().and_then(|e| e.to_str()) {
-            Some("svg" | "png") => p.with_extension(""),
-            _ => p.clone(),
-        },
-        None => PathBuf::from(args.file.file_stem().unwrap_or_default()),
+    let out = match &args.out {
+        Some(p) => p.clone(),
+        None => {
+            let stem = args.file.file_stem().unwrap_or_default().to_string_lossy();
+            let suffix = if args.surface.is_some() {
+                "-surface"
+            } else {
+                ""
+            };
+            PathBuf::from(format!("{stem}{suffix}.svg"))
+        }
     };
-    fuzzynav_figure::files::check_out_file(&stem.with_extension("svg"), "--out")?;
+    fuzzynav_figure::save::check_figure(&out, "--out")?;
     // Validate everything before drawing or writing anything.
     enum Drawn {
         Surface(fuzzy_plot::SurfacePlot),
@@ -657,23 +664,22 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
     } else {
         engine.name().to_string()
     };
-    let variables = fuzzy_plot::variable_plots(&engine);
-    let svg = fuzzy_plot::memberships_svg(&format!("{title}: membership functions"), &variables);
-    let mut written = figure::save_svg_and_png(&svg, &stem)?.to_vec();
-    if let Some(drawn) = surface {
-        let svg = match drawn {
-            Drawn::Surface(s) => fuzzy_plot::surface_svg(
-                &format!("{title}: {} over {} and {}", s.z_name, s.x_name, s.y_name),
-                &s,
-            ),
-            Drawn::Curve(c) => fuzzynav_figure::curve::curve_svg(
-                &format!("{title}: {} over {}", c.z_name, c.x_name),
-                &c,
-            ),
-        };
-        let surface_stem = PathBuf::from(format!("{}-surface", stem.display()));
-        written.extend(figure::save_svg_and_png(&svg, &surface_stem)?);
-    }
+    let svg = match surface {
+        None => {
+            let variables = fuzzy_plot::variable_plots(&engine);
+            fuzzy_plot::memberships_svg(&format!("{title}: membership functions"), &variables)
+        }
+        Some(Drawn::Surface(s)) => fuzzy_plot::surface_svg(
+            &format!("{title}: {} over {} and {}", s.z_name, s.x_name, s.y_name),
+            &s,
+        ),
+        Some(Drawn::Curve(c)) => fuzzynav_figure::curve::curve_svg(
+            &format!("{title}: {} over {}", c.z_name, c.x_name),
+            &c,
+        ),
+    };
+    figure::save(&svg, &out)?;
+    let written = [out];
     for p in written {
         println!("wrote {}", p.display());
     }

@@ -5,8 +5,9 @@
 
 use anyhow::bail;
 use fuzzynav_link::Version;
-use fuzzynav_station::pc::{mode_name, PcConfig, PcEvent};
+use fuzzynav_station::pc::{mode_name, PcConfig, PcEvent, PcResult};
 use fuzzynav_station::wire::endpoint;
+use serde_json::json;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
@@ -47,6 +48,11 @@ pub struct PcArgs {
     /// Print only the result, not the trail.
     #[arg(long)]
     pub quiet: bool,
+    /// Print the result as one JSON object (outcome, time, end position,
+    /// the trail as reported, link statistics, files written) and nothing
+    /// else.
+    #[arg(long, conflicts_with = "quiet")]
+    pub json: bool,
     /// Which system: `thesis` (Warren's ε = 0.2 m, fixed margin, the
     /// thesis's truncating decimetres) or `fuzzynav`; default: the
     /// scenario's `[navigator] profile`, else fuzzynav. Give the robot
@@ -94,7 +100,7 @@ pub fn run(args: PcArgs) -> anyhow::Result<()> {
     if let Some(p) = args.profile {
         scenario.navigator.profile = p;
     }
-    let quiet = args.quiet;
+    let quiet = args.quiet || args.json;
     let mut print = |e: PcEvent<'_>| {
         if quiet {
             return;
@@ -129,6 +135,60 @@ pub fn run(args: PcArgs) -> anyhow::Result<()> {
         }
     };
     let r = fuzzynav_station::pc::run(&config, &scenario, &name, ctrl_c_flag(), &mut print)?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&result_json(&name, &r))?);
+    } else {
+        print_result(&name, &r, args.quiet);
+    }
+    if r.arrived() {
+        Ok(())
+    } else {
+        bail!("the robot did not reach the goal: {}", r.outcome)
+    }
+}
+
+/// The result as JSON: what the text prints, and the trail.
+fn result_json(name: &str, r: &PcResult) -> serde_json::Value {
+    let end = r.trail.last();
+    let trail: Vec<serde_json::Value> = r
+        .trail
+        .iter()
+        .map(|f| {
+            let mut v = json!({ "t_s": f.t, "x_m": f.pos.x, "y_m": f.pos.y });
+            if let Some(h) = f.heading {
+                v["heading_rad"] = json!(h);
+            }
+            if let Some(tm) = &f.telemetry {
+                v["mode"] = json!(mode_name(tm.mode));
+                v["k"] = json!(f64::from(tm.k_milli) / 1000.0);
+                v["s"] = json!(f64::from(tm.s_centi) / 100.0);
+                v["v"] = json!(f64::from(tm.v_centi) / 100.0);
+            }
+            v
+        })
+        .collect();
+    json!({
+        "scenario": name,
+        "outcome": r.outcome,
+        "arrived": r.arrived(),
+        "time_s": end.map_or(0.0, |f| f.t),
+        "end": end.map(|f| [f.pos.x, f.pos.y]),
+        "goal": [r.goal.x, r.goal.y],
+        "goal_error_m": end.map(|f| f.pos.distance(r.goal)),
+        "link": {
+            "requests": r.stats.requests,
+            "frames_sent": r.stats.frames_sent,
+            "retransmissions": r.stats.retransmissions,
+            "timeouts": r.stats.timeouts,
+            "damaged_replies": r.damaged
+        },
+        "trail": trail,
+        "written": r.written.iter().map(|p| p.display().to_string()).collect::<Vec<_>>()
+    })
+}
+
+/// The result as the one line (and the files written unless `quiet`).
+fn print_result(name: &str, r: &PcResult, quiet: bool) {
     let end = r.trail.last().map(|f| f.pos);
     println!(
         "{name}: {} after {:.1} s{}; link: {} requests, {} frames, {} retransmissions, {} damaged replies",
@@ -141,14 +201,9 @@ pub fn run(args: PcArgs) -> anyhow::Result<()> {
         r.stats.retransmissions,
         r.damaged
     );
-    if !args.quiet {
+    if !quiet {
         for p in &r.written {
             println!("  wrote {}", p.display());
         }
-    }
-    if r.arrived() {
-        Ok(())
-    } else {
-        bail!("the robot did not reach the goal: {}", r.outcome)
     }
 }

@@ -1,7 +1,7 @@
 //! `fuzzynav run`: plan on the known map, drive the simulated robot to the
 //! goal, and write the figure, the trajectory and the summary.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 
@@ -50,6 +50,11 @@ pub struct RunArgs {
     /// second, five times real time).
     #[arg(long, value_name = "FILE")]
     pub gif: Option<PathBuf>,
+    /// Also write the run as an MCAP file for Foxglove (true and estimated
+    /// pose, trail, planned path, scene with moving obstacles where they
+    /// are, sonar beams, K/S/V; docs/outputs.md lists the channels).
+    #[arg(long, value_name = "FILE")]
+    pub mcap: Option<PathBuf>,
     /// Which system drives the robot: `thesis` (the thesis's, exactly) or
     /// `fuzzynav` (the improved one); default: the scenario's
     /// `[navigator] profile`, else fuzzynav (docs/pilot.md).
@@ -85,11 +90,13 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     if args.replan && !fuzzynav_nav::ProfileSettings::of(mission.profile()).replanning {
         anyhow::bail!("--replan: the thesis profile never re-plans (use --profile fuzzynav)");
     }
-    if let Some(g) = &args.gif {
-        if g.extension().and_then(|e| e.to_str()) != Some("gif") {
-            anyhow::bail!("--gif {}: use a .gif file name", g.display());
+    for (flag, file, ext) in [("--gif", &args.gif, "gif"), ("--mcap", &args.mcap, "mcap")] {
+        if let Some(f) = file {
+            if f.extension().and_then(|e| e.to_str()) != Some(ext) {
+                anyhow::bail!("{flag} {}: use a .{ext} file name", f.display());
+            }
+            fuzzynav_figure::files::check_out_file(f, flag)?;
         }
-        fuzzynav_figure::files::check_out_file(g, "--gif")?;
     }
     if args.replan {
         mission.enable_replanning()?;
@@ -112,8 +119,11 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
     let mut written = mission.write_outputs(&args.out)?;
     if let Some(g) = &args.gif {
         let bytes = mission::replay::replay_gif(&mission, &Default::default())?;
-        std::fs::write(g, bytes).with_context(|| format!("cannot write {}", g.display()))?;
-        written.push(g.clone());
+        write_file(g, &bytes, &mut written)?;
+    }
+    if let Some(m) = &args.mcap {
+        let bytes = mission::mcap::run_mcap(&mission, &Default::default())?;
+        write_file(m, &bytes, &mut written)?;
     }
 
     if args.json {
@@ -147,6 +157,19 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
             summary.outcome.describe()
         )
     }
+}
+
+/// Write one of the run's single-file outputs whole or not at all (its
+/// folder made if need be), and note it among the files written.
+fn write_file(path: &Path, bytes: &[u8], written: &mut Vec<PathBuf>) -> anyhow::Result<()> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .with_context(|| format!("cannot create the folder {}", dir.display()))?;
+    }
+    fuzzynav_figure::files::write_atomically(path, bytes)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    written.push(path.to_path_buf());
+    Ok(())
 }
 
 fn progress_bar(quiet: bool, path_length_m: f64) -> Option<indicatif::ProgressBar> {
