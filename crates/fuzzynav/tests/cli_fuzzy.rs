@@ -205,6 +205,19 @@ fn check_works_on_an_engine_outside_the_conformance_folder() {
         "{}",
         text(&out.stdout)
     );
+    // --json: the same result as one object, and the same exit status.
+    let out = fuzzynav(&["fuzzy", "check", path(&engine), path(&data), "--json"]);
+    assert!(!out.status.success());
+    let v: serde_json::Value = serde_json::from_str(&text(&out.stdout)).unwrap();
+    assert_eq!(v["rows"], 2);
+    assert_eq!(v["within_tolerance"], false);
+    assert_eq!(v["worst_row"]["row"], 2);
+    assert_eq!(v["worst_row"]["values"]["light"], 0.5);
+    let computed = v["worst_row"]["computed"]["power"].as_f64().unwrap();
+    assert!((computed - 0.5).abs() < 1e-9, "{v}");
+    let error = v["outputs"][0]["max_error"].as_f64().unwrap();
+    assert!((error - 0.05).abs() < 1e-9, "{v}");
+    assert!(text(&out.stderr).contains("above the tolerance"));
 }
 
 #[test]

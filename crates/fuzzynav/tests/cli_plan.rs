@@ -1,4 +1,4 @@
-//! `fuzzynav plan` and `fuzzynav bench grid|anyangle|planners` from the
+//! `fuzzynav plan` and `fuzzynav bench grid|anyangle|planners|link` from the
 //! outside: exit codes, output, files written (or not).
 
 use std::path::PathBuf;
@@ -266,4 +266,28 @@ fn check_refuses_a_goal_no_planner_reaches() {
     let v: serde_json::Value = serde_json::from_str(&so).unwrap();
     assert_eq!(v["ok"], true);
     assert!(v["path"]["length"].as_f64().unwrap() > 6.0, "{so}");
+}
+
+#[test]
+fn bench_link_json_has_every_cell_and_a_clean_channel_loses_nothing() {
+    let (out, so, se) = run(bin().args(["bench", "link", "--messages", "2", "--json"]));
+    assert!(out.status.success(), "{se}");
+    let v: serde_json::Value = serde_json::from_str(&so).expect("one JSON object");
+    assert_eq!(v["limit_bit_s"], 960.0);
+    let cells = v["cells"].as_array().unwrap();
+    // 3 channels × 3 payloads × 4 protocol settings.
+    assert_eq!(cells.len(), 36);
+    for c in cells {
+        assert_eq!(
+            c["completed"].as_u64().unwrap() + c["failed"].as_u64().unwrap(),
+            2,
+            "{c}"
+        );
+        let f = c["fraction_of_limit"].as_f64().unwrap();
+        assert!(f > 0.0 && f <= 1.0, "{c}");
+        if c["channel"] == "clean" {
+            assert_eq!(c["failed"], 0, "{c}");
+            assert_eq!(c["corrupt_accepted"], 0, "{c}");
+        }
+    }
 }

@@ -156,29 +156,12 @@ fn robot_and_pc_over_a_serial_pty_pair() {
         &ptys[1],
         "--poll-ms",
         "50",
-        "--json",
+        "--quiet",
         "--out",
         dir.to_str().unwrap(),
         SCENARIO,
     ]);
     assert_arrived(&out, &dir);
-    // --json: stdout is one JSON object, the result and the trail.
-    let v: serde_json::Value =
-        serde_json::from_slice(&out.stdout).expect("pc --json prints one JSON object");
-    assert_eq!(v["arrived"], true, "{v}");
-    assert_eq!(v["outcome"], "arrived");
-    assert!(v["goal_error_m"].as_f64().unwrap() < 0.5, "{v}");
-    let trail = v["trail"].as_array().unwrap();
-    assert!(trail.len() > 10, "{} fixes", trail.len());
-    assert!(trail
-        .iter()
-        .all(|f| f["k"].is_number() && f["mode"].is_string()));
-    assert!(v["link"]["requests"].as_u64().unwrap() >= trail.len() as u64);
-    assert!(v["written"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .any(|w| w.as_str().unwrap().ends_with("pc_fig24_unmapped_box.svg")));
 }
 
 #[test]

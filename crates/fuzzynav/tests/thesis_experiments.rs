@@ -420,3 +420,39 @@ fn arriving_by_the_estimate_alone_is_not_reaching_the_goal() {
     assert_eq!(s["outcome"]["kind"], "off_goal", "{}", s["outcome"]);
     assert!(s["goal_error_m"].as_f64().unwrap() > 0.3);
 }
+
+#[test]
+fn reproduce_json_has_every_experiment_with_both_profiles() {
+    let out = Command::new(env!("CARGO_BIN_EXE_fuzzynav"))
+        .args(["reproduce", "--seeds", "1", "--json"])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_str(&stdout).expect("one JSON array");
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 2 * 10, "ten experiments, two profiles");
+    for profile in PROFILES {
+        assert_eq!(
+            rows.iter().filter(|r| r["profile"] == profile).count(),
+            10,
+            "{profile}"
+        );
+    }
+    for r in rows {
+        assert_eq!(r["runs"], 1, "{r}");
+        // Reached means reached without a collision.
+        assert!(!(r["reached"] == 1 && r["collided"] == 1), "{r}");
+        assert!(r["mean_max_deviation_m"].as_f64().unwrap() >= 0.0, "{r}");
+        assert!(r["thesis_reports"].is_string(), "{r}");
+    }
+    // The improved profile reaches every goal of the thesis's experiments.
+    assert!(rows
+        .iter()
+        .filter(|r| r["profile"] == "fuzzynav")
+        .all(|r| r["reached"] == 1));
+}

@@ -31,6 +31,10 @@ pub struct LinkArgs {
     /// Line rate, bit/s.
     #[arg(long, default_value_t = 1200)]
     pub bit_rate: u32,
+    /// Print one JSON object (the settings and one entry per cell)
+    /// instead of the Markdown table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 struct Cell {
@@ -108,7 +112,7 @@ fn measure(
     })
 }
 
-/// Run `bench link` and print a Markdown table.
+/// Run `bench link` and print a Markdown table (or JSON).
 pub fn run_link(a: LinkArgs) -> anyhow::Result<()> {
     anyhow::ensure!(a.messages > 0, "--messages must be at least 1");
     anyhow::ensure!(a.bit_rate > 0, "--bit-rate must be positive");
@@ -124,14 +128,17 @@ pub fn run_link(a: LinkArgs) -> anyhow::Result<()> {
         ("v2, 64 B fragments", Version::V2, 64),
         ("v2, 256 B fragments", Version::V2, 256),
     ];
-    println!(
-        "Goodput over a simulated {} bit/s 8N1 radio (limit {limit:.0} bit/s of payload), \
-         {} path downloads per cell, seed {}.",
-        a.bit_rate, a.messages, a.seed
-    );
-    println!();
-    println!("| channel | payload | protocol | goodput bit/s | % of limit | done/failed | corrupt accepted | duplicates executed |");
-    println!("|---|---|---|---|---|---|---|---|");
+    if !a.json {
+        println!(
+            "Goodput over a simulated {} bit/s 8N1 radio (limit {limit:.0} bit/s of payload), \
+             {} path downloads per cell, seed {}.",
+            a.bit_rate, a.messages, a.seed
+        );
+        println!();
+        println!("| channel | payload | protocol | goodput bit/s | % of limit | done/failed | corrupt accepted | duplicates executed |");
+        println!("|---|---|---|---|---|---|---|---|");
+    }
+    let mut cells = Vec::new();
     for (cname, ber, loss) in channels {
         for points in [16usize, 64, 250] {
             for (pname, version, fragment) in protocols {
@@ -143,6 +150,22 @@ pub fn run_link(a: LinkArgs) -> anyhow::Result<()> {
                 };
                 let c = measure(version, fragment, radio, points, a.messages, a.seed)
                     .with_context(|| format!("{cname}, {pname}"))?;
+                if a.json {
+                    cells.push(serde_json::json!({
+                        "channel": cname,
+                        "bit_error_rate": ber,
+                        "frame_loss": loss,
+                        "payload_bytes": points * 4,
+                        "protocol": pname,
+                        "goodput_bit_s": c.goodput,
+                        "fraction_of_limit": c.goodput / limit,
+                        "completed": c.completed,
+                        "failed": c.failed,
+                        "corrupt_accepted": c.corrupt_accepted,
+                        "duplicates_executed": c.duplicates
+                    }));
+                    continue;
+                }
                 println!(
                     "| {cname} | {} B | {pname} | {:.0} | {:.1} | {}/{} | {} | {} |",
                     points * 4,
@@ -155,6 +178,16 @@ pub fn run_link(a: LinkArgs) -> anyhow::Result<()> {
                 );
             }
         }
+    }
+    if a.json {
+        let v = serde_json::json!({
+            "bit_rate": a.bit_rate,
+            "limit_bit_s": limit,
+            "messages_per_cell": a.messages,
+            "seed": a.seed,
+            "cells": cells
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
     }
     Ok(())
 }

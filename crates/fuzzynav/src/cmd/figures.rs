@@ -94,6 +94,9 @@ pub struct ReproduceArgs {
     /// functions).
     #[arg(long, conflicts_with = "ablation")]
     pub probes: bool,
+    /// Print the table's numbers as one JSON array instead of Markdown.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// The thesis experiments, parsed.
@@ -114,22 +117,81 @@ pub fn reproduce(args: ReproduceArgs) -> anyhow::Result<()> {
     let experiments = thesis_scenarios()?;
     let pool = fuzzynav_mission::campaign::thread_pool(args.jobs, usize::MAX)?;
     use fuzzynav_mission::reproduce as r;
+    let json = args.json;
     let table = pool.install(|| -> anyhow::Result<String> {
         if args.ablation {
-            Ok(r::ablation_table(&r::ablation(&experiments, args.seeds)?))
+            let rows = r::ablation(&experiments, args.seeds)?;
+            if json {
+                let v: Vec<_> = rows
+                    .iter()
+                    .map(|a| {
+                        serde_json::json!({
+                            "setting": a.setting,
+                            "fuzzynav_without": totals_json(&a.fuzzynav_without),
+                            "thesis_with": totals_json(&a.thesis_with),
+                        })
+                    })
+                    .collect();
+                return Ok(serde_json::to_string_pretty(&v)? + "\n");
+            }
+            Ok(r::ablation_table(&rows))
         } else if args.probes {
             let unmapped: Vec<_> = experiments
                 .into_iter()
                 .filter(|e| !e.unmapped.is_empty())
                 .collect();
             let rows = r::probe_assumptions(&unmapped, args.seeds)?;
+            if json {
+                let v: Vec<_> = rows
+                    .iter()
+                    .map(|(a, per)| {
+                        let by: serde_json::Map<_, _> = unmapped
+                            .iter()
+                            .zip(per)
+                            .map(|(e, t)| (e.name.clone(), totals_json(t)))
+                            .collect();
+                        serde_json::json!({ "probe": a.describe(), "experiments": by })
+                    })
+                    .collect();
+                return Ok(serde_json::to_string_pretty(&v)? + "\n");
+            }
             Ok(r::probe_table(&unmapped, &rows))
         } else {
-            Ok(r::markdown_table(&r::reproduce(&experiments, args.seeds)?))
+            let rows = r::reproduce(&experiments, args.seeds)?;
+            if json {
+                let v: Vec<_> = rows
+                    .iter()
+                    .map(|e| {
+                        serde_json::json!({
+                            "experiment": e.name,
+                            "profile": e.profile.name(),
+                            "runs": e.runs.len(),
+                            "reached": e.reached(),
+                            "collided": e.collided(),
+                            "mean_max_deviation_m": e.mean_max_deviation_m(),
+                            "mean_slow_down": e.mean_slow_down(),
+                            "mean_back_on_path_m": e.mean_back_on_path_m(),
+                            "thesis_reports": r::thesis_reports(&e.name),
+                        })
+                    })
+                    .collect();
+                return Ok(serde_json::to_string_pretty(&v)? + "\n");
+            }
+            Ok(r::markdown_table(&rows))
         }
     })?;
     print!("{table}");
     Ok(())
+}
+
+/// Totals of runs as JSON, as the tables give them.
+fn totals_json(t: &fuzzynav_mission::reproduce::Totals) -> serde_json::Value {
+    serde_json::json!({
+        "runs": t.runs,
+        "reached": t.reached,
+        "collided": t.collided,
+        "mean_max_deviation_m": t.mean_max_deviation_m,
+    })
 }
 
 /// Run the subcommand.

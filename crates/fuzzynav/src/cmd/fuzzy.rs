@@ -72,6 +72,10 @@ pub struct CheckArgs {
     /// Largest allowed error, relative to max(1, |reference|).
     #[arg(long, default_value_t = 1e-6)]
     pub tolerance: f64,
+    /// Print the result as one JSON object (rows checked, the largest
+    /// error per output, the worst row) instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `fuzzy convert`.
@@ -519,6 +523,47 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
             worst_row = Some((row_error, r));
             worst_outputs.clone_from(&outputs);
         }
+    }
+    let above = worst_row.is_some_and(|(e, _)| e > args.tolerance);
+    if args.json {
+        let named =
+            |values: &[f64], names: Vec<&str>| -> serde_json::Map<String, serde_json::Value> {
+                names
+                    .into_iter()
+                    .zip(values)
+                    .map(|(n, v)| (n.to_string(), json_number(*v)))
+                    .collect()
+            };
+        let v = serde_json::json!({
+            "engine": args.engine.display().to_string(),
+            "data": args.data.display().to_string(),
+            "rows": rows.len(),
+            "tolerance": args.tolerance,
+            "within_tolerance": !above,
+            "outputs": engine.outputs().iter().enumerate().map(|(o, v)| match output_columns[o] {
+                None => serde_json::json!({ "name": v.name, "max_error": null, "row": null }),
+                Some(_) => serde_json::json!({
+                    "name": v.name,
+                    "max_error": json_number(worst[o].0),
+                    "row": worst[o].1 + 1
+                }),
+            }).collect::<Vec<_>>(),
+            "worst_row": worst_row.map(|(error, r)| serde_json::json!({
+                "row": r + 1,
+                "error": json_number(error),
+                "values": named(&rows[r], data.names.iter().map(String::as_str).collect()),
+                "computed": named(&worst_outputs, engine.outputs().iter().map(|v| v.name.as_str()).collect()),
+            })),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        if above {
+            bail!(
+                "largest error {:.3e} is above the tolerance {:.3e}",
+                worst_row.map_or(0.0, |(e, _)| e),
+                args.tolerance
+            );
+        }
+        return Ok(());
     }
     println!(
         "{} rows of {} checked against {}",
