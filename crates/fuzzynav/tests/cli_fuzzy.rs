@@ -291,9 +291,10 @@ fn plot_writes_valid_svg_and_png() {
     let dir = scratch("plot");
     // One figure per call, its format from --out's extension: the
     // membership functions, or with --surface the control surface.
+    let engine = tipper("fis");
     let plot = |surface: bool, file: &str| {
         let out = dir.join(file);
-        let mut args = vec!["fuzzy", "plot", path(&tipper("fis"))];
+        let mut args = vec!["fuzzy", "plot", path(&engine)];
         if surface {
             args.extend(["--surface", "service", "food", "tip", "--samples", "21"]);
         }

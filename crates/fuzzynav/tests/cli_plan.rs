@@ -284,10 +284,13 @@ fn bench_link_json_has_every_cell_and_a_clean_channel_loses_nothing() {
             "{c}"
         );
         let f = c["fraction_of_limit"].as_f64().unwrap();
-        assert!(f > 0.0 && f <= 1.0, "{c}");
+        assert!((0.0..=1.0).contains(&f), "{c}");
+        // Both protocols carry every path over a clean line (v1 up to the
+        // thesis's 200 points, non-negative coordinates).
         if c["channel"] == "clean" {
             assert_eq!(c["failed"], 0, "{c}");
             assert_eq!(c["corrupt_accepted"], 0, "{c}");
+            assert!(f > 0.5, "{c}");
         }
     }
 }

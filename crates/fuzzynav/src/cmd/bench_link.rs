@@ -45,9 +45,11 @@ struct Cell {
     duplicates: usize,
 }
 
+/// A random path both protocols can carry: non-negative coordinates (the
+/// thesis's robot stores them unsigned).
 fn path_of(points: usize, rng: &mut ChaCha8Rng) -> Vec<WirePoint> {
     (0..points)
-        .map(|i| WirePoint::new(i as i16, rng.gen_range(-500..500)))
+        .map(|i| WirePoint::new(i as i16, rng.gen_range(0..1000)))
         .collect()
 }
 
@@ -140,7 +142,8 @@ pub fn run_link(a: LinkArgs) -> anyhow::Result<()> {
     }
     let mut cells = Vec::new();
     for (cname, ber, loss) in channels {
-        for points in [16usize, 64, 250] {
+        // Up to the thesis's MAXPATHLEN, the longest path v1 carries.
+        for points in [16usize, 64, fuzzynav_link::v1::MAX_PATH_POINTS] {
             for (pname, version, fragment) in protocols {
                 let radio = RadioConfig {
                     bit_rate: a.bit_rate,
