@@ -154,7 +154,7 @@ fn compare(octave: &str, name: &str, engine: &Engine, dir: &Path) -> Option<Vec<
                 (a - b).abs() / range
             };
             worst = worst.max(error);
-            if !(error <= TOLERANCE) && bad.len() < 5 {
+            if (error.is_nan() || error > TOLERANCE) && bad.len() < 5 {
                 bad.push(format!(
                     "{name}: {} at {r:?}: fuzzynav {a}, Octave {b}",
                     v.name
