@@ -116,17 +116,20 @@ pub fn run_mcap(mission: &Mission, options: &McapOptions) -> anyhow::Result<Vec<
         0,
         &poses_in_frame(0, &path_poses(mission.planned_path())),
     )?;
-    for e in mission.replan_events() {
-        if let Ok(path) = &e.result {
-            let t = nanos(e.time_s);
-            w.put("/plan/path", t, &poses_in_frame(t, &path_poses(path)))?;
-        }
-    }
+    // Each new path when the robot re-planned, in time order with the rest.
+    let mut replans = mission
+        .replan_events()
+        .iter()
+        .filter_map(|e| Some((nanos(e.time_s), e.result.as_ref().ok()?)))
+        .peekable();
     let trail_at = trail_indices(rows.len(), options);
     let mut next_trail = trail_at.iter().peekable();
     for (i, row) in rows.iter().enumerate() {
         let t_s = row.report.time.as_secs_f64();
         let t = nanos(t_s);
+        while let Some((at, path)) = replans.next_if(|(at, _)| *at <= t) {
+            w.put("/plan/path", at, &poses_in_frame(at, &path_poses(path)))?;
+        }
         let truth = &row.truth;
         w.put(
             "/tf",
@@ -157,6 +160,9 @@ pub fn run_mcap(mission: &Mission, options: &McapOptions) -> anyhow::Result<Vec<
         w.put("/sonar", t, &sonar(t, &beams)?)?;
         w.put("/sonar/cones", t, &cones(t, truth, &beams))?;
         w.put("/pilot", t, &pilot(t, row))?;
+    }
+    for (at, path) in replans {
+        w.put("/plan/path", at, &poses_in_frame(at, &path_poses(path)))?;
     }
     w.writer.finish().context("cannot finish the MCAP file")?;
     Ok(w.writer.into_inner().into_inner())
@@ -704,6 +710,55 @@ mod tests {
         assert_eq!(poses.len(), 7);
         let start = m.rows()[0].truth;
         assert_eq!(poses[0]["position"]["x"].as_f64().unwrap(), start.x);
+    }
+
+    #[test]
+    fn each_re_plan_publishes_its_path_in_time_order() {
+        let file = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../scenarios/blocked_corridor.toml"
+        );
+        let (s, name) = crate::load_scenario(Some(std::path::Path::new(file)), None).unwrap();
+        let mut m = Mission::new(
+            &s,
+            &name,
+            load_pilot(None).unwrap(),
+            MissionOptions::default(),
+        )
+        .unwrap();
+        m.enable_replanning().unwrap();
+        m.run_to_end(|_| {}).unwrap();
+        let replans: Vec<_> = m
+            .replan_events()
+            .iter()
+            .filter(|e| e.result.is_ok())
+            .collect();
+        assert!(
+            !replans.is_empty(),
+            "the corridor is blocked: the robot re-plans"
+        );
+        let bytes = run_mcap(&m, &McapOptions::default()).unwrap();
+        let paths: Vec<(u64, usize)> = ::mcap::MessageStream::new(&bytes)
+            .unwrap()
+            .map(|msg| msg.unwrap())
+            .filter(|msg| msg.channel.topic == "/plan/path")
+            .map(|msg| {
+                let v: Value = serde_json::from_slice(&msg.data).unwrap();
+                (msg.log_time, v["poses"].as_array().unwrap().len())
+            })
+            .collect();
+        assert_eq!(paths.len(), 1 + replans.len());
+        assert_eq!(paths[0], (0, m.planned_path().len()));
+        for (p, e) in paths[1..].iter().zip(&replans) {
+            assert_eq!(p.0, nanos(e.time_s));
+            assert_eq!(p.1, e.result.as_ref().unwrap().len());
+        }
+        // Written in time order, as a player reads them.
+        let times: Vec<u64> = ::mcap::MessageStream::new(&bytes)
+            .unwrap()
+            .map(|msg| msg.unwrap().log_time)
+            .collect();
+        assert!(times.windows(2).all(|w| w[0] <= w[1]));
     }
 
     #[test]
