@@ -72,6 +72,10 @@ pub struct CheckArgs {
     /// Largest allowed error, relative to max(1, |reference|).
     #[arg(long, default_value_t = 1e-6)]
     pub tolerance: f64,
+    /// Print the result as one JSON object (rows checked, the largest
+    /// error per output, the worst row) instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `fuzzy convert`.
@@ -106,13 +110,15 @@ pub enum DialectArg {
 pub struct PlotArgs {
     /// Engine file (.fcl, .fis or .fll).
     pub file: PathBuf,
-    /// Also draw OUTPUT over inputs X and Y as a heat map (`X Y OUTPUT`),
-    /// or over one input as a curve (`X OUTPUT`, for one-input engines).
+    /// Draw OUTPUT over inputs X and Y as a heat map (`X Y OUTPUT`), or
+    /// over one input as a curve (`X OUTPUT`, for one-input engines),
+    /// instead of the membership functions.
     #[arg(long, num_args = 2..=3, value_names = ["X", "Y", "OUTPUT"])]
     pub surface: Option<Vec<String>>,
-    /// Where to write: PATH.svg and PATH.png (the surface goes to PATH-surface.*).
-    /// Default: the engine file's name in the current directory.
-    #[arg(long, value_name = "PATH")]
+    /// The figure's file; its extension chooses the format (.svg or
+    /// .png). Default: the engine's name in the current folder, `NAME.svg`
+    /// (`NAME-surface.svg` with --surface).
+    #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Samples per axis of the surface.
     #[arg(long, default_value_t = 61)]
@@ -518,6 +524,47 @@ fn check(args: CheckArgs) -> anyhow::Result<()> {
             worst_outputs.clone_from(&outputs);
         }
     }
+    let above = worst_row.is_some_and(|(e, _)| e > args.tolerance);
+    if args.json {
+        let named =
+            |values: &[f64], names: Vec<&str>| -> serde_json::Map<String, serde_json::Value> {
+                names
+                    .into_iter()
+                    .zip(values)
+                    .map(|(n, v)| (n.to_string(), json_number(*v)))
+                    .collect()
+            };
+        let v = serde_json::json!({
+            "engine": args.engine.display().to_string(),
+            "data": args.data.display().to_string(),
+            "rows": rows.len(),
+            "tolerance": args.tolerance,
+            "within_tolerance": !above,
+            "outputs": engine.outputs().iter().enumerate().map(|(o, v)| match output_columns[o] {
+                None => serde_json::json!({ "name": v.name, "max_error": null, "row": null }),
+                Some(_) => serde_json::json!({
+                    "name": v.name,
+                    "max_error": json_number(worst[o].0),
+                    "row": worst[o].1 + 1
+                }),
+            }).collect::<Vec<_>>(),
+            "worst_row": worst_row.map(|(error, r)| serde_json::json!({
+                "row": r + 1,
+                "error": json_number(error),
+                "values": named(&rows[r], data.names.iter().map(String::as_str).collect()),
+                "computed": named(&worst_outputs, engine.outputs().iter().map(|v| v.name.as_str()).collect()),
+            })),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        if above {
+            bail!(
+                "largest error {:.3e} is above the tolerance {:.3e}",
+                worst_row.map_or(0.0, |(e, _)| e),
+                args.tolerance
+            );
+        }
+        return Ok(());
+    }
     println!(
         "{} rows of {} checked against {}",
         rows.len(),
@@ -607,14 +654,19 @@ fn convert(args: ConvertArgs) -> anyhow::Result<()> {
 
 fn plot(args: PlotArgs) -> anyhow::Result<()> {
     let mut engine = load(&args.file)?;
-    let stem = match &args.out {
-        Some(p) => match p.extension().and_then(|e| e.to_str()) {
-            Some("svg" | "png") => p.with_extension(""),
-            _ => p.clone(),
-        },
-        None => PathBuf::from(args.file.file_stem().unwrap_or_default()),
+    let out = match &args.out {
+        Some(p) => p.clone(),
+        None => {
+            let stem = args.file.file_stem().unwrap_or_default().to_string_lossy();
+            let suffix = if args.surface.is_some() {
+                "-surface"
+            } else {
+                ""
+            };
+            PathBuf::from(format!("{stem}{suffix}.svg"))
+        }
     };
-    fuzzynav_figure::files::check_out_file(&stem.with_extension("svg"), "--out")?;
+    fuzzynav_figure::save::check_figure(&out, "--out")?;
     // Validate everything before drawing or writing anything.
     enum Drawn {
         Surface(fuzzy_plot::SurfacePlot),
@@ -657,23 +709,22 @@ fn plot(args: PlotArgs) -> anyhow::Result<()> {
     } else {
         engine.name().to_string()
     };
-    let variables = fuzzy_plot::variable_plots(&engine);
-    let svg = fuzzy_plot::memberships_svg(&format!("{title}: membership functions"), &variables);
-    let mut written = figure::save_svg_and_png(&svg, &stem)?.to_vec();
-    if let Some(drawn) = surface {
-        let svg = match drawn {
-            Drawn::Surface(s) => fuzzy_plot::surface_svg(
-                &format!("{title}: {} over {} and {}", s.z_name, s.x_name, s.y_name),
-                &s,
-            ),
-            Drawn::Curve(c) => fuzzynav_figure::curve::curve_svg(
-                &format!("{title}: {} over {}", c.z_name, c.x_name),
-                &c,
-            ),
-        };
-        let surface_stem = PathBuf::from(format!("{}-surface", stem.display()));
-        written.extend(figure::save_svg_and_png(&svg, &surface_stem)?);
-    }
+    let svg = match surface {
+        None => {
+            let variables = fuzzy_plot::variable_plots(&engine);
+            fuzzy_plot::memberships_svg(&format!("{title}: membership functions"), &variables)
+        }
+        Some(Drawn::Surface(s)) => fuzzy_plot::surface_svg(
+            &format!("{title}: {} over {} and {}", s.z_name, s.x_name, s.y_name),
+            &s,
+        ),
+        Some(Drawn::Curve(c)) => fuzzynav_figure::curve::curve_svg(
+            &format!("{title}: {} over {}", c.z_name, c.x_name),
+            &c,
+        ),
+    };
+    figure::save(&svg, &out)?;
+    let written = [out];
     for p in written {
         println!("wrote {}", p.display());
     }
