@@ -366,6 +366,17 @@ impl Guard {
         scene.is_clear(&self.checking(&scene, pose), pose, command)
     }
 
+    /// [`Guard::is_clear`] with `extra` points (world frame) counted as
+    /// obstacles besides what the guard remembers: a caller that knows
+    /// more than the infrared contacts — the sonar local map's occupied
+    /// cells, saturated echoes — checks a manoeuvre the pilot never makes
+    /// (a turn on the spot, `nav::replan`) against that too.
+    pub fn is_clear_with(&self, pose: Pose, command: MotorCommand, extra: &[Vec2]) -> bool {
+        let mut scene = self.near(pose);
+        scene.points.extend_from_slice(extra);
+        scene.is_clear(&self.checking(&scene, pose), pose, command)
+    }
+
     /// The settings a command at `pose` is checked with. Already inside the
     /// margin (a late contact, a little drift), every command's first step
     /// would "hit" and the robot would stand for good: the bare footprint
@@ -744,5 +755,26 @@ mod tests {
         let g = Guard::new(KnownMap::new([], Some(arena)), GuardConfig::default());
         assert!(!g.is_clear(Pose::new(4.7, 2.5, 0.0), calc_motor_value(0.0, 30.0)));
         assert!(g.is_clear(Pose::new(2.5, 2.5, 0.0), calc_motor_value(0.0, 30.0)));
+    }
+
+    #[test]
+    fn extra_points_block_a_turn_on_the_spot_that_would_sweep_them() {
+        let g = Guard::new(KnownMap::default(), GuardConfig::default());
+        let pose = Pose::new(1.0, 1.0, 0.0);
+        let on = constants::DAC_STOP + 20;
+        let spin = MotorCommand {
+            left_forward: constants::DAC_STOP,
+            left_reverse: on,
+            right_forward: on,
+            right_reverse: constants::DAC_STOP,
+        };
+        // Beside the front-left corner, where a counter-clockwise spin
+        // swings the left flank: 0.17 m left of the centre, ahead of it.
+        let beside = [v(1.08, 1.17)];
+        assert!(g.is_clear(pose, spin));
+        assert!(g.is_clear_with(pose, spin, &[]));
+        assert!(!g.is_clear_with(pose, spin, &beside));
+        // The same point far away changes nothing.
+        assert!(g.is_clear_with(pose, spin, &[v(3.0, 3.0)]));
     }
 }

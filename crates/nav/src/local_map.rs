@@ -270,23 +270,63 @@ impl LocalMap {
         }
     }
 
+    /// Index ranges (columns, rows), half-open, of the cells whose centres
+    /// may lie within `radius` of `center`: the disc's bounding box, so a
+    /// query near the robot costs cells near the robot, not the whole map.
+    fn cells_around(
+        &self,
+        center: Vec2,
+        radius: f64,
+    ) -> (std::ops::Range<usize>, std::ops::Range<usize>) {
+        let c = self.config.cell;
+        let lo = |v: f64, o: f64| ((v - radius - o) / c).floor().max(0.0) as usize;
+        let hi =
+            |v: f64, o: f64, n: usize| (((v + radius - o) / c).ceil().max(0.0) as usize + 1).min(n);
+        let o = self.bounds.min;
+        (
+            lo(center.x, o.x).min(self.nx)..hi(center.x, o.x, self.nx),
+            lo(center.y, o.y).min(self.ny)..hi(center.y, o.y, self.ny),
+        )
+    }
+
     /// Mark the cells within `radius` of `center` free (the robot stands
     /// there, so nothing else does).
     pub fn clear_disc(&mut self, center: Vec2, radius: f64) {
         let r = radius.max(0.0);
-        let c = self.config.cell;
-        for iy in 0..self.ny {
-            let y = self.center(0, iy).y;
-            if (y - center.y).abs() > r + c {
-                continue;
-            }
-            for ix in 0..self.nx {
+        if !(center.x.is_finite() && center.y.is_finite() && r.is_finite()) {
+            return;
+        }
+        let (xs, ys) = self.cells_around(center, r);
+        for iy in ys {
+            for ix in xs.clone() {
                 if self.center(ix, iy).distance(center) <= r {
                     let l = &mut self.log_odds[iy * self.nx + ix];
                     *l = l.min(-self.config.clamp);
                 }
             }
         }
+    }
+
+    /// The centres of the occupied cells within `radius` of `center`: what
+    /// the sonars have placed near the robot, for checks of a manoeuvre the
+    /// pilot does not make itself (a turn on the spot).
+    pub fn occupied_near(&self, center: Vec2, radius: f64) -> Vec<Vec2> {
+        let r = radius.max(0.0);
+        if !(center.x.is_finite() && center.y.is_finite() && r.is_finite()) {
+            return Vec::new();
+        }
+        let th = self.config.occupied_above;
+        let (xs, ys) = self.cells_around(center, r);
+        let mut out = Vec::new();
+        for iy in ys {
+            for ix in xs.clone() {
+                let p = self.center(ix, iy);
+                if self.log_odds[iy * self.nx + ix] > th && p.distance(center) <= r {
+                    out.push(p);
+                }
+            }
+        }
+        out
     }
 
     /// Add one hit's evidence ([`LocalMapConfig::hit`]) to the cell at `p`
@@ -500,5 +540,48 @@ mod tests {
         m.clear_disc(Vec2::new(0.65, 1.5), 0.2);
         assert!(!m.is_occupied(Vec2::new(0.65, 1.5)));
         assert!(m.is_occupied(Vec2::new(0.75, 1.95)));
+    }
+
+    #[test]
+    fn occupied_near_lists_only_occupied_cells_within_the_radius() {
+        let mut m = map();
+        for _ in 0..3 {
+            m.mark_occupied(Vec2::new(1.25, 1.05));
+            m.mark_occupied(Vec2::new(2.55, 1.05));
+        }
+        // Two hits only: not yet occupied (2.0 needs three net hits).
+        for _ in 0..2 {
+            m.mark_occupied(Vec2::new(1.05, 1.35));
+        }
+        let near = m.occupied_near(Vec2::new(1.0, 1.0), 0.5);
+        assert_eq!(near.len(), 1, "{near:?}");
+        assert!(near[0].distance(Vec2::new(1.25, 1.05)) < 1e-9);
+        assert!(m.occupied_near(Vec2::new(1.0, 1.0), 0.1).is_empty());
+        assert_eq!(m.occupied_near(Vec2::new(1.9, 1.0), 1.0).len(), 2);
+        // Off the map or not finite: nothing, no panic.
+        assert!(m.occupied_near(Vec2::new(-9.0, -9.0), 0.5).is_empty());
+        assert!(m.occupied_near(Vec2::new(f64::NAN, 1.0), 0.5).is_empty());
+    }
+
+    #[test]
+    fn clear_disc_frees_the_disc_and_nothing_beyond_it() {
+        let mut m = map();
+        for p in [
+            Vec2::new(2.05, 2.05),
+            Vec2::new(2.35, 2.05),
+            Vec2::new(3.95, 3.95),
+        ] {
+            for _ in 0..3 {
+                m.mark_occupied(p);
+            }
+        }
+        m.clear_disc(Vec2::new(2.0, 2.0), 0.2);
+        assert!(!m.is_occupied(Vec2::new(2.05, 2.05)));
+        assert!(m.is_occupied(Vec2::new(2.35, 2.05)));
+        assert!(m.is_occupied(Vec2::new(3.95, 3.95)));
+        // A disc at the map's corner, partly outside, clears what it covers.
+        m.clear_disc(Vec2::new(4.0, 4.0), 0.2);
+        assert!(!m.is_occupied(Vec2::new(3.95, 3.95)));
+        m.clear_disc(Vec2::new(f64::INFINITY, 0.0), 0.2);
     }
 }

@@ -41,12 +41,67 @@ use crate::odometry::{wrap_angle, Odometry};
 /// navigator counter-rotates the tracks (the one manoeuvre the pilot lacks)
 /// until it faces the leg, dead-reckoning as the navigator does, then hands
 /// over to a fresh navigator.
+///
+/// The encoders count pulses without a direction, which the dead reckoning
+/// takes from the command; a track still coasting the old way after the
+/// command reversed is counted the wrong way. So the turn stops the tracks
+/// first and lets them settle ([`ReplanConfig::turn_settle_cycles`]), before
+/// and after the spin, counting the coasting with the direction that drove
+/// it.
 #[derive(Debug, Clone)]
 struct TurnBack {
     odometry: Odometry,
     path: Vec<Vec2>,
     command: MotorCommand,
     until_s: f64,
+    phase: TurnPhase,
+}
+
+/// Where a [`TurnBack`] is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum TurnPhase {
+    /// Stopped, letting the tracks come to rest; this many cycles left.
+    SettleIn(u32),
+    /// Turning ([`Turn`]), chosen once, so the tracks never reverse
+    /// mid-turn.
+    Turning(Turn),
+    /// Stopped after the turn; this many cycles left before the hand-over.
+    SettleOut(u32),
+}
+
+/// One way of turning on the spot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Turn {
+    /// `+1.0` counter-clockwise, `-1.0` clockwise.
+    dir: f64,
+    /// Pivot about the inner track (it stands, the outer one drives
+    /// forward) instead of counter-rotating: no track reverses, so the
+    /// encoders, which count pulses without a direction, lose nothing.
+    pivot: bool,
+    /// The long way round (the heading error starts on the other side).
+    long: bool,
+}
+
+impl Turn {
+    /// The motor command of this turn.
+    fn command(self) -> MotorCommand {
+        let on = fuzzynav_hal::constants::DAC_STOP + TURN_COUNTS;
+        let stop = fuzzynav_hal::constants::DAC_STOP;
+        // Counter-clockwise: the right track forward, the left one back
+        // (spin) or standing (pivot); clockwise the mirror image.
+        let (outer, inner_reverse) = (on, if self.pivot { stop } else { on });
+        let (left, right) = if self.dir > 0.0 {
+            ((stop, inner_reverse), (outer, stop))
+        } else {
+            ((outer, stop), (stop, inner_reverse))
+        };
+        MotorCommand {
+            left_forward: left.0,
+            left_reverse: left.1,
+            right_forward: right.0,
+            right_reverse: right.1,
+        }
+    }
 }
 
 /// Heading error, radians, below which the turn back ends.
@@ -55,6 +110,9 @@ pub const TURN_UNTIL_RAD: f64 = 0.35;
 pub const TURN_MAX_S: f64 = 15.0;
 /// Track DAC counts above stop used for the turn back.
 const TURN_COUNTS: u8 = 20;
+/// How far round the robot the sonar local map's occupied cells are
+/// checked against a spin, metres (the footprint's corners reach 0.2 m).
+const SPIN_CHECK_RADIUS: f64 = 0.5;
 
 /// When the monitor calls the robot blocked.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,6 +173,18 @@ pub struct ReplanConfig {
     /// the spot and a detour the pose estimate has drifted, and a pilot
     /// shown no echo from the known walls then drives along them.
     pub map_echoes_after_replan: bool,
+    /// Control cycles the tracks stand stopped before and after a turn on
+    /// the spot, so that no pulse of a track coasting against the new
+    /// command is counted the wrong way (0: spin at once, as at first).
+    pub turn_settle_cycles: u32,
+    /// Check every cycle of a turn on the spot with the footprint guard,
+    /// against its contacts plus the local map's occupied cells and the
+    /// felt points near the robot, and choose the first clear way of
+    /// turning: pivoting about the inner track the short way round (no
+    /// track reverses, so dead reckoning loses nothing), counter-rotating
+    /// the short way, counter-rotating the long way; none clear, do not
+    /// turn (`false`: counter-rotate blind the short way, as at first).
+    pub guarded_turn: bool,
 }
 
 impl Default for ReplanConfig {
@@ -127,6 +197,8 @@ impl Default for ReplanConfig {
             keep_trail_open: Some(1.0),
             fallback_visibility: true,
             map_echoes_after_replan: false,
+            turn_settle_cycles: 2,
+            guarded_turn: true,
         }
     }
 }
@@ -134,7 +206,8 @@ impl Default for ReplanConfig {
 impl ReplanConfig {
     /// The re-planner as first written: turn only beyond 90°, straight back
     /// to a free trail point, no felt obstacles, every cell kept, no
-    /// fallback planner, map-explained echoes kept.
+    /// fallback planner, map-explained echoes kept, turns spun blind with
+    /// no settling.
     pub fn first_version() -> ReplanConfig {
         ReplanConfig {
             turn_above_deg: 90.0,
@@ -144,6 +217,8 @@ impl ReplanConfig {
             keep_trail_open: None,
             fallback_visibility: false,
             map_echoes_after_replan: true,
+            turn_settle_cycles: 0,
+            guarded_turn: false,
         }
     }
 }
@@ -662,6 +737,56 @@ impl Replanning {
         self.turning.is_some()
     }
 
+    /// What the turn back checks a spin against besides the guard's own
+    /// contacts: the local map's occupied cells and the felt points near
+    /// the robot.
+    fn spin_obstacles(&self, at: Vec2) -> Vec<Vec2> {
+        let mut extra = self.map.occupied_near(at, SPIN_CHECK_RADIUS);
+        extra.extend(
+            self.felt_now()
+                .into_iter()
+                .filter(|p| p.distance(at) <= SPIN_CHECK_RADIUS),
+        );
+        extra
+    }
+
+    /// Whether `turn` from `pose` keeps the footprint clear over the
+    /// guard's horizon (always without a guard).
+    fn turn_clear(&self, nav: &Navigator, pose: fuzzynav_geom::Pose, turn: Turn) -> bool {
+        let Some(guard) = nav.guard() else {
+            return true;
+        };
+        guard.is_clear_with(pose, turn.command(), &self.spin_obstacles(pose.position()))
+    }
+
+    /// The way to turn towards heading error `err` from `pose`
+    /// ([`ReplanConfig::guarded_turn`]), or `None` when no way is clear.
+    fn choose_turn(&self, nav: &Navigator, pose: fuzzynav_geom::Pose, err: f64) -> Option<Turn> {
+        let short = if err > 0.0 { 1.0 } else { -1.0 };
+        let spin = Turn {
+            dir: short,
+            pivot: false,
+            long: false,
+        };
+        if !self.replanner.config().guarded_turn {
+            return Some(spin);
+        }
+        [
+            Turn {
+                pivot: true,
+                ..spin
+            },
+            spin,
+            Turn {
+                dir: -short,
+                pivot: false,
+                long: true,
+            },
+        ]
+        .into_iter()
+        .find(|&t| self.turn_clear(nav, pose, t))
+    }
+
     /// One cycle of the turn back; `None` once it is over (the new
     /// navigator then drives this cycle).
     fn turn_back_step(
@@ -677,9 +802,38 @@ impl Replanning {
         let pose = turn.odometry.pose();
         let t = io.now().as_secs_f64();
         let look = self.replanner.config().turn_look_m;
+        let settle = self.replanner.config().turn_settle_cycles;
         let target = look_ahead(&turn.path, look).unwrap_or(pose.position());
         let err = wrap_angle((target - pose.position()).angle() - pose.theta);
-        if err.abs() < TURN_UNTIL_RAD || t >= turn.until_s {
+        let phase = turn.phase;
+        let timed_out = t >= turn.until_s;
+        let next = match phase {
+            TurnPhase::SettleIn(n) if n > 0 && !timed_out => TurnPhase::SettleIn(n - 1),
+            TurnPhase::SettleIn(_) if err.abs() < TURN_UNTIL_RAD || timed_out => {
+                TurnPhase::SettleOut(settle)
+            }
+            TurnPhase::SettleIn(_) => match self.choose_turn(nav, pose, err) {
+                Some(turn) => TurnPhase::Turning(turn),
+                None => TurnPhase::SettleOut(settle),
+            },
+            TurnPhase::Turning(turn) => {
+                // Stop once facing the leg (or just past it), or before the
+                // turn would sweep into something (a late contact, a cell
+                // just mapped).
+                let past = !turn.long && turn.dir * err < 0.0 && err.abs() < 1.0;
+                let facing = err.abs() < TURN_UNTIL_RAD || past;
+                let guarded = self.replanner.config().guarded_turn;
+                if facing || timed_out || (guarded && !self.turn_clear(nav, pose, turn)) {
+                    TurnPhase::SettleOut(settle)
+                } else {
+                    TurnPhase::Turning(turn)
+                }
+            }
+            TurnPhase::SettleOut(n) => TurnPhase::SettleOut(n.saturating_sub(1)),
+        };
+        let finished = matches!(phase, TurnPhase::SettleOut(0))
+            || (settle == 0 && matches!(next, TurnPhase::SettleOut(_)));
+        if finished {
             let turn = self.turning.take().expect("checked");
             let mut path = turn.path;
             path[0] = pose.position();
@@ -692,25 +846,14 @@ impl Replanning {
             self.monitor.reset(t);
             return Ok(None);
         }
-        let on = fuzzynav_hal::constants::DAC_STOP + TURN_COUNTS;
-        let stop = fuzzynav_hal::constants::DAC_STOP;
-        // Counter-rotate: CCW (err > 0) is left back, right forward.
-        turn.command = if err > 0.0 {
-            MotorCommand {
-                left_forward: stop,
-                left_reverse: on,
-                right_forward: on,
-                right_reverse: stop,
-            }
-        } else {
-            MotorCommand {
-                left_forward: on,
-                left_reverse: stop,
-                right_forward: stop,
-                right_reverse: on,
-            }
+        let command = match next {
+            TurnPhase::Turning(turn) => turn.command(),
+            _ => MotorCommand::STOP,
         };
-        let command = turn.command;
+        if let Some(turn) = self.turning.as_mut() {
+            turn.phase = next;
+            turn.command = command;
+        }
         io.write_motors(command)?;
         self.readings.clear();
         for i in 0..io.pod_count() {
@@ -718,6 +861,7 @@ impl Replanning {
             self.readings.push(r);
         }
         self.map.update(pose, io.pod_mounts(), &self.readings);
+        self.remember_felt(t, pose, io);
         io.wait(self.config.cycle)?;
         let mut report = self
             .last
@@ -799,11 +943,16 @@ impl Replanning {
                 if wrap_angle(first.angle() - report.pose.theta).abs()
                     > rc.turn_above_deg.to_radians()
                 {
+                    // The navigator's own dead reckoning goes on, with the
+                    // directions its last command drove the tracks in.
+                    let mut odometry = nav.odometry().clone();
+                    odometry.reset(report.pose);
                     self.turning = Some(TurnBack {
-                        odometry: Odometry::new(report.pose, self.config.odometry),
+                        odometry,
                         path: path.clone(),
-                        command: MotorCommand::STOP,
+                        command: report.motors,
                         until_s: t + TURN_MAX_S,
+                        phase: TurnPhase::SettleIn(rc.turn_settle_cycles),
                     });
                 }
                 *nav = fresh;
@@ -1126,5 +1275,42 @@ mod tests {
         let off = replanner(Vec::new()).with_config(ReplanConfig::first_version());
         let cs = off.cspace_with(&map, &trail, &[]).unwrap();
         assert!(!cs.is_point_free(Vec2::new(2.0, 3.0)));
+    }
+
+    #[test]
+    fn a_pivot_reverses_no_track_and_a_spin_one() {
+        let stop = fuzzynav_hal::constants::DAC_STOP;
+        for dir in [1.0, -1.0] {
+            let pivot = Turn {
+                dir,
+                pivot: true,
+                long: false,
+            }
+            .command();
+            assert_eq!((pivot.left_reverse, pivot.right_reverse), (stop, stop));
+            let spin = Turn {
+                pivot: false,
+                ..Turn {
+                    dir,
+                    pivot: true,
+                    long: false,
+                }
+            }
+            .command();
+            let (vl, vr) = (
+                crate::guard::track_speed(spin.left_forward, spin.left_reverse),
+                crate::guard::track_speed(spin.right_forward, spin.right_reverse),
+            );
+            // Counter-clockwise (dir > 0): right forward, left back.
+            assert!(dir * vr > 0.0 && dir * vl < 0.0, "{dir}: {vl} {vr}");
+            let (pl, pr) = (
+                crate::guard::track_speed(pivot.left_forward, pivot.left_reverse),
+                crate::guard::track_speed(pivot.right_forward, pivot.right_reverse),
+            );
+            assert!(
+                pl >= 0.0 && pr >= 0.0 && dir * (pr - pl) > 0.0,
+                "{dir}: {pl} {pr}"
+            );
+        }
     }
 }

@@ -35,6 +35,8 @@ struct Run {
     max_y: f64,
     replans: usize,
     events: Vec<String>,
+    /// True distance from the goal at the end, metres.
+    goal_error_m: f64,
 }
 
 fn run(s: &Scenario, replan: bool, seed: u64) -> Run {
@@ -91,6 +93,7 @@ fn run(s: &Scenario, replan: bool, seed: u64) -> Run {
                 time_s: sim.time(),
                 max_x,
                 max_y,
+                goal_error_m: p.position().distance(s.goal()),
                 replans: rn.as_ref().map_or(0, |r| r.events().len()),
                 events: rn.as_ref().map_or(Vec::new(), |r| {
                     r.events()
@@ -126,13 +129,13 @@ fn without_replanning_the_pilot_cannot_pass_the_closure() {
 #[test]
 fn with_replanning_the_robot_turns_back_and_takes_the_other_route() {
     let s = scenario();
-    // Sonar seeds 2 (the scenario's), 3, 5, 7 and 8 reach the goal.
-    // KNOWN LIMIT: with seeds 1, 4, 6, 9 and 10 the robot also turns back
-    // and comes round through the upper corridor (max y > 5.8, x > 10), but
-    // its dead-reckoned estimate is then about 1.1 m off: it stops short of
-    // the goal (1, 9) or hunts for it in the arena's corner (4, 6, 10); see
-    // docs/replanning.md.
-    for seed in [s.seed, 3, 5, 7, 8] {
+    // Every sonar seed 1–10 reaches the goal. Before the turn back pivoted
+    // about a standing track and let the tracks settle (docs/replanning.md)
+    // seeds 1, 4, 6, 9 and 10 came round through the upper corridor too,
+    // but with their dead-reckoned heading 10–20° off after the
+    // counter-rotating turn (encoders count pulses without a direction):
+    // they stopped short of the goal or hunted for it.
+    for seed in 1..=10 {
         let r = run(&s, true, seed);
         eprintln!(
             "with: arrived {} collisions {} t {:.1} max x {:.2} max y {:.2} replans {}",
@@ -141,6 +144,8 @@ fn with_replanning_the_robot_turns_back_and_takes_the_other_route() {
         eprintln!("{:#?}", r.events);
         assert!(r.arrived, "did not reach the goal");
         assert_eq!(r.collisions, 0);
+        // Truly there: within the mission's 0.3 m goal tolerance.
+        assert!(r.goal_error_m < 0.3, "goal error {:.2} m", r.goal_error_m);
         assert!(r.replans >= 1);
         // It went round through the upper corridor (above the block, y > 5.8).
         assert!(r.max_y > 5.8, "max y {}", r.max_y);
