@@ -57,7 +57,8 @@ pub struct MissionOptions {
     /// [`MissionOptions::guard`]. Off by default: measured on campaigns it
     /// does not help (seeds 1 and 1001: +0.2 and 0 points, collisions 1 → 2;
     /// held-out seed 2001: −0.6 points) and costs about 4× the wall time;
-    /// `run --replan` turns it on.
+    /// `run --replan` turns it on, and so do the campaign classes with no
+    /// map of their obstacles (`campaign::SceneClass::replans`).
     pub replan: bool,
 }
 

@@ -76,6 +76,8 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         max_time_s: args.max_time,
         guard: !args.no_guard,
         profile: args.profile,
+        // A campaign scene replays as the campaign ran it.
+        replan: !args.replan && campaign.is_some_and(|(c, _)| c.replans()),
         ..MissionOptions::default()
     };
     // Everything that can be wrong with the input fails here, before any

@@ -87,6 +87,18 @@ impl SceneClass {
         }
     }
 
+    /// Whether the class's scenes run with re-planning
+    /// ([`crate::MissionOptions::replan`]): those with nothing of their
+    /// obstacles on the map (`clutter`, `barn`), where the robot plans on
+    /// the bare arena and only its sonar local map can show the way round
+    /// — as `bench barn --map unknown` runs. Measured (docs/replanning.md):
+    /// on seeds 1 and 1001 it lifts `clutter` from 51 % to 62 % and `barn`
+    /// from 32 % to 47 % reached; in the classes with a map it does not
+    /// help (the rooms campaign: +0.2 and 0 points).
+    pub fn replans(self) -> bool {
+        matches!(self, SceneClass::Clutter | SceneClass::Barn)
+    }
+
     /// Whether this is the default class (`rooms`); results of the default
     /// class leave the class out of their JSON, so they read as before
     /// classes existed.
@@ -334,5 +346,21 @@ mod tests {
                 + t.timeout;
             assert_eq!(t.reached + failed, 2);
         }
+    }
+
+    #[test]
+    fn the_classes_that_replan_are_those_with_nothing_on_the_map() {
+        for class in SceneClass::ALL {
+            let known: Vec<usize> = (1..=20)
+                .map(|seed| scene_of(class, seed).unwrap().known.len())
+                .collect();
+            if class.replans() {
+                assert!(known.iter().all(|&n| n == 0), "{class}: {known:?}");
+            } else {
+                assert!(known.iter().any(|&n| n > 0), "{class}: {known:?}");
+            }
+        }
+        assert!(SceneClass::Clutter.replans() && SceneClass::Barn.replans());
+        assert!(!SceneClass::Rooms.replans());
     }
 }

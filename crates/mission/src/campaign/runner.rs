@@ -215,6 +215,7 @@ pub fn run_scene_of(
         record: false,
         guard,
         profile: Some(profile),
+        replan: class.replans(),
         ..MissionOptions::default()
     };
     let mut m = match Mission::new(&scenario, &name, pilot.clone(), options) {
