@@ -207,7 +207,9 @@ impl ReplanConfig {
     /// The re-planner as first written: turn only beyond 90°, straight back
     /// to a free trail point, no felt obstacles, every cell kept, no
     /// fallback planner, map-explained echoes kept, turns spun blind with
-    /// no settling.
+    /// no settling. (Not bit for bit the first version: in every setting
+    /// the turn's dead reckoning now continues the navigator's, and a turn
+    /// keeps the direction it started in.)
     pub fn first_version() -> ReplanConfig {
         ReplanConfig {
             turn_above_deg: 90.0,
