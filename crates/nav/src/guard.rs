@@ -157,6 +157,27 @@ impl KnownMap {
         }
         nearest
     }
+
+    /// Whether `p` lies inside a known obstacle or outside the walls: where
+    /// the robot's centre cannot be, and a surface the sonar can hear
+    /// (the map matcher's occupancy, [`crate::localise`]).
+    pub fn is_solid(&self, p: Vec2) -> bool {
+        self.walls.is_some_and(|w| !w.contains(p))
+            || self.polygons.iter().any(|poly| poly.contains_point(p))
+            || self.circles.iter().any(|c| c.contains_point(p))
+    }
+
+    /// The box holding every known surface (the walls, or the obstacles'
+    /// outlines), or `None` for an empty map.
+    pub fn extent(&self) -> Option<Rect> {
+        let boxes = self
+            .polygons
+            .iter()
+            .map(|p| p.bounding_box())
+            .chain(self.circles.iter().map(|c| c.bounding_box()))
+            .chain(self.walls);
+        boxes.reduce(|a, b| a.union(&b))
+    }
 }
 
 /// The guard: the known map, remembered infrared contacts, and the check.

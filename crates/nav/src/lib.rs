@@ -41,6 +41,10 @@
 //!   follows its path (on by default; [`NavigatorConfig::map_echoes`]).
 //! * [`profile`] — the two systems, the thesis's and the improved one:
 //!   every setting in which they differ, by name.
+//! * [`localise`] — beyond the thesis: map matching, Monte Carlo
+//!   localisation of the robot against the downloaded map from the pods'
+//!   sonar and infrared readings (on by default;
+//!   [`NavigatorConfig::localise`]).
 //! * [`reflex`] — beyond the thesis: the infrared reflex, never steering
 //!   towards a side whose infrared detector sees something (on by default;
 //!   [`NavigatorConfig::infrared_reflex`]).
@@ -83,6 +87,7 @@ pub mod expected;
 pub mod guard;
 pub mod input;
 pub mod local_map;
+pub mod localise;
 pub mod motor;
 pub mod navigator;
 pub mod odometry;

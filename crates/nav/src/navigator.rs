@@ -43,6 +43,7 @@ use crate::guard::{Guard, GuardConfig, KnownMap};
 use crate::input::{
     path_inputs, EchoHold, PathInputs, SonarInputs, SonarLayout, DEFAULT_ECHO_HOLD_FALL,
 };
+use crate::localise::{Estimate, LocaliseConfig, LocaliseError, Localiser};
 use crate::motor::calc_motor_value;
 use crate::odometry::{Odometry, OdometryConfig};
 use crate::pilot::{Pilot, PilotInputs, PilotOutputs};
@@ -92,6 +93,12 @@ pub struct NavigatorConfig {
     pub infrared_fusion: bool,
     /// When the navigator moves on to the next segment.
     pub segment_switching: SegmentSwitching,
+    /// Map matching (beyond the thesis, [`crate::localise`]): the pose the
+    /// navigator — and re-planning — uses is the dead reckoning corrected
+    /// against the downloaded map by the pods' readings. `None` uses the
+    /// dead reckoning alone, as the thesis did (so does a navigator given
+    /// no map, or an empty one).
+    pub localise: Option<LocaliseConfig>,
 }
 
 /// When the navigator leaves a segment for the next.
@@ -136,6 +143,7 @@ impl Default for NavigatorConfig {
             map_echoes: Some(MapEchoConfig::default()),
             infrared_fusion: true,
             segment_switching: SegmentSwitching::Projection,
+            localise: Some(LocaliseConfig::default()),
         }
     }
 }
@@ -183,6 +191,9 @@ pub enum NavError {
     /// The hardware failed.
     #[error(transparent)]
     Hal(#[from] HalError),
+    /// A map-matching setting is out of range.
+    #[error(transparent)]
+    Localise(#[from] LocaliseError),
 }
 
 /// Everything one control cycle saw and did: the telemetry of the robot.
@@ -222,6 +233,11 @@ pub struct CycleReport {
     pub mode: Mode,
     /// The goal has been reached (the motors are stopped).
     pub arrived: bool,
+    /// The map matcher's estimate — covariance, source of `pose`, and the
+    /// odometry-only pose — when map matching is on
+    /// ([`NavigatorConfig::localise`]); `pose` is then its
+    /// [`Estimate::pose`].
+    pub localisation: Option<Estimate>,
 }
 
 /// The navigator: path, pose estimate, mode, and the pilot it drives.
@@ -243,6 +259,7 @@ pub struct Navigator {
     hold: EchoHold,
     homing: bool,
     cycle: u64,
+    localiser: Option<Localiser>,
 }
 
 impl Navigator {
@@ -266,6 +283,9 @@ impl Navigator {
         if !(start.x.is_finite() && start.y.is_finite() && start.theta.is_finite()) {
             return Err(NavError::NonFinite(0));
         }
+        if let Some(c) = &config.localise {
+            c.validate()?;
+        }
         Ok(Navigator {
             config,
             pilot,
@@ -283,6 +303,7 @@ impl Navigator {
             hold: EchoHold::new(config.echo_hold_fall),
             homing: false,
             cycle: 0,
+            localiser: None,
         })
     }
 
@@ -294,6 +315,11 @@ impl Navigator {
         if let Some(g) = &mut self.guard {
             *g = Guard::new(map.clone(), *g.config());
         }
+        // An empty map gives the matcher nothing: dead reckoning alone.
+        self.localiser = self
+            .config
+            .localise
+            .and_then(|c| Localiser::new(&map, self.odometry.pose(), c).ok());
         self.map = map;
         self
     }
@@ -307,7 +333,35 @@ impl Navigator {
             *mine = theirs.clone();
         }
         self.map = old.map.clone();
+        // The map matcher's cloud goes on too (its pose is this one's start).
+        if self.config.localise.is_some() {
+            self.localiser = old.localiser.clone();
+        }
         self
+    }
+
+    /// The map matcher, when map matching is on and the map holds something.
+    pub fn localiser(&self) -> Option<&Localiser> {
+        self.localiser.as_ref()
+    }
+
+    /// Follow a manoeuvre driven outside [`Navigator::step`] (the re-planner's
+    /// turn back): the map matcher, when on, moves by the manoeuvre's
+    /// odometry (ΔD, Δθ) and its pose is returned; without one,
+    /// `dead_reckoned` (the manoeuvre's own dead reckoning) is.
+    pub fn follow_manoeuvre(&mut self, dead_reckoned: Pose, dd: f64, dtheta: f64) -> Pose {
+        match &mut self.localiser {
+            Some(l) => {
+                l.predict(dd, dtheta);
+                l.estimate().pose
+            }
+            None => dead_reckoned,
+        }
+    }
+
+    /// The map matcher's latest estimate, when on.
+    pub fn localisation(&self) -> Option<Estimate> {
+        self.localiser.as_ref().map(Localiser::estimate)
     }
 
     /// The downloaded map the navigator was given.
@@ -325,9 +379,13 @@ impl Navigator {
         &self.path
     }
 
-    /// The current pose estimate.
+    /// The current pose estimate: the map matcher's when on, else the
+    /// dead reckoning.
     pub fn pose(&self) -> Pose {
-        self.odometry.pose()
+        match &self.localiser {
+            Some(l) => l.estimate().pose,
+            None => self.odometry.pose(),
+        }
     }
 
     /// The dead reckoning.
@@ -377,15 +435,30 @@ impl Navigator {
         // avoidance) at the top of its loop, on the pose of the previous
         // cycle's `updateposn`.
         let listing = self.config.segment_switching == SegmentSwitching::Listing;
-        let previous = self.odometry.pose();
+        let previous = self.pose();
         if listing && self.mode != Mode::Arrived {
             self.switch_segment(previous);
         }
 
-        // 1. Position estimation.
+        // 1. Position estimation (the pods are read now, as before, with
+        // nothing between: the map matcher weighs their raw readings).
         let counts = io.read_and_clear_encoders()?;
-        self.odometry.update(counts, &self.command);
-        let pose = self.odometry.pose();
+        let (dd, dtheta) = self.odometry.update(counts, &self.command);
+        let (mut touching, mut infrared) = (false, false);
+        for (i, slot) in self.readings.iter_mut().enumerate() {
+            *slot = io.read_pod(i)?;
+            touching |= slot.tactile;
+            infrared |= slot.infrared;
+        }
+        let (pose, localisation) = match &mut self.localiser {
+            Some(l) => {
+                l.predict(dd, dtheta);
+                let moved = counts.left > 0 || counts.right > 0;
+                let e = l.correct(&self.mounts, &self.readings, moved);
+                (e.pose, Some(e))
+            }
+            None => (self.odometry.pose(), None),
+        };
 
         // 2.–3. Segment switching and goal arrival.
         if !listing && self.mode != Mode::Arrived {
@@ -393,14 +466,8 @@ impl Navigator {
         }
         let switch_pose = if listing { previous } else { pose };
 
-        // 5. Sensors (read even after arrival, for the telemetry).
+        // 5. Sensors (read above, even after arrival, for the telemetry).
         let layout = self.layout.as_ref().expect("layout set above");
-        let (mut touching, mut infrared) = (false, false);
-        for (i, slot) in self.readings.iter_mut().enumerate() {
-            *slot = io.read_pod(i)?;
-            touching |= slot.tactile;
-            infrared |= slot.infrared;
-        }
         if let Some(g) = &mut self.guard {
             g.observe(pose, time.as_secs_f64(), &self.mounts, &self.readings);
             let c = g.config();
@@ -473,6 +540,7 @@ impl Navigator {
                 explained,
                 mode: Mode::Arrived,
                 arrived: true,
+                localisation,
             }
         } else {
             // 4. Avoidance: resume from the nearest segment; leave at K < 0.4.
@@ -529,6 +597,7 @@ impl Navigator {
                 explained,
                 mode: self.mode,
                 arrived: false,
+                localisation,
             }
         };
         self.cycle += 1;
@@ -846,8 +915,11 @@ mod tests {
         let path = [v(1.0, 1.5), v(7.5, 1.5)];
         let start = Pose::new(1.0, 1.5, 0.0);
         for map_echoes in [None, Some(MapEchoConfig::default())] {
+            // The scripted sonar hears only the end wall, not the side
+            // walls the map holds: no map to match.
             let config = NavigatorConfig {
                 map_echoes,
+                localise: None,
                 ..NavigatorConfig::default()
             };
             let mut nav = Navigator::new(Pilot::thesis(), &path, start, config)

@@ -15,6 +15,7 @@ pub use fuzzynav_world::Profile;
 use crate::expected::MapEchoConfig;
 use crate::guard::GuardConfig;
 use crate::input::DEFAULT_ECHO_HOLD_FALL;
+use crate::localise::LocaliseConfig;
 use crate::navigator::{NavigatorConfig, SegmentSwitching};
 use crate::reflex::DEFAULT_INFRARED_REFLEX;
 
@@ -63,6 +64,9 @@ pub struct ProfileSettings {
     /// where there is room (`fuzzynav_mission::setup::PATH_CLEARANCE`; the
     /// thesis plans the shortest path and drives it).
     pub path_clearance: bool,
+    /// Map matching: the navigator and re-planning use the dead reckoning
+    /// corrected against the downloaded map ([`crate::localise`]).
+    pub map_matching: bool,
 }
 
 impl ProfileSettings {
@@ -84,6 +88,7 @@ impl ProfileSettings {
                 warren_epsilon: None,
                 path_rounding: Rounding::Round,
                 path_clearance: true,
+                map_matching: true,
             },
             Profile::Thesis => ProfileSettings {
                 profile,
@@ -100,6 +105,7 @@ impl ProfileSettings {
                 warren_epsilon: Some(THESIS_EPSILON),
                 path_rounding: Rounding::Truncate,
                 path_clearance: false,
+                map_matching: false,
             },
         }
     }
@@ -121,6 +127,7 @@ impl ProfileSettings {
             map_echoes: self.map_echoes.then(MapEchoConfig::default),
             segment_switching: self.segment_switching,
             cycle: self.cycle(),
+            localise: self.map_matching.then(LocaliseConfig::default),
             ..base
         }
     }
@@ -170,6 +177,7 @@ impl ProfileSettings {
             "warren_epsilon" => s.warren_epsilon = other.warren_epsilon,
             "path_rounding" => s.path_rounding = other.path_rounding,
             "path_clearance" => s.path_clearance = other.path_clearance,
+            "map_matching" => s.map_matching = other.map_matching,
             _ => return None,
         }
         Some(s)
@@ -234,6 +242,7 @@ impl ProfileSettings {
                 }
                 .to_string(),
             ),
+            ("map_matching", on(self.map_matching)),
         ]
     }
 }
@@ -257,6 +266,7 @@ mod tests {
         assert_eq!(c.guard, None);
         assert_eq!(c.infrared_reflex, None);
         assert_eq!(c.map_echoes, None);
+        assert_eq!(c.localise, None, "the thesis never matches its map");
         assert_eq!(c.segment_switching, SegmentSwitching::Listing);
         // 200 ms + 20 bytes × 10 bits at 1200 bit/s.
         assert!((c.cycle.as_secs_f64() - (0.2 + 200.0 / 1200.0)).abs() < 1e-9);

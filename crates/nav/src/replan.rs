@@ -673,8 +673,9 @@ impl Replanning {
             return Ok(None);
         };
         let counts = io.read_and_clear_encoders()?;
-        turn.odometry.update(counts, &turn.command);
-        let pose = turn.odometry.pose();
+        let (dd, dtheta) = turn.odometry.update(counts, &turn.command);
+        // The map matcher, when on, follows the turn (its pose is the one used).
+        let pose = nav.follow_manoeuvre(turn.odometry.pose(), dd, dtheta);
         let t = io.now().as_secs_f64();
         let look = self.replanner.config().turn_look_m;
         let target = look_ahead(&turn.path, look).unwrap_or(pose.position());
@@ -725,6 +726,7 @@ impl Replanning {
         report.cycle += 1;
         report.time = io.now();
         report.pose = pose;
+        report.localisation = nav.localisation();
         report.motors = command;
         report.mode = Mode::Avoiding;
         report.arrived = false;
