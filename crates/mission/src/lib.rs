@@ -66,4 +66,4 @@ pub use setup::{
     scenario_planner, with_profile,
 };
 pub use summary::{format_summary, Summary};
-pub use trajectory::{write_trajectory, TrajectoryRow, TRAJECTORY_HEADER};
+pub use trajectory::{write_trajectory, TrajectoryRow, LOCALISATION_HEADER, TRAJECTORY_HEADER};

@@ -27,6 +27,18 @@ pub struct TrajectoryRow {
 pub const TRAJECTORY_HEADER: &str = "cycle,t_s,true_x_m,true_y_m,true_theta_rad,est_x_m,est_y_m,est_theta_rad,\
 segment,a_deg,d_cm,df,dl,dr,df2,k,st,vt,sa,va,s,v,left_dac,right_dac,mode,deviation_m,est_deviation_m,clearance_m,collisions,guarded,reflex";
 
+/// Columns appended to [`TRAJECTORY_HEADER`] when the run used map
+/// matching (`NavigatorConfig::localise`; the thesis profile never does,
+/// so its files keep the header above): the odometry-only pose (eqs.
+/// I–III from the start, what the robot would believe without the map),
+/// the standard deviations of the map matcher's particle cloud and its
+/// x–y covariance, and where the estimate `est_*` came from (`map`,
+/// `partial`: some axes from the map and the rest from dead reckoning,
+/// `odometry`: the map says nothing here), and whether this cycle's
+/// readings told the matcher's hypotheses apart (`map_informed`, 0 or 1).
+pub const LOCALISATION_HEADER: &str =
+    "odo_x_m,odo_y_m,odo_theta_rad,sigma_x_m,sigma_y_m,sigma_theta_rad,cov_xy_m2,pose_source,map_informed";
+
 /// A track's DAC count for the trajectory: the forward channel's, or the
 /// reverse channel's negated while that one drives (the footprint guard
 /// backs off that way when `GuardConfig::back_off` is on).
@@ -55,11 +67,16 @@ pub fn trajectory_csv(
     rows: &[TrajectoryRow],
     out: &mut impl std::io::Write,
 ) -> std::io::Result<()> {
-    writeln!(out, "{TRAJECTORY_HEADER}")?;
+    let localised = rows.iter().any(|r| r.report.localisation.is_some());
+    if localised {
+        writeln!(out, "{TRAJECTORY_HEADER},{LOCALISATION_HEADER}")?;
+    } else {
+        writeln!(out, "{TRAJECTORY_HEADER}")?;
+    }
     for r in rows {
         let c = &r.report;
         let p = &c.pilot;
-        writeln!(
+        write!(
             out,
             "{},{:.1},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{:.2},{:.2},{},{},{},{},{:.4},{:.3},{:.3},{:.3},{:.3},{:.3},{:.3},{},{},{},{:.4},{:.4},{:.4},{},{},{}",
             c.cycle,
@@ -94,6 +111,28 @@ pub fn trajectory_csv(
             u8::from(c.guarded),
             u8::from(c.reflex)
         )?;
+        if localised {
+            match &c.localisation {
+                Some(l) => {
+                    let v = &l.covariance;
+                    write!(
+                        out,
+                        ",{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.6},{},{}",
+                        l.odometry.x,
+                        l.odometry.y,
+                        l.odometry.theta,
+                        v.xx.sqrt(),
+                        v.yy.sqrt(),
+                        v.tt.sqrt(),
+                        v.xy,
+                        l.source.as_str(),
+                        u8::from(l.informed)
+                    )?;
+                }
+                None => write!(out, ",,,,,,,,odometry,0")?,
+            }
+        }
+        writeln!(out)?;
     }
     out.flush()
 }

@@ -167,6 +167,56 @@ impl KnownMap {
             || self.circles.iter().any(|c| c.contains_point(p))
     }
 
+    /// The known surface nearest `p`: its distance and its outward normal
+    /// (pointing into free space: out of an obstacle, into the walled
+    /// arena), or `None` for an empty map. The map matcher's sonar model
+    /// reads the normal to tell a surface that echoes from one the beam
+    /// glances off ([`crate::localise`]).
+    pub fn nearest_surface(&self, p: Vec2) -> Option<(f64, Vec2)> {
+        let mut best: Option<(f64, Vec2)> = None;
+        let take = |best: &mut Option<(f64, Vec2)>, d: f64, n: Vec2| {
+            if best.is_none_or(|(b, _)| d < b) {
+                *best = Some((d, n));
+            }
+        };
+        for poly in &self.polygons {
+            for e in poly.edges() {
+                let d = e.distance_to_point(p);
+                if best.is_some_and(|(b, _)| d >= b) {
+                    continue;
+                }
+                let Some(n) = e.vector().perp().normalized() else {
+                    continue;
+                };
+                let out = if poly.contains_point(e.midpoint() + n * 1e-6) {
+                    n * -1.0
+                } else {
+                    n
+                };
+                take(&mut best, d, out);
+            }
+        }
+        for c in &self.circles {
+            let d = (p.distance(c.center) - c.radius).abs();
+            take(
+                &mut best,
+                d,
+                (p - c.center).normalized().unwrap_or(Vec2::new(1.0, 0.0)),
+            );
+        }
+        if let Some(w) = &self.walls {
+            for (d, n) in [
+                ((p.x - w.min.x).abs(), Vec2::new(1.0, 0.0)),
+                ((w.max.x - p.x).abs(), Vec2::new(-1.0, 0.0)),
+                ((p.y - w.min.y).abs(), Vec2::new(0.0, 1.0)),
+                ((w.max.y - p.y).abs(), Vec2::new(0.0, -1.0)),
+            ] {
+                take(&mut best, d, n);
+            }
+        }
+        best
+    }
+
     /// The box holding every known surface (the walls, or the obstacles'
     /// outlines), or `None` for an empty map.
     pub fn extent(&self) -> Option<Rect> {

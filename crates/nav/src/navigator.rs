@@ -454,7 +454,11 @@ impl Navigator {
             Some(l) => {
                 l.predict(dd, dtheta);
                 let moved = counts.left > 0 || counts.right > 0;
-                let e = l.correct(&self.mounts, &self.readings, moved);
+                // While the pilot avoids an obstacle the map does not hold,
+                // the pods hear mostly that: dead reckoning only.
+                let weigh =
+                    moved && (self.mode != Mode::Avoiding || l.config().weigh_while_avoiding);
+                let e = l.correct(&self.mounts, &self.readings, weigh);
                 (e.pose, Some(e))
             }
             None => (self.odometry.pose(), None),

@@ -32,6 +32,10 @@ pub struct DistanceField {
     height: usize,
     /// Metres to the nearest solid cell's centre, row-major from `origin`.
     distance: Vec<f32>,
+    /// For solid cells at the surface: the outward normal of the nearest
+    /// known surface (from the map's own outlines, so sharp at corners,
+    /// where a distance field's gradient rounds them off); zero elsewhere.
+    normals: Vec<[f32; 2]>,
 }
 
 impl DistanceField {
@@ -67,12 +71,27 @@ impl DistanceField {
             }
         }
         let distance = distance_transform(&solid, width, height, cell);
+        let free: Vec<bool> = solid.iter().map(|s| !s).collect();
+        let inside = distance_transform(&free, width, height, cell);
+        let mut normals = vec![[0.0f32; 2]; width * height];
+        for j in 0..height {
+            for i in 0..width {
+                let k = j * width + i;
+                if solid[k] && f64::from(inside[k]) <= 2.5 * cell {
+                    let p = origin + Vec2::new(i as f64 * cell, j as f64 * cell);
+                    if let Some((_, n)) = map.nearest_surface(p) {
+                        normals[k] = [n.x as f32, n.y as f32];
+                    }
+                }
+            }
+        }
         Some(DistanceField {
             origin,
             cell,
             width,
             height,
             distance,
+            normals,
         })
     }
 
@@ -98,14 +117,21 @@ impl DistanceField {
     /// edge cell's (the map holds nothing out there).
     #[inline]
     pub fn distance(&self, p: Vec2) -> f64 {
+        let (k, outside) = self.index(p);
+        f64::from(self.distance[k]) + outside
+    }
+
+    /// The cell holding `p` (clamped to the grid) and how far `p` lies
+    /// beyond the grid's edge, metres.
+    #[inline]
+    fn index(&self, p: Vec2) -> (usize, f64) {
         let fx = (p.x - self.origin.x) / self.cell + 0.5;
         let fy = (p.y - self.origin.y) / self.cell + 0.5;
         let max_x = (self.width - 1) as f64;
         let max_y = (self.height - 1) as f64;
         let (cx, cy) = (fx.clamp(0.0, max_x), fy.clamp(0.0, max_y));
         let outside = ((fx - cx).abs() + (fy - cy).abs()) * self.cell;
-        let k = cy as usize * self.width + cx as usize;
-        f64::from(self.distance[k]) + outside
+        (cy as usize * self.width + cx as usize, outside)
     }
 
     /// March from `from` along the unit vector `dir` to the first known
@@ -119,7 +145,7 @@ impl DistanceField {
             let p = from + dir * t;
             let d = self.distance(p);
             if d <= hit_within {
-                return Some((t, self.normal(last, dir)));
+                return Some((t, self.normal(p, last, dir)));
             }
             last = p;
             t += (d - hit_within).max(0.5 * self.cell);
@@ -127,12 +153,19 @@ impl DistanceField {
         None
     }
 
-    /// The field's gradient at `p` (pointing away from the nearest
-    /// surface), normalised; `−dir` where the field is flat.
-    fn normal(&self, p: Vec2, dir: Vec2) -> Vec2 {
+    /// The surface's outward normal where a ray along `dir` enters it at
+    /// `at`: the map's, stored with the cell, else the field's gradient at
+    /// `before` (just outside), else `−dir`.
+    fn normal(&self, at: Vec2, before: Vec2, dir: Vec2) -> Vec2 {
+        let (k, outside) = self.index(at);
+        let [nx, ny] = self.normals[k];
+        if outside == 0.0 && (nx != 0.0 || ny != 0.0) {
+            return Vec2::new(f64::from(nx), f64::from(ny));
+        }
         let h = self.cell;
-        let gx = self.distance(p + Vec2::new(h, 0.0)) - self.distance(p - Vec2::new(h, 0.0));
-        let gy = self.distance(p + Vec2::new(0.0, h)) - self.distance(p - Vec2::new(0.0, h));
+        let (dx, dy) = (Vec2::new(h, 0.0), Vec2::new(0.0, h));
+        let gx = self.distance(before + dx) - self.distance(before - dx);
+        let gy = self.distance(before + dy) - self.distance(before - dy);
         Vec2::new(gx, gy).normalized().unwrap_or(dir * -1.0)
     }
 }
@@ -228,6 +261,14 @@ mod tests {
         let (r, n) = f.march(v(1.0, 1.5), v(1.0, 0.0), 2.0).unwrap();
         assert!((r - 1.8).abs() < tol, "{r}");
         assert!(n.x < -0.9, "{n:?}");
+        // The square's corner: a ray at 40° meets its west face near the
+        // corner, and the normal is the face's, not the corner's diagonal.
+        let square = Shape::Rect(Rect::new(v(2.0, 2.0), v(3.0, 3.0)).unwrap());
+        let g = DistanceField::new(&KnownMap::new([&square], None), 0.02).unwrap();
+        let dir = Vec2::from_angle(40f64.to_radians());
+        let (r, n) = g.march(v(1.0, 1.2), dir, 3.0).unwrap();
+        assert!((r - 1.0 / 40f64.to_radians().cos()).abs() < 0.05, "{r}");
+        assert!(n.x < -0.95, "{n:?}");
         // North it meets the wall at 1.5 m; not within 1.2 m.
         assert!((f.march(v(1.0, 1.5), v(0.0, 1.0), 2.0).unwrap().0 - 1.5).abs() < tol);
         assert!(f.march(v(1.0, 1.5), v(0.0, 1.0), 1.2).is_none());

@@ -94,6 +94,14 @@ pub struct LocaliseConfig {
     /// The heading follows the cloud's when its standard deviation is
     /// below this, radians.
     pub confident_heading: f64,
+    /// Weigh the readings while the pilot is in avoidance mode too (off:
+    /// dead reckoning only while it goes round an obstacle the map does
+    /// not hold, which the pods then hear more than anything the map
+    /// holds). On by default: off, the blocked corridor (`--replan`,
+    /// seeds 1–10) reached 6 of 10, against 10 of 10 on — the cloud that
+    /// drifts while the robot scrapes along the closure is pulled back by
+    /// the walls it also hears.
+    pub weigh_while_avoiding: bool,
 }
 
 impl Default for LocaliseConfig {
@@ -110,6 +118,7 @@ impl Default for LocaliseConfig {
             resample_below: 0.5,
             confident_spread: 0.12,
             confident_heading: 8f64.to_radians(),
+            weigh_while_avoiding: true,
         }
     }
 }
@@ -332,10 +341,16 @@ impl Localiser {
         }
         let model = self.config.sensor;
         let temper = self.config.temper;
+        // What the map explains from where the robot believes it is.
+        let usable: Vec<_> = mounts
+            .iter()
+            .zip(readings)
+            .map(|(m, r)| model.usable(&model.expected(&self.field, self.pose, m), r))
+            .collect();
         let mut logs: Vec<f64> = self
             .particles
             .iter()
-            .map(|&p| temper * model.log_likelihood(&self.field, p, mounts, readings))
+            .map(|&p| temper * model.log_likelihood(&self.field, p, mounts, readings, &usable))
             .collect();
         let top = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         for l in &mut logs {

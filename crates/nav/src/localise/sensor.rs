@@ -57,6 +57,14 @@ pub struct SensorModel {
     pub infrared_mismatch: f64,
     /// A centre nearer a known surface than this, metres, is inside it.
     pub body_clearance: f64,
+    /// A sonar reading this many counts above (nearer than) the one the
+    /// map gives at the current estimate is an obstacle the map does not
+    /// hold, and is left out of the cycle's weighing
+    /// ([`SensorModel::usable`]); `None` weighs every reading. Off by
+    /// default: on the blocked corridor (seeds 1–10) it kept 5 of 10 from
+    /// the goal, against 0 without it — once the estimate has drifted,
+    /// the readings that would correct it are the ones it leaves out.
+    pub unmapped_counts: Option<f64>,
 }
 
 impl Default for SensorModel {
@@ -70,8 +78,26 @@ impl Default for SensorModel {
             infrared_range: 0.35,
             infrared_mismatch: 0.2,
             body_clearance: 0.05,
+            unmapped_counts: None,
         }
     }
+}
+
+/// Which of one pod's readings a cycle's weighing uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Usable {
+    /// The sonar reading.
+    pub sonar: bool,
+    /// The infrared detector.
+    pub infrared: bool,
+}
+
+impl Usable {
+    /// Both readings.
+    pub const ALL: Usable = Usable {
+        sonar: true,
+        infrared: true,
+    };
 }
 
 /// What the map says a pod should read from one pose.
@@ -125,13 +151,40 @@ impl SensorModel {
         }
     }
 
-    /// Log-likelihood of `reading` where `expected` was expected.
-    pub fn log_likelihood_of(&self, expected: &Expected, reading: &PodReading) -> f64 {
-        let e = f64::from(reading.sonar) - expected.sonar;
-        let hit = (-0.5 * (e / self.sigma_counts).powi(2)).exp();
-        let floor = if e > 0.0 { self.short } else { self.miss };
-        let mut l = (hit + floor).ln();
-        if let Some(lit) = expected.infrared {
+    /// Which of a pod's readings the weighing may use, given what the map
+    /// gives at the current estimate (`at_estimate`): the sonar unless it
+    /// hears something [`SensorModel::unmapped_counts`] nearer than the
+    /// map, the infrared unless it sees something where the map has
+    /// nothing. Without this, an unmapped obstacle in front of the robot
+    /// — which the pilot is then avoiding — is "explained" by the
+    /// hypotheses that turn a known wall towards the pods, and the cloud
+    /// walks off with them.
+    pub fn usable(&self, at_estimate: &Expected, reading: &PodReading) -> Usable {
+        Usable {
+            sonar: self
+                .unmapped_counts
+                .is_none_or(|c| f64::from(reading.sonar) - at_estimate.sonar <= c),
+            infrared: self.unmapped_counts.is_none()
+                || !(reading.infrared && at_estimate.infrared == Some(false)),
+        }
+    }
+
+    /// Log-likelihood of `reading` where `expected` was expected, of the
+    /// readings `usable`.
+    pub fn log_likelihood_of(
+        &self,
+        expected: &Expected,
+        reading: &PodReading,
+        usable: Usable,
+    ) -> f64 {
+        let mut l = 0.0;
+        if usable.sonar {
+            let e = f64::from(reading.sonar) - expected.sonar;
+            let hit = (-0.5 * (e / self.sigma_counts).powi(2)).exp();
+            let floor = if e > 0.0 { self.short } else { self.miss };
+            l += (hit + floor).ln();
+        }
+        if let (Some(lit), true) = (expected.infrared, usable.infrared) {
             if lit != reading.infrared {
                 l += self.infrared_mismatch.ln();
             }
@@ -147,13 +200,16 @@ impl SensorModel {
         pose: Pose,
         mounts: &[PodMount],
         readings: &[PodReading],
+        usable: &[Usable],
     ) -> f64 {
         let mut l = 0.0;
         if field.distance(pose.position()) < self.body_clearance {
             l += (0.02f64).ln();
         }
-        for (m, r) in mounts.iter().zip(readings) {
-            l += self.log_likelihood_of(&self.expected(field, pose, m), r);
+        for ((m, r), u) in mounts.iter().zip(readings).zip(usable) {
+            if u.sonar || u.infrared {
+                l += self.log_likelihood_of(&self.expected(field, pose, m), r, *u);
+            }
         }
         l
     }
@@ -201,7 +257,10 @@ mod tests {
 
     #[test]
     fn the_reading_expected_is_the_likeliest_and_a_nearer_one_beats_a_far_miss_by_little() {
-        let m = SensorModel::default();
+        let m = SensorModel {
+            unmapped_counts: Some(50.0),
+            ..SensorModel::default()
+        };
         let e = Expected {
             sonar: 160.0,
             echo: true,
@@ -215,6 +274,7 @@ mod tests {
                     infrared,
                     tactile: false,
                 },
+                Usable::ALL,
             )
         };
         assert!(at(160, false) > at(180, false));
@@ -223,5 +283,17 @@ mod tests {
         assert!((at(255, false) - m.short.ln()).abs() < 0.01);
         assert!((at(6, false) - m.miss.ln()).abs() < 0.01);
         assert!(at(160, true) < at(160, false) - 1.0);
+        // Seen from the estimate, a reading far above the map's is an
+        // unmapped obstacle, and an infrared contact where the map has
+        // nothing too: neither is weighed.
+        let r = |sonar: u8, infrared: bool| PodReading {
+            sonar,
+            infrared,
+            tactile: false,
+        };
+        assert_eq!(m.usable(&e, &r(170, false)), Usable::ALL);
+        assert!(m.usable(&e, &r(6, false)).sonar, "a lost echo counts");
+        let u = m.usable(&e, &r(255, true));
+        assert!(!u.sonar && !u.infrared);
     }
 }
