@@ -422,7 +422,7 @@ impl Localiser {
             c.yt += w * dy * dt;
         }
         let mean = Pose::new(mx, my, mt);
-        let (s1, s2, angle) = c.ellipse();
+        let (s1, s2, _) = c.ellipse();
         let limit = self.config.confident_spread;
         let heading_ok = c.tt.sqrt() < self.config.confident_heading;
         let source = match (s1 < limit, s2 < limit, heading_ok) {
@@ -430,7 +430,6 @@ impl Localiser {
             (false, false, false) => PoseSource::Odometry,
             _ => PoseSource::Partial,
         };
-        let _ = angle;
         self.last = Estimate {
             pose: self.pose,
             mean,
@@ -452,10 +451,10 @@ impl Localiser {
         let a2 = a1.perp();
         let mut p = self.pose.position();
         if s1 < limit {
-            p = p + a1 * d.dot(a1);
+            p += a1 * d.dot(a1);
         }
         if s2 < limit {
-            p = p + a2 * d.dot(a2);
+            p += a2 * d.dot(a2);
         }
         let theta = if e.covariance.tt.sqrt() < self.config.confident_heading {
             e.mean.theta
