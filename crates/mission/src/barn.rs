@@ -190,6 +190,7 @@ pub fn run_world(world: &BarnWorld, run: u32, seed: u64, bench: &BarnBench) -> B
         // Enabled below for an unknown map, where a failure to set it up
         // is scored as no path.
         replan: false,
+        map_matching: true,
     };
     let name = format!("BARN world {} (scale {})", world.index, world.scale);
     let no_path = |e: anyhow::Error| {

@@ -59,6 +59,10 @@ pub struct MissionOptions {
     /// held-out seed 2001: −0.6 points) and costs about 4× the wall time;
     /// `run --replan` turns it on.
     pub replan: bool,
+    /// Map matching (`fuzzynav_nav::localise`), where the profile has it.
+    /// `false` is exactly the profile minus map matching
+    /// (`--no-map-matching`): the navigator drives on dead reckoning.
+    pub map_matching: bool,
 }
 
 impl Default for MissionOptions {
@@ -72,6 +76,7 @@ impl Default for MissionOptions {
             settings: None,
             guard: true,
             replan: false,
+            map_matching: true,
         }
     }
 }
@@ -180,6 +185,9 @@ impl Mission {
         let mut config = crate::setup::navigator_config_with(scenario, &settings);
         if !options.guard {
             config.guard = None;
+        }
+        if !options.map_matching {
+            config.localise = None;
         }
         let navigator = Navigator::new(pilot, &path, start, config)
             .with_context(|| format!("cannot start the navigator on {name}"))?

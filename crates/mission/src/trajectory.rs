@@ -136,3 +136,44 @@ pub fn trajectory_csv(
     }
     out.flush()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn csv_of(scenario: &str, map_matching: bool) -> String {
+        let (s, name) = crate::load_scenario(Some(std::path::Path::new(scenario)), None).unwrap();
+        let options = crate::MissionOptions {
+            max_time_s: Some(6.0),
+            map_matching,
+            ..crate::MissionOptions::default()
+        };
+        let mut m =
+            crate::Mission::new(&s, &name, crate::load_pilot(None).unwrap(), options).unwrap();
+        m.run_to_end(|_| {}).unwrap();
+        let mut out = Vec::new();
+        trajectory_csv(m.rows(), &mut out).unwrap();
+        String::from_utf8(out).unwrap()
+    }
+
+    #[test]
+    fn map_matching_adds_its_columns_and_only_then() {
+        let root = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../scenarios/blocked_corridor.toml"
+        );
+        let on = csv_of(root, true);
+        let header: Vec<&str> = on.lines().next().unwrap().split(',').collect();
+        for col in LOCALISATION_HEADER.split(',') {
+            assert!(header.contains(&col), "no column {col}");
+        }
+        let row: Vec<&str> = on.lines().nth(10).unwrap().split(',').collect();
+        assert_eq!(row.len(), header.len());
+        let at = |c: &str| row[header.iter().position(|h| *h == c).unwrap()];
+        assert!(["map", "partial", "odometry"].contains(&at("pose_source")));
+        let sigma: f64 = at("sigma_x_m").parse().unwrap();
+        assert!(sigma > 0.0 && sigma < 1.0, "{sigma}");
+        let off = csv_of(root, false);
+        assert_eq!(off.lines().next().unwrap(), TRAJECTORY_HEADER);
+    }
+}

@@ -167,6 +167,44 @@ impl KnownMap {
             || self.circles.iter().any(|c| c.contains_point(p))
     }
 
+    /// Mark on a grid (`width` × `height` cells of side `cell`, cell
+    /// (i, j)'s centre at `origin + (i, j)·cell`, row-major) each cell whose
+    /// centre [`KnownMap::is_solid`] — one pass over each shape's box, not
+    /// every shape for every cell.
+    pub fn rasterise(&self, origin: Vec2, cell: f64, width: usize, height: usize) -> Vec<bool> {
+        let mut solid = vec![false; width * height];
+        let centre = |i: usize, j: usize| origin + Vec2::new(i as f64 * cell, j as f64 * cell);
+        let span = |lo: f64, hi: f64, o: f64, n: usize| {
+            let a = ((lo - o) / cell).floor().max(0.0) as usize;
+            let b = (((hi - o) / cell).ceil().max(0.0) as usize).min(n.saturating_sub(1));
+            a..=b
+        };
+        if let Some(w) = &self.walls {
+            for j in 0..height {
+                for i in 0..width {
+                    solid[j * width + i] = !w.contains(centre(i, j));
+                }
+            }
+        }
+        let mut mark = |bb: Rect, inside: &dyn Fn(Vec2) -> bool| {
+            for j in span(bb.min.y, bb.max.y, origin.y, height) {
+                for i in span(bb.min.x, bb.max.x, origin.x, width) {
+                    let k = j * width + i;
+                    if !solid[k] && inside(centre(i, j)) {
+                        solid[k] = true;
+                    }
+                }
+            }
+        };
+        for poly in &self.polygons {
+            mark(poly.bounding_box(), &|p| poly.contains_point(p));
+        }
+        for c in &self.circles {
+            mark(c.bounding_box(), &|p| c.contains_point(p));
+        }
+        solid
+    }
+
     /// The known surface nearest `p`: its distance and its outward normal
     /// (pointing into free space: out of an obstacle, into the walled
     /// arena), or `None` for an empty map. The map matcher's sonar model

@@ -453,7 +453,7 @@ impl Navigator {
         let (pose, localisation) = match &mut self.localiser {
             Some(l) => {
                 l.predict(dd, dtheta);
-                let moved = counts.left > 0 || counts.right > 0;
+                let moved = counts.left > 0 || counts.right > 0 || l.still_due();
                 // While the pilot avoids an obstacle the map does not hold,
                 // the pods hear mostly that: dead reckoning only.
                 let weigh =
@@ -942,6 +942,38 @@ mod tests {
                     assert!(nav.arrived() && heard, "{:?}", robot.pose);
                     assert!((robot.pose.x - 7.5).hypot(robot.pose.y - 1.5) < 0.25);
                     assert!(robot.pose.x < 7.85, "into the wall: {:?}", robot.pose);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_thesis_profile_never_matches_its_map_and_the_improved_one_does() {
+        use crate::guard::KnownMap;
+        use crate::{Profile, ProfileSettings};
+        use fuzzynav_geom::Rect;
+        let walls = Rect::new(v(-1.0, -1.5), v(4.0, 1.5)).unwrap();
+        let path = [v(0.0, 0.0), v(3.0, 0.0)];
+        let start = Pose::new(0.0, 0.0, 0.0);
+        for profile in [Profile::Thesis, Profile::Fuzzynav] {
+            let config = ProfileSettings::of(profile).navigator_config();
+            let mut nav = Navigator::new(Pilot::thesis(), &path, start, config)
+                .unwrap()
+                .with_known_map(KnownMap::new([], Some(walls)));
+            let mut robot = FakeRobot::new(start);
+            let reports = drive(&mut nav, &mut robot, 30);
+            let matched = reports.iter().filter(|r| r.localisation.is_some()).count();
+            match profile {
+                Profile::Thesis => {
+                    assert!(nav.localiser().is_none() && matched == 0);
+                    // Its pose is the dead reckoning, exactly.
+                    assert_eq!(nav.pose(), nav.odometry().pose());
+                }
+                Profile::Fuzzynav => {
+                    assert!(nav.localiser().is_some());
+                    assert_eq!(matched, reports.len());
+                    let last = reports.last().unwrap();
+                    assert_eq!(last.pose, last.localisation.unwrap().pose);
                 }
             }
         }

@@ -20,7 +20,7 @@ pub struct CampaignArgs {
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Scene class: rooms (the default), open, corridors, shapes, clutter,
-    /// moving, barn; a comma-separated list, or `all`. With it, a table of
+    /// moving, barn, long; a comma-separated list, or `all`. With it, a table of
     /// how each class's scenes ended follows the reports.
     #[arg(long, value_name = "NAME|all")]
     pub class: Option<String>,
@@ -43,6 +43,9 @@ pub struct CampaignArgs {
     /// Exactly the profile minus the footprint guard (as `run --no-guard`).
     #[arg(long)]
     pub no_guard: bool,
+    /// Exactly the profile minus map matching (as `run --no-map-matching`).
+    #[arg(long)]
+    pub no_map_matching: bool,
 }
 
 /// Run the subcommand.
@@ -59,6 +62,7 @@ pub fn run(args: CampaignArgs) -> anyhow::Result<()> {
         pilot: fuzzynav_mission::load_pilot(args.controller.as_deref())?,
         guard: !args.no_guard,
         profile: args.profile,
+        map_matching: !args.no_map_matching,
         jobs: args.jobs,
     };
     let bar = if args.quiet || args.json {

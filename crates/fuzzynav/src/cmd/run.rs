@@ -60,6 +60,10 @@ pub struct RunArgs {
     /// reflex stays (docs/pilot.md).
     #[arg(long)]
     pub no_guard: bool,
+    /// Exactly the profile minus map matching: the navigator (and
+    /// re-planning) drive on dead reckoning alone (docs/localisation.md).
+    #[arg(long)]
+    pub no_map_matching: bool,
 }
 
 /// Run the subcommand.
@@ -76,6 +80,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         max_time_s: args.max_time,
         guard: !args.no_guard,
         profile: args.profile,
+        map_matching: !args.no_map_matching,
         ..MissionOptions::default()
     };
     // Everything that can be wrong with the input fails here, before any

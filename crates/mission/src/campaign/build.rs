@@ -62,6 +62,10 @@ pub(super) struct Spec {
     pub unmapped: Vec<Piece>,
     /// Moving obstacles.
     pub moving: Vec<Mover>,
+    /// Track slip: mean fraction lost, its standard deviation per step,
+    /// and the speed noise (the scenario's `[sim]` `slip`, `slip_noise`,
+    /// `speed_noise`); `None` leaves the simulator noise-free in motion.
+    pub slip: Option<[f64; 3]>,
 }
 
 impl Spec {
@@ -79,6 +83,7 @@ impl Spec {
             known: Vec::new(),
             unmapped: Vec::new(),
             moving: Vec::new(),
+            slip: None,
         }
     }
 
@@ -105,6 +110,9 @@ impl Spec {
         );
         if let Some(g) = self.merge_gap {
             t += &format!("merge_gap = {g}\n");
+        }
+        if let Some([slip, noise, speed]) = self.slip {
+            t += &format!("\n[sim]\nslip = {slip}\nslip_noise = {noise}\nspeed_noise = {speed}\n");
         }
         for (i, k) in self.known.iter().enumerate() {
             t += &format!("\n[[known]]\nid = \"k{i}\"\n{}\n", k.toml());

@@ -37,6 +37,10 @@ pub enum SceneClass {
     /// BARN-like fields of unmapped cylinders on a grid (our own
     /// cellular-automaton fields, not BARN's worlds).
     Barn,
+    /// Long missions where dead-reckoning drift matters: a corridor with
+    /// many bends, 40–80 m of path, 2–4 unmapped obstacles to detour
+    /// round, track slip and speed noise on (issue 18, map matching).
+    Long,
 }
 
 /// A class name that is not one of [`SceneClass::ALL`].
@@ -64,7 +68,7 @@ impl std::error::Error for UnknownClass {}
 
 impl SceneClass {
     /// Every class, the default first.
-    pub const ALL: [SceneClass; 7] = [
+    pub const ALL: [SceneClass; 8] = [
         SceneClass::Rooms,
         SceneClass::Open,
         SceneClass::Corridors,
@@ -72,6 +76,7 @@ impl SceneClass {
         SceneClass::Clutter,
         SceneClass::Moving,
         SceneClass::Barn,
+        SceneClass::Long,
     ];
 
     /// The class's name, as `--class` takes it.
@@ -84,6 +89,7 @@ impl SceneClass {
             SceneClass::Clutter => "clutter",
             SceneClass::Moving => "moving",
             SceneClass::Barn => "barn",
+            SceneClass::Long => "long",
         }
     }
 
@@ -126,6 +132,7 @@ impl SceneClass {
             SceneClass::Clutter => 0xc1a7_7e25_5000_0005,
             SceneClass::Moving => 0x3071_6e25_5000_0006,
             SceneClass::Barn => 0xba27_c1a5_5000_0007,
+            SceneClass::Long => 0x1096_c1a5_5000_0008,
         }
     }
 }
@@ -171,6 +178,7 @@ pub fn scene_of(class: SceneClass, seed: u64) -> anyhow::Result<fuzzynav_world::
             SceneClass::Clutter => super::gen::clutter(seed, &mut rng),
             SceneClass::Moving => super::gen::moving(seed, &mut rng),
             SceneClass::Barn => super::gen::barn(seed, &mut rng),
+            SceneClass::Long => super::long::long(seed, &mut rng),
         };
         if let Some(s) = spec {
             return Ok(s);
@@ -204,7 +212,7 @@ mod tests {
             [SceneClass::Barn, SceneClass::Open]
         );
         let e = SceneClass::parse_list("al").unwrap_err().to_string();
-        assert!(e.contains("`al`") && e.ends_with("barn; or `all`)"), "{e}");
+        assert!(e.contains("`al`") && e.ends_with("long; or `all`)"), "{e}");
         assert_eq!(SceneClass::default(), SceneClass::Rooms);
     }
 
@@ -242,6 +250,13 @@ mod tests {
                         assert!(shape.0 == 0 && (10..=60).contains(&shape.1), "{shape:?}")
                     }
                     SceneClass::Moving => assert!((1..=3).contains(&shape.2), "{shape:?}"),
+                    SceneClass::Long => {
+                        assert!(shape.0 >= 3 && (2..=4).contains(&shape.1), "{shape:?}");
+                        let path = super::super::build::known_path(&s).unwrap();
+                        let l = crate::path_length(&path);
+                        assert!((40.0..=80.0).contains(&l), "{seed}: {l} m");
+                        assert!(s.sim.slip_noise > 0.0 && s.sim.speed_noise > 0.0);
+                    }
                     SceneClass::Barn => {
                         assert!(shape.0 == 0 && shape.1 > 0, "{shape:?}");
                         let r = s.unmapped[0].shape.bounding_box().width() / 2.0;

@@ -52,7 +52,7 @@ fn arr(p: Vec2) -> [f64; 2] {
 /// least [`CLEARANCE`] from everything, a path on the known map, and a way
 /// through the true world ([`passable`]). Returns the scenario and its
 /// planned path.
-fn finish(spec: &Spec) -> Option<(Scenario, Vec<Vec2>)> {
+pub(super) fn finish(spec: &Spec) -> Option<(Scenario, Vec<Vec2>)> {
     // The cheap checks first: most rejected draws fail one of them.
     if spec.clearance_of(spec.start) < CLEARANCE || spec.clearance_of(spec.goal) < CLEARANCE {
         return None;
@@ -110,7 +110,7 @@ fn fits(spec: &Spec, p: &Piece, gap: f64, wall: f64, points: &[[f64; 2]], clear:
 }
 
 /// `p` moved to centre `c`.
-fn placed(p: Piece, c: [f64; 2]) -> Piece {
+pub(super) fn placed(p: Piece, c: [f64; 2]) -> Piece {
     match p {
         Piece::Rect { size, angle, .. } => Piece::Rect { c, size, angle },
         Piece::Circle { r, .. } => Piece::Circle { c, r },
@@ -173,7 +173,7 @@ pub(super) fn open(seed: u64, rng: &mut Rng8) -> Option<Scenario> {
 
 /// The unit vector of compass direction `d` (0 east, 1 north, 2 west, 3
 /// south), exact.
-fn compass(d: u8) -> Vec2 {
+pub(super) fn compass(d: u8) -> Vec2 {
     match d % 4 {
         0 => Vec2::new(1.0, 0.0),
         1 => Vec2::new(0.0, 1.0),
@@ -184,11 +184,11 @@ fn compass(d: u8) -> Vec2 {
 
 /// Rounded to 2 cm, so every wall edge lies on a 1 cm grid and prints
 /// exactly.
-fn snap(x: f64) -> f64 {
+pub(super) fn snap(x: f64) -> f64 {
     (x / 0.02).round() * 0.02
 }
 
-fn rect_gap(a: &Rect, b: &Rect) -> f64 {
+pub(super) fn rect_gap(a: &Rect, b: &Rect) -> f64 {
     (a.min.x - b.max.x)
         .max(b.min.x - a.max.x)
         .max(a.min.y - b.max.y)
@@ -304,7 +304,7 @@ pub(super) fn corridors(seed: u64, rng: &mut Rng8) -> Option<Scenario> {
 /// Everything of the arena `[0, w] × [0, h]` outside the `open` rectangles,
 /// as rectangles: the cells between every edge coordinate, merged along
 /// each row.
-fn solid_fill(size: [f64; 2], open: &[Rect]) -> Vec<Piece> {
+pub(super) fn solid_fill(size: [f64; 2], open: &[Rect]) -> Vec<Piece> {
     let mut xs = vec![0.0, size[0]];
     let mut ys = vec![0.0, size[1]];
     for r in open {

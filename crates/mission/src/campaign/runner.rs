@@ -192,6 +192,19 @@ pub fn run_scene_of(
     guard: bool,
     profile: Profile,
 ) -> SceneResult {
+    run_scene_matching(class, seed, pilot, guard, profile, true)
+}
+
+/// [`run_scene_of`], with map matching on or off (where the profile has
+/// it; [`MissionOptions::map_matching`]).
+pub fn run_scene_matching(
+    class: SceneClass,
+    seed: u64,
+    pilot: &Pilot,
+    guard: bool,
+    profile: Profile,
+    map_matching: bool,
+) -> SceneResult {
     let failed = |outcome: &str, cause: String| SceneResult {
         class,
         seed,
@@ -215,6 +228,7 @@ pub fn run_scene_of(
         record: false,
         guard,
         profile: Some(profile),
+        map_matching,
         ..MissionOptions::default()
     };
     let mut m = match Mission::new(&scenario, &name, pilot.clone(), options) {
@@ -280,6 +294,9 @@ pub struct Campaign {
     pub guard: bool,
     /// Which system drives every scene (`--profile`).
     pub profile: Profile,
+    /// Map matching on, where the profile has it (`--no-map-matching`
+    /// turns it off; [`MissionOptions::map_matching`]).
+    pub map_matching: bool,
     /// Worker threads; `None`: one per core.
     pub jobs: Option<usize>,
 }
@@ -295,6 +312,7 @@ impl Campaign {
             pilot: Pilot::thesis(),
             guard: true,
             profile: Profile::Fuzzynav,
+            map_matching: true,
             jobs: None,
         }
     }
@@ -316,12 +334,13 @@ impl Campaign {
         range
             .into_par_iter()
             .map(|i| {
-                let r = run_scene_of(
+                let r = run_scene_matching(
                     self.class,
                     self.scene_seed(i),
                     &self.pilot,
                     self.guard,
                     self.profile,
+                    self.map_matching,
                 );
                 each(&r);
                 r

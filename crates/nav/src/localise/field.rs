@@ -63,13 +63,7 @@ impl DistanceField {
         }
         let (width, height) = cells(cell);
         let origin = extent.min;
-        let mut solid = vec![false; width * height];
-        for j in 0..height {
-            for i in 0..width {
-                let p = origin + Vec2::new(i as f64 * cell, j as f64 * cell);
-                solid[j * width + i] = map.is_solid(p);
-            }
-        }
+        let solid = map.rasterise(origin, cell, width, height);
         let distance = distance_transform(&solid, width, height, cell);
         let free: Vec<bool> = solid.iter().map(|s| !s).collect();
         let inside = distance_transform(&free, width, height, cell);

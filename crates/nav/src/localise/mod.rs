@@ -102,6 +102,11 @@ pub struct LocaliseConfig {
     /// drifts while the robot scrapes along the closure is pulled back by
     /// the walls it also hears.
     pub weigh_while_avoiding: bool,
+    /// A robot standing still weighs its readings every this many cycles
+    /// (0: never). The same readings heard again are little new evidence,
+    /// but a robot the footprint guard has stopped because its estimate
+    /// put it against a wall must be able to find out it is not.
+    pub still_every: u32,
 }
 
 impl Default for LocaliseConfig {
@@ -119,6 +124,7 @@ impl Default for LocaliseConfig {
             confident_spread: 0.12,
             confident_heading: 8f64.to_radians(),
             weigh_while_avoiding: true,
+            still_every: 5,
         }
     }
 }
@@ -227,6 +233,7 @@ pub struct Localiser {
     pose: Pose,
     odometry: Pose,
     last: Estimate,
+    still: u32,
 }
 
 impl Localiser {
@@ -255,6 +262,7 @@ impl Localiser {
                 odometry: start,
                 informed: false,
             },
+            still: 0,
         };
         l.reset(start);
         Ok(l)
@@ -313,8 +321,10 @@ impl Localiser {
     /// and adds no noise.
     pub fn predict(&mut self, dd: f64, dtheta: f64) {
         if dd == 0.0 && dtheta == 0.0 {
+            self.still = self.still.saturating_add(1);
             return;
         }
+        self.still = 0;
         self.pose = motion::arc(self.pose, dd, dtheta);
         self.odometry = motion::arc(self.odometry, dd, dtheta);
         let noise = self.config.motion;
@@ -322,6 +332,13 @@ impl Localiser {
             *p = noise.sample(&mut self.rng, *p, dd, dtheta);
         }
         self.summarise(false);
+    }
+
+    /// Whether a robot standing still is due to weigh its readings again
+    /// ([`LocaliseConfig::still_every`]).
+    pub fn still_due(&self) -> bool {
+        let every = self.config.still_every;
+        every > 0 && self.still > 0 && self.still % every == 0
     }
 
     /// Weigh the cloud by one cycle's pod `readings` (pods as `mounts`),
@@ -511,4 +528,151 @@ fn check(c: &LocaliseConfig) -> Result<(), LocaliseError> {
             value,
             expected: "≥ 0",
         })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fuzzynav_geom::{Rect, Shape};
+
+    fn v(x: f64, y: f64) -> Vec2 {
+        Vec2::new(x, y)
+    }
+
+    /// The Tag robot's pods: left and right at the front corners looking
+    /// 30° out, front on the axis; 30° beams, 2 m range.
+    fn pods() -> Vec<PodMount> {
+        let m = |y: f64, d: f64| PodMount {
+            x: 0.15,
+            y,
+            direction: d.to_radians(),
+            beam_width: 30f64.to_radians(),
+            max_range: 2.0,
+        };
+        vec![m(0.13, 30.0), m(0.0, 0.0), m(-0.13, -30.0)]
+    }
+
+    /// The readings a noise-free robot at `truth` gets on `map`: table 1's
+    /// middle for the nearest echoing surface, the floor for none (the
+    /// sensor model's own expectation, so the test checks the filter, not
+    /// the model).
+    fn readings(field: &DistanceField, truth: Pose) -> Vec<PodReading> {
+        let m = SensorModel::default();
+        pods()
+            .iter()
+            .map(|p| {
+                let e = m.expected(field, truth, p);
+                PodReading {
+                    sonar: e.sonar.round() as u8,
+                    infrared: e.infrared == Some(true),
+                    tactile: false,
+                }
+            })
+            .collect()
+    }
+
+    /// A room with a pillar and a box: corners and faces all round.
+    fn room() -> KnownMap {
+        let walls = Rect::new(v(0.0, 0.0), v(4.0, 3.0)).unwrap();
+        let a = Shape::Rect(Rect::new(v(2.6, 0.0), v(4.0, 1.0)).unwrap());
+        let b = Shape::Rect(Rect::new(v(0.0, 2.2), v(1.2, 3.0)).unwrap());
+        KnownMap::new([&a, &b], Some(walls))
+    }
+
+    /// Drive a circle of radius 0.8 m round (2, 1.5) for `cycles` cycles,
+    /// the robot's odometry starting `offset` off the truth; returns the
+    /// matcher and the true pose at the end.
+    fn drive(map: &KnownMap, offset: Pose, cycles: usize, seed: u64) -> (Localiser, Pose) {
+        let config = LocaliseConfig {
+            seed,
+            initial_spread: 0.1,
+            initial_heading_spread: 0.1,
+            ..LocaliseConfig::default()
+        };
+        let mut truth = Pose::new(2.0, 0.7, 0.0);
+        let believed = Pose::new(truth.x + offset.x, truth.y + offset.y, offset.theta);
+        let mut loc = Localiser::new(map, believed, config).unwrap();
+        let field = loc.field.clone();
+        let (dd, dt) = (0.05, 0.05 / 0.8);
+        for _ in 0..cycles {
+            truth = motion::arc(truth, dd, dt);
+            loc.predict(dd, dt);
+            loc.correct(&pods(), &readings(&field, truth), true);
+        }
+        (loc, truth)
+    }
+
+    #[test]
+    fn the_cloud_converges_on_a_known_map_from_a_small_initial_error() {
+        let map = room();
+        let offset = Pose::new(0.12, -0.1, 0.1);
+        let (loc, truth) = drive(&map, offset, 160, 3);
+        let e = loc.estimate();
+        let err = e.pose.position().distance(truth.position());
+        assert!(err < 0.06, "{err} m off: {e:?} vs {truth:?}");
+        assert!(wrap_angle(e.pose.theta - truth.theta).abs() < 0.08);
+        // The odometry alone keeps its starting error.
+        assert!(e.odometry.position().distance(truth.position()) > 0.12);
+        let (s1, _, _) = e.covariance.ellipse();
+        assert!(s1 < 0.12, "{:?}", e.covariance);
+    }
+
+    #[test]
+    fn in_an_open_field_it_stays_with_the_odometry_and_says_so() {
+        // One far-off pillar: the pods never hear it.
+        let far = Shape::Rect(Rect::new(v(50.0, 50.0), v(51.0, 51.0)).unwrap());
+        let map = KnownMap::new([&far], None);
+        let (loc, truth) = drive(&map, Pose::new(0.0, 0.0, 0.0), 300, 5);
+        let e = loc.estimate();
+        assert!(!e.informed);
+        assert_eq!(e.source, PoseSource::Odometry, "{:?}", e.covariance);
+        let (s1, s2, _) = e.covariance.ellipse();
+        assert!(s2 > 0.12 && s1 > s2, "a large spread: {s1} {s2}");
+        // The pose used is the dead reckoning, to the last bit of drift
+        // the cloud had while it was still tight.
+        assert!(e.pose.position().distance(e.odometry.position()) < 0.05);
+        assert!(e.odometry.position().distance(truth.position()) < 1e-9);
+    }
+
+    #[test]
+    fn the_same_seed_gives_the_same_cloud_and_another_seed_another() {
+        let map = room();
+        let offset = Pose::new(0.05, 0.05, 0.05);
+        let (a, _) = drive(&map, offset, 40, 11);
+        let (b, _) = drive(&map, offset, 40, 11);
+        let (c, _) = drive(&map, offset, 40, 12);
+        assert_eq!(a.particles(), b.particles());
+        assert_eq!(a.estimate(), b.estimate());
+        assert_ne!(a.particles(), c.particles());
+    }
+
+    #[test]
+    fn bad_settings_and_an_empty_map_are_refused() {
+        let start = Pose::new(0.0, 0.0, 0.0);
+        let err = Localiser::new(&KnownMap::default(), start, LocaliseConfig::default());
+        assert_eq!(err.unwrap_err(), LocaliseError::EmptyMap);
+        let bad = LocaliseConfig {
+            particles: 0,
+            ..LocaliseConfig::default()
+        };
+        let e = Localiser::new(&room(), start, bad).unwrap_err();
+        assert!(e.to_string().contains("particles"), "{e}");
+    }
+
+    #[test]
+    fn the_ellipse_has_the_covariances_axes() {
+        let c = Covariance {
+            xx: 0.04,
+            yy: 0.01,
+            ..Covariance::default()
+        };
+        let (a, b, t) = c.ellipse();
+        assert!((a - 0.2).abs() < 1e-12 && (b - 0.1).abs() < 1e-12 && t.abs() < 1e-12);
+        let c = Covariance {
+            xx: 0.01,
+            yy: 0.04,
+            ..Covariance::default()
+        };
+        assert!((c.ellipse().2.abs() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    }
 }
