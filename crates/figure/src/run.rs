@@ -34,6 +34,9 @@ pub struct RunDrawing<'a> {
     /// A thin track (the odometry estimate, or the positions reported
     /// over the link) and its legend label.
     pub track: (Vec<Vec2>, &'a str),
+    /// A second thin track and its label (the odometry alone, when the
+    /// track is the map-matched estimate); empty for none.
+    pub second_track: (Vec<Vec2>, &'a str),
     /// Where the robot ended, marked with a dot.
     pub end: Option<Vec2>,
 }
@@ -48,6 +51,11 @@ pub fn draw(d: &RunDrawing) -> String {
     if points.len() > 1 {
         f.add_polyline(Layer::Robot, points, &styles::track());
         f.add_legend(label, &styles::track(), Swatch::Line);
+    }
+    let (points, label) = &d.second_track;
+    if points.len() > 1 {
+        f.add_polyline(Layer::Robot, points, &styles::second_track());
+        f.add_legend(label, &styles::second_track(), Swatch::Line);
     }
     let width = robot_width(s);
     for (avoid, style, label) in [

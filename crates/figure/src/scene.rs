@@ -155,6 +155,11 @@ pub mod styles {
     pub fn track() -> Style {
         Style::line("#27ae60", 1.0).with_opacity(0.8)
     }
+    /// A second track (the odometry alone, beside the map-matched
+    /// estimate): thin, purple.
+    pub fn second_track() -> Style {
+        Style::line("#8e44ad", 1.0).with_opacity(0.8)
+    }
 }
 
 /// What a legend entry shows.

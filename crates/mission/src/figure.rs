@@ -6,10 +6,15 @@ use fuzzynav_nav::Mode;
 
 use crate::Mission;
 
-/// The figure of a simulated run: true poses every second, the odometry
-/// estimate as a thin line.
+/// The figure of a simulated run: true poses every second, the robot's
+/// estimate as a thin line — the odometry, or with map matching the
+/// corrected estimate and the odometry alone beside it.
 pub fn run_svg(mission: &Mission) -> String {
     let summary = mission.summary();
+    let matched = mission
+        .rows()
+        .iter()
+        .any(|r| r.report.localisation.is_some());
     fuzzynav_figure::run::draw(&RunDrawing {
         scenario: mission.scenario(),
         subtitle: format!(
@@ -32,7 +37,19 @@ pub fn run_svg(mission: &Mission) -> String {
                 .iter()
                 .map(|r| r.report.pose.position())
                 .collect(),
-            "odometry estimate",
+            if matched {
+                "map-matched estimate"
+            } else {
+                "odometry estimate"
+            },
+        ),
+        second_track: (
+            mission
+                .rows()
+                .iter()
+                .filter_map(|r| r.report.localisation.map(|l| l.odometry.position()))
+                .collect(),
+            "odometry alone",
         ),
         end: mission.rows().last().map(|r| r.truth.position()),
     })
@@ -86,7 +103,8 @@ mod tests {
         for label in [
             "planned path",
             "robot (tracing)",
-            "odometry estimate",
+            "map-matched estimate",
+            "odometry alone",
             "goal",
         ] {
             assert!(svg.contains(&format!(">{label}<")), "{label}");

@@ -320,6 +320,7 @@ fn figure(scenario: &Scenario, path: &[Vec2], trail: &[Fix], outcome: &str) -> S
         path,
         robot,
         track: (trail.iter().map(|f| f.pos).collect(), "reported position"),
+        second_track: (Vec::new(), ""),
         end: trail.last().map(|f| f.pos),
     })
 }
