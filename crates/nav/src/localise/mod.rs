@@ -103,9 +103,12 @@ pub struct LocaliseConfig {
     /// the walls it also hears.
     pub weigh_while_avoiding: bool,
     /// A robot standing still weighs its readings every this many cycles
-    /// (0: never). The same readings heard again are little new evidence,
-    /// but a robot the footprint guard has stopped because its estimate
-    /// put it against a wall must be able to find out it is not.
+    /// (0: never, the default). The same readings heard again are little
+    /// new evidence; meant for a robot the footprint guard has stopped
+    /// because its estimate put it against a wall, but measured it did
+    /// not free one (`long` seed 11) and on the blocked corridor
+    /// (`--replan`, seeds 1–10) it turned one arrival into a collision
+    /// (9 of 10 reached, against 10 of 10 without).
     pub still_every: u32,
 }
 
@@ -124,7 +127,7 @@ impl Default for LocaliseConfig {
             confident_spread: 0.12,
             confident_heading: 8f64.to_radians(),
             weigh_while_avoiding: true,
-            still_every: 5,
+            still_every: 0,
         }
     }
 }
