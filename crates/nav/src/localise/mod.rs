@@ -638,6 +638,22 @@ mod tests {
     }
 
     #[test]
+    fn a_kidnapped_robot_is_not_found_again() {
+        // A known limit (docs/localisation.md): no random particles are
+        // injected, so a robot far from where its cloud is stays lost.
+        let map = room();
+        // Turned 86° (a robot picked up and put down facing elsewhere):
+        // lost for good.
+        let (loc, truth) = drive(&map, Pose::new(0.0, 0.0, 1.5), 160, 3);
+        let err = loc.estimate().pose.position().distance(truth.position());
+        assert!(err > 0.5, "found again: {err} m");
+        // Moved 0.5 m: the cloud's tail reaches the truth and it recovers.
+        let (loc, truth) = drive(&map, Pose::new(0.5, 0.0, 0.0), 160, 3);
+        let err = loc.estimate().pose.position().distance(truth.position());
+        assert!(err < 0.05, "{err} m");
+    }
+
+    #[test]
     fn the_same_seed_gives_the_same_cloud_and_another_seed_another() {
         let map = room();
         let offset = Pose::new(0.05, 0.05, 0.05);
