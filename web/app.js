@@ -718,6 +718,17 @@
     }
     const f = frames[frames.length - 1];
     const pose = f.true_pose || f.pose;
+    // The map matcher's uncertainty round the estimate: a 2-sigma ellipse,
+    // dashed where the estimate is the odometry's alone.
+    if (f.ellipse) {
+      const e = f.ellipse, [ex, ey] = toScreen([f.pose.x, f.pose.y]);
+      ctx.save(); ctx.translate(ex, ey); ctx.rotate(-e.angle);
+      ctx.strokeStyle = e.source === "map" ? "rgba(39, 174, 96, 0.9)" : "rgba(142, 68, 173, 0.9)";
+      ctx.lineWidth = 1.5; ctx.setLineDash(e.source === "odometry" ? [4, 3] : []);
+      ctx.beginPath();
+      ctx.ellipse(0, 0, Math.max(2, 2 * e.major * view.scale), Math.max(2, 2 * e.minor * view.scale), 0, 0, 2 * Math.PI);
+      ctx.stroke(); ctx.setLineDash([]); ctx.restore();
+    }
     // Sonar cones: from each pod, shaded by the raw reading (255 = near).
     r.pods.forEach((pod, i) => {
       const rd = f.sonar[i];

@@ -202,6 +202,7 @@ pub(crate) mod tests {
                 segment: 0,
                 collisions: 0,
                 moving: vec![],
+                ellipse: None,
             })
         }
         fn stop(&mut self) -> RunSummary {

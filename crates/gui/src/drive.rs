@@ -159,6 +159,15 @@ impl Drive for MissionDrive {
             } else {
                 Vec::new()
             },
+            ellipse: r.localisation.map(|l| {
+                let (major, minor, angle) = l.covariance.ellipse();
+                crate::protocol::EllipseMsg {
+                    major,
+                    minor,
+                    angle,
+                    source: l.source.as_str(),
+                }
+            }),
         })
     }
 

@@ -209,6 +209,7 @@ impl Drive for LinkDrive {
                     segment: usize::from(tm.segment),
                     collisions: 0,
                     moving: Vec::new(),
+                    ellipse: None,
                 }
             }
             Message::SensorReply(r) => {
@@ -235,6 +236,7 @@ impl Drive for LinkDrive {
                     segment: 0,
                     collisions: 0,
                     moving: Vec::new(),
+                    ellipse: None,
                 }
             }
             other => {

@@ -353,6 +353,24 @@ pub struct Frame {
     /// Moving obstacles where they are now (simulator ground truth).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub moving: Vec<ShapeMsg>,
+    /// The map matcher's position uncertainty round `pose`, when map
+    /// matching is on (drawn as an ellipse).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ellipse: Option<EllipseMsg>,
+}
+
+/// The map matcher's position ellipse: one standard deviation along its
+/// principal axes, and where the estimate came from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EllipseMsg {
+    /// Standard deviation along the major axis, metres.
+    pub major: f64,
+    /// Standard deviation along the minor axis, metres.
+    pub minor: f64,
+    /// Angle of the major axis, radians (CCW from +x).
+    pub angle: f64,
+    /// `map`, `partial` or `odometry` (`fuzzynav_nav::localise::PoseSource`).
+    pub source: &'static str,
 }
 
 /// How a run ended.
