@@ -3,7 +3,8 @@
 //! (`NavigatorConfig::infrared_reflex`), end to end: campaign scenes in
 //! which the improved system without its guard (`--no-guard`), or the
 //! thesis's system (`--profile thesis`), collides are reached,
-//! collision-free, with the default robot.
+//! collision-free, with the default robot (map matching off: these scenes
+//! were picked before it, and it is not what they test).
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -31,6 +32,10 @@ fn replay(seed: u64, flags: &[&str]) -> Outcome {
         "--out",
     ])
     .arg(&out)
+    // The scenes were picked for the system without map matching (which
+    // moves the estimate, and with it where the guard and the reflex act);
+    // what they show is the guard's and the reflex's.
+    .arg("--no-map-matching")
     .args(flags);
     let status = cmd.output().expect("fuzzynav runs");
     let summary: serde_json::Value =

@@ -38,6 +38,11 @@ fn run_as(scenario: &Path, tag: &str, profile: &str) -> Run {
         .arg("run")
         .arg(scenario)
         .args(["--profile", profile])
+        // The assertions below were measured without map matching; with it
+        // (the fuzzynav default since issue 18) fig26 and the 0° start end
+        // off the goal on some seeds — docs/localisation.md, "Failure
+        // cases". The thesis profile never matches its map either way.
+        .arg("--no-map-matching")
         .arg("--out")
         .arg(&out)
         .arg("--quiet")
@@ -61,6 +66,9 @@ fn run_as(scenario: &Path, tag: &str, profile: &str) -> Run {
         for (k, v) in header.iter().zip(line.split(',')) {
             if *k == "mode" {
                 modes.push(v.to_string());
+            } else if *k == "pose_source" {
+                // Map matching's one text column (docs/outputs.md).
+                continue;
             } else {
                 row.insert(k.to_string(), v.parse::<f64>().unwrap());
             }
