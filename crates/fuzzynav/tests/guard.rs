@@ -3,7 +3,8 @@
 //! (`NavigatorConfig::infrared_reflex`), end to end: campaign scenes in
 //! which the improved system without its guard (`--no-guard`), or the
 //! thesis's system (`--profile thesis`), collides are reached,
-//! collision-free, with the default robot.
+//! collision-free, with the default robot (map matching off: these scenes
+//! were picked before it, and it is not what they test).
 
 use std::path::PathBuf;
 use std::process::Command;

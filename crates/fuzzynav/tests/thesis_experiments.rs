@@ -61,6 +61,9 @@ fn run_as(scenario: &Path, tag: &str, profile: &str) -> Run {
         for (k, v) in header.iter().zip(line.split(',')) {
             if *k == "mode" {
                 modes.push(v.to_string());
+            } else if *k == "pose_source" {
+                // Map matching's one text column (docs/outputs.md).
+                continue;
             } else {
                 row.insert(k.to_string(), v.parse::<f64>().unwrap());
             }

@@ -68,4 +68,6 @@ pub use setup::{
     scenario_planner, with_profile,
 };
 pub use summary::{format_summary, Summary};
-pub use trajectory::{trajectory_csv, write_trajectory, TrajectoryRow, TRAJECTORY_HEADER};
+pub use trajectory::{
+    trajectory_csv, write_trajectory, TrajectoryRow, LOCALISATION_HEADER, TRAJECTORY_HEADER,
+};

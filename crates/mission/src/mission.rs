@@ -60,6 +60,11 @@ pub struct MissionOptions {
     /// `run --replan` turns it on, and so do the campaign classes with no
     /// map of their obstacles (`campaign::SceneClass::replans`).
     pub replan: bool,
+    /// Map matching (`fuzzynav_nav::localise`): `None` as the profile has
+    /// it (off in both profiles today); `Some(true)` turns it on
+    /// (`--map-matching`), `Some(false)` off (`--no-map-matching`: the
+    /// navigator drives on dead reckoning alone).
+    pub map_matching: Option<bool>,
 }
 
 impl Default for MissionOptions {
@@ -73,6 +78,7 @@ impl Default for MissionOptions {
             settings: None,
             guard: true,
             replan: false,
+            map_matching: None,
         }
     }
 }
@@ -183,6 +189,13 @@ impl Mission {
         let mut config = crate::setup::navigator_config_with(scenario, &settings);
         if !options.guard {
             config.guard = None;
+        }
+        match options.map_matching {
+            Some(false) => config.localise = None,
+            Some(true) if config.localise.is_none() => {
+                config.localise = Some(fuzzynav_nav::localise::LocaliseConfig::default());
+            }
+            _ => {}
         }
         let navigator = Navigator::new(pilot, &path, start, config)
             .with_context(|| format!("cannot start the navigator on {name}"))?

@@ -157,6 +157,115 @@ impl KnownMap {
         }
         nearest
     }
+
+    /// Whether `p` lies inside a known obstacle or outside the walls: where
+    /// the robot's centre cannot be, and a surface the sonar can hear
+    /// (the map matcher's occupancy, [`crate::localise`]).
+    pub fn is_solid(&self, p: Vec2) -> bool {
+        self.walls.is_some_and(|w| !w.contains(p))
+            || self.polygons.iter().any(|poly| poly.contains_point(p))
+            || self.circles.iter().any(|c| c.contains_point(p))
+    }
+
+    /// Mark on a grid (`width` × `height` cells of side `cell`, cell
+    /// (i, j)'s centre at `origin + (i, j)·cell`, row-major) each cell whose
+    /// centre [`KnownMap::is_solid`] — one pass over each shape's box, not
+    /// every shape for every cell.
+    pub fn rasterise(&self, origin: Vec2, cell: f64, width: usize, height: usize) -> Vec<bool> {
+        let mut solid = vec![false; width * height];
+        let centre = |i: usize, j: usize| origin + Vec2::new(i as f64 * cell, j as f64 * cell);
+        let span = |lo: f64, hi: f64, o: f64, n: usize| {
+            let a = ((lo - o) / cell).floor().max(0.0) as usize;
+            let b = (((hi - o) / cell).ceil().max(0.0) as usize).min(n.saturating_sub(1));
+            a..=b
+        };
+        if let Some(w) = &self.walls {
+            for j in 0..height {
+                for i in 0..width {
+                    solid[j * width + i] = !w.contains(centre(i, j));
+                }
+            }
+        }
+        let mut mark = |bb: Rect, inside: &dyn Fn(Vec2) -> bool| {
+            for j in span(bb.min.y, bb.max.y, origin.y, height) {
+                for i in span(bb.min.x, bb.max.x, origin.x, width) {
+                    let k = j * width + i;
+                    if !solid[k] && inside(centre(i, j)) {
+                        solid[k] = true;
+                    }
+                }
+            }
+        };
+        for poly in &self.polygons {
+            mark(poly.bounding_box(), &|p| poly.contains_point(p));
+        }
+        for c in &self.circles {
+            mark(c.bounding_box(), &|p| c.contains_point(p));
+        }
+        solid
+    }
+
+    /// The known surface nearest `p`: its distance and its outward normal
+    /// (pointing into free space: out of an obstacle, into the walled
+    /// arena), or `None` for an empty map. The map matcher's sonar model
+    /// reads the normal to tell a surface that echoes from one the beam
+    /// glances off ([`crate::localise`]).
+    pub fn nearest_surface(&self, p: Vec2) -> Option<(f64, Vec2)> {
+        let mut best: Option<(f64, Vec2)> = None;
+        let take = |best: &mut Option<(f64, Vec2)>, d: f64, n: Vec2| {
+            if best.is_none_or(|(b, _)| d < b) {
+                *best = Some((d, n));
+            }
+        };
+        for poly in &self.polygons {
+            for e in poly.edges() {
+                let d = e.distance_to_point(p);
+                if best.is_some_and(|(b, _)| d >= b) {
+                    continue;
+                }
+                let Some(n) = e.vector().perp().normalized() else {
+                    continue;
+                };
+                let out = if poly.contains_point(e.midpoint() + n * 1e-6) {
+                    n * -1.0
+                } else {
+                    n
+                };
+                take(&mut best, d, out);
+            }
+        }
+        for c in &self.circles {
+            let d = (p.distance(c.center) - c.radius).abs();
+            take(
+                &mut best,
+                d,
+                (p - c.center).normalized().unwrap_or(Vec2::new(1.0, 0.0)),
+            );
+        }
+        if let Some(w) = &self.walls {
+            for (d, n) in [
+                ((p.x - w.min.x).abs(), Vec2::new(1.0, 0.0)),
+                ((w.max.x - p.x).abs(), Vec2::new(-1.0, 0.0)),
+                ((p.y - w.min.y).abs(), Vec2::new(0.0, 1.0)),
+                ((w.max.y - p.y).abs(), Vec2::new(0.0, -1.0)),
+            ] {
+                take(&mut best, d, n);
+            }
+        }
+        best
+    }
+
+    /// The box holding every known surface (the walls, or the obstacles'
+    /// outlines), or `None` for an empty map.
+    pub fn extent(&self) -> Option<Rect> {
+        let boxes = self
+            .polygons
+            .iter()
+            .map(|p| p.bounding_box())
+            .chain(self.circles.iter().map(|c| c.bounding_box()))
+            .chain(self.walls);
+        boxes.reduce(|a, b| a.union(&b))
+    }
 }
 
 /// The guard: the known map, remembered infrared contacts, and the check.

@@ -12,3 +12,14 @@ pub mod plan;
 pub mod robot;
 pub mod run;
 pub mod scenario;
+
+/// `--map-matching` / `--no-map-matching` (clap makes them exclusive) as
+/// [`fuzzynav_mission::MissionOptions::map_matching`]: `None` leaves it as
+/// the profile has it.
+pub(crate) fn map_matching_choice(on: bool, off: bool) -> Option<bool> {
+    match (on, off) {
+        (true, _) => Some(true),
+        (_, true) => Some(false),
+        _ => None,
+    }
+}

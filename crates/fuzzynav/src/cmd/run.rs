@@ -65,6 +65,15 @@ pub struct RunArgs {
     /// reflex stays (docs/pilot.md).
     #[arg(long)]
     pub no_guard: bool,
+    /// Map matching on: the navigator (and re-planning) drive on the dead
+    /// reckoning corrected against the known map (docs/localisation.md;
+    /// off by default in both profiles).
+    #[arg(long, conflicts_with = "no_map_matching")]
+    pub map_matching: bool,
+    /// Exactly the profile minus map matching: the navigator (and
+    /// re-planning) drive on dead reckoning alone (docs/localisation.md).
+    #[arg(long)]
+    pub no_map_matching: bool,
 }
 
 /// Run the subcommand.
@@ -83,6 +92,7 @@ pub fn run(args: RunArgs) -> anyhow::Result<()> {
         profile: args.profile,
         // A campaign scene replays as the campaign ran it.
         replan: !args.replan && campaign.is_some_and(|(c, _)| c.replans()),
+        map_matching: super::map_matching_choice(args.map_matching, args.no_map_matching),
         ..MissionOptions::default()
     };
     // Everything that can be wrong with the input fails here, before any

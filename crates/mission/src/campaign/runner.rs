@@ -192,6 +192,19 @@ pub fn run_scene_of(
     guard: bool,
     profile: Profile,
 ) -> SceneResult {
+    run_scene_matching(class, seed, pilot, guard, profile, None)
+}
+
+/// [`run_scene_of`], with map matching as the profile has it (`None`),
+/// forced on or off ([`MissionOptions::map_matching`]).
+pub fn run_scene_matching(
+    class: SceneClass,
+    seed: u64,
+    pilot: &Pilot,
+    guard: bool,
+    profile: Profile,
+    map_matching: Option<bool>,
+) -> SceneResult {
     let failed = |outcome: &str, cause: String| SceneResult {
         class,
         seed,
@@ -216,6 +229,7 @@ pub fn run_scene_of(
         guard,
         profile: Some(profile),
         replan: class.replans(),
+        map_matching,
         ..MissionOptions::default()
     };
     let mut m = match Mission::new(&scenario, &name, pilot.clone(), options) {
@@ -281,6 +295,9 @@ pub struct Campaign {
     pub guard: bool,
     /// Which system drives every scene (`--profile`).
     pub profile: Profile,
+    /// Map matching as the profile has it (`None`), or forced on or off
+    /// (`--map-matching`, `--no-map-matching`; [`MissionOptions::map_matching`]).
+    pub map_matching: Option<bool>,
     /// Worker threads; `None`: one per core.
     pub jobs: Option<usize>,
 }
@@ -296,6 +313,7 @@ impl Campaign {
             pilot: Pilot::thesis(),
             guard: true,
             profile: Profile::Fuzzynav,
+            map_matching: None,
             jobs: None,
         }
     }
@@ -317,12 +335,13 @@ impl Campaign {
         range
             .into_par_iter()
             .map(|i| {
-                let r = run_scene_of(
+                let r = run_scene_matching(
                     self.class,
                     self.scene_seed(i),
                     &self.pilot,
                     self.guard,
                     self.profile,
+                    self.map_matching,
                 );
                 each(&r);
                 r
