@@ -64,6 +64,9 @@ fn campaign_of(
         pilot: crate::pilot::pilot(controllers)?,
         guard,
         profile: crate::pilot::profile(profile)?,
+        // As the profile has it, like `fuzzynav campaign` without
+        // `--map-matching`.
+        map_matching: None,
         jobs,
     })
 }
