@@ -39,6 +39,11 @@ pub const TOPICS: [(&str, &str); 10] = [
     ("/pilot", schema::PILOT),
 ];
 
+/// The map matcher's covariance, one message per cycle; written only
+/// when the run matched its map (`run --map-matching`), since
+/// foxglove.PoseInFrame has no covariance.
+pub const ESTIMATE_SPREAD_TOPIC: &str = "/robot/estimate_spread";
+
 /// The topics with one message per recorded cycle (`/scene/moving` too,
 /// when the scenario has moving obstacles).
 pub const PER_CYCLE_TOPICS: [&str; 6] = [
@@ -93,6 +98,10 @@ pub fn run_mcap(mission: &Mission, options: &McapOptions) -> anyhow::Result<Vec<
     for (topic, name) in TOPICS {
         w.add(topic, name)?;
     }
+    let matched = rows.iter().any(|r| r.report.localisation.is_some());
+    if matched {
+        w.add(ESTIMATE_SPREAD_TOPIC, schema::ESTIMATE_SPREAD)?;
+    }
     let summary = mission.summary();
     let meta = BTreeMap::from([
         ("scenario".to_string(), summary.scenario.clone()),
@@ -143,11 +152,19 @@ pub fn run_mcap(mission: &Mission, options: &McapOptions) -> anyhow::Result<Vec<
             }),
         )?;
         w.put("/robot/pose", t, &pose_in_frame(t, truth))?;
-        // The dead-reckoning estimate: what the robot navigates by. Its
-        // spread (a covariance, once the trajectory has one) belongs on a
-        // channel of its own beside it (`/robot/estimate_spread`), since
-        // foxglove.PoseInFrame has no covariance.
+        // The robot's estimate: what it navigates by (the dead reckoning,
+        // or with map matching the corrected pose, whose spread follows).
         w.put("/robot/estimate", t, &pose_in_frame(t, &row.report.pose))?;
+        if let Some(e) = row.report.localisation.as_ref().filter(|_| matched) {
+            let c = &e.covariance;
+            let spread = json!({
+                "timestamp": stamp(t), "frame_id": WORLD_FRAME,
+                "xx": c.xx, "xy": c.xy, "yy": c.yy, "tt": c.tt, "xt": c.xt, "yt": c.yt,
+                "source": e.source.as_str(), "informed": e.informed,
+                "mean": pose(&e.mean), "odometry": pose(&e.odometry)
+            });
+            w.put(ESTIMATE_SPREAD_TOPIC, t, &spread)?;
+        }
         if next_trail.peek() == Some(&&i) {
             next_trail.next();
             let trail = thinned(&rows[..=i], options.max_trail_poses);
@@ -479,6 +496,11 @@ mod tests {
 
     /// A short run past a known box, an unmapped post and a walker.
     fn mission() -> Mission {
+        mission_with(MissionOptions::default())
+    }
+
+    /// [`mission`] with `options`.
+    fn mission_with(options: MissionOptions) -> Mission {
         let text = "goal = [5.0, 1.5]\n[arena]\nwidth = 6.0\nheight = 3.0\n\
              [robot]\nstart = { x = 1.0, y = 1.5, heading = 0 }\n[planner]\nname = \"visibility\"\n\
              [[known]]\nid = \"box\"\nrectangle = { center = [3.1, 0.4], size = [0.6, 0.4], angle = 0 }\n\
@@ -486,15 +508,39 @@ mod tests {
              [[moving]]\nid = \"walker\"\ncircle = { center = [0.5, 2.7], radius = 0.15 }\n\
              waypoints = [[5.5, 2.7]]\nspeed = 0.2\n";
         let s = Scenario::from_toml_str(text, "t.toml").unwrap();
-        let mut m = Mission::new(
-            &s,
-            "t",
-            load_pilot(None).unwrap(),
-            MissionOptions::default(),
-        )
-        .unwrap();
+        let mut m = Mission::new(&s, "t", load_pilot(None).unwrap(), options).unwrap();
         m.run_to_end(|_| {}).unwrap();
         m
+    }
+
+    #[test]
+    fn map_matching_adds_its_spread_one_message_a_cycle_and_only_then() {
+        let plain = read(&run_mcap(&mission(), &McapOptions::default()).unwrap());
+        assert!(!plain.channels.contains_key(ESTIMATE_SPREAD_TOPIC));
+        let m = mission_with(MissionOptions {
+            map_matching: Some(true),
+            ..MissionOptions::default()
+        });
+        let r = read(&run_mcap(&m, &McapOptions::default()).unwrap());
+        let (name, schema, _) = &r.channels[ESTIMATE_SPREAD_TOPIC];
+        assert_eq!(name, schema::ESTIMATE_SPREAD);
+        let spread = &r.messages[ESTIMATE_SPREAD_TOPIC];
+        assert_eq!(spread.len(), m.rows().len());
+        for ((i, (_, v)), row) in spread.iter().enumerate().zip(m.rows()) {
+            conforms(v, schema, &format!("spread[{i}]")).unwrap();
+            let e = row.report.localisation.as_ref().unwrap();
+            // serde_json reads floats back to within an ulp.
+            let close = |key: &str, want: f64| {
+                let got = v[key].as_f64().unwrap();
+                assert!(
+                    (got - want).abs() <= 1e-12 * want.abs(),
+                    "{key}: {got} {want}"
+                );
+            };
+            close("xx", e.covariance.xx);
+            close("tt", e.covariance.tt);
+            assert_eq!(v["source"], e.source.as_str());
+        }
     }
 
     /// Whether `v` has every field `schema` requires, of the type it

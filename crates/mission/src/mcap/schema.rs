@@ -22,6 +22,8 @@ pub const SCENE_UPDATE: &str = "foxglove.SceneUpdate";
 pub const PILOT: &str = "fuzzynav.Pilot";
 /// Schema name of the three sonar beams per cycle (`/sonar`).
 pub const SONAR: &str = "fuzzynav.Sonar";
+/// The map matcher's spread: covariance and where the pose came from.
+pub const ESTIMATE_SPREAD: &str = "fuzzynav.EstimateSpread";
 
 fn object(title: &str, properties: Value) -> Value {
     let required: Vec<Value> = properties
@@ -223,6 +225,23 @@ pub fn schema(name: &str) -> Option<String> {
                 json!({ "timestamp": time(), "front": beam.clone(), "left": beam.clone(), "right": beam }),
             )
         }
+        ESTIMATE_SPREAD => object(
+            ESTIMATE_SPREAD,
+            json!({
+                "timestamp": time(),
+                "frame_id": string("frame of reference"),
+                "xx": number("Var(x), m^2"),
+                "xy": number("Cov(x, y), m^2"),
+                "yy": number("Var(y), m^2"),
+                "tt": number("Var(heading), rad^2"),
+                "xt": number("Cov(x, heading), m rad"),
+                "yt": number("Cov(y, heading), m rad"),
+                "source": string("where the pose came from: map, partial or odometry"),
+                "informed": boolean("this cycle's readings told the particles apart"),
+                "mean": pose(),
+                "odometry": pose()
+            }),
+        ),
         _ => return None,
     };
     Some(v.to_string())
@@ -241,6 +260,7 @@ mod tests {
             SCENE_UPDATE,
             PILOT,
             SONAR,
+            ESTIMATE_SPREAD,
         ] {
             let v: Value = serde_json::from_str(&schema(name).unwrap()).unwrap();
             assert_eq!(v["title"], name);
