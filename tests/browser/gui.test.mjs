@@ -94,6 +94,9 @@ test("the System select runs the thesis's system: its 367 ms cycle, and the impr
     for (const [profile, cycle] of [["thesis", 0.2 + 200 / 1200], ["fuzzynav", 0.2]]) {
       await page.getByTestId("profile").selectOption(profile);
       await page.getByTestId("run").click();
+      // The previous run's outcome stays on the page until the server says
+      // this one started: wait for that first, or the old "reached" passes.
+      await settled(page, "run-outcome", /^running$/, 30000);
       await settled(page, "run-outcome", /^(reached|collided|stuck|timeout|stopped|failed)$/, 90000);
       assert.equal(await page.getByTestId("run-outcome").textContent(), "reached", profile);
       const t = await page.evaluate(() => window.fuzzynav.times());
