@@ -140,12 +140,9 @@ pub(super) fn merge(
             } else {
                 // Numerically not joined: keep the parts, each with the
                 // sources whose outline it holds.
-                for m in merged {
-                    let own: Vec<String> = g
-                        .iter()
-                        .filter(|&&i| m.contains_point(pieces[i].polygon.vertices()[0]))
-                        .flat_map(|&i| pieces[i].sources.iter().cloned())
-                        .collect();
+                let owners = owners(&merged, &pieces, &g);
+                for (j, m) in merged.into_iter().enumerate() {
+                    let own = sources_of(&owners, j, &pieces, &g);
                     next.push(GrownObstacle {
                         polygon: m,
                         sources: if own.is_empty() { sources.clone() } else { own },
@@ -234,12 +231,10 @@ pub(super) fn merge_touching(
             // Numerically not joined (outlines meeting at a point): keep
             // the parts, each with the sources whose outline it holds.
             apart = false;
-            for (m, pockets) in merged {
-                let own: Vec<String> = g
-                    .iter()
-                    .filter(|&&k| m.contains_point(pieces[k].polygon.vertices()[0]))
-                    .flat_map(|&k| pieces[k].sources.iter().cloned())
-                    .collect();
+            let parts: Vec<Polygon> = merged.iter().map(|(m, _)| m.clone()).collect();
+            let owners = owners(&parts, &pieces, &g);
+            for (j, (m, pockets)) in merged.into_iter().enumerate() {
+                let own = sources_of(&owners, j, &pieces, &g);
                 out.push(GrownObstacle {
                     polygon: m,
                     sources: if own.is_empty() { sources.clone() } else { own },
@@ -250,4 +245,40 @@ pub(super) fn merge_touching(
         }
     }
     Ok((out, apart))
+}
+
+/// For each piece of `g`, the index of the part of `parts` that holds it:
+/// the one containing most of its vertices, else the one nearest its first
+/// vertex — so every known obstacle stays listed as a source of some part
+/// (a piece whose first vertex sat exactly on a part's outline used to be
+/// listed nowhere).
+fn owners(parts: &[Polygon], pieces: &[GrownObstacle], g: &[usize]) -> Vec<usize> {
+    g.iter()
+        .map(|&k| {
+            let v = pieces[k].polygon.vertices();
+            let inside = |m: &Polygon| v.iter().filter(|p| m.contains_point(**p)).count();
+            let nearest = |m: &Polygon| {
+                m.vertices()
+                    .iter()
+                    .map(|q| q.distance(v[0]))
+                    .fold(f64::INFINITY, f64::min)
+            };
+            (0..parts.len())
+                .max_by(|&a, &b| {
+                    inside(&parts[a])
+                        .cmp(&inside(&parts[b]))
+                        .then(nearest(&parts[b]).total_cmp(&nearest(&parts[a])))
+                })
+                .unwrap_or(0)
+        })
+        .collect()
+}
+
+/// The sources of the pieces of `g` that [`owners`] gave to part `j`.
+fn sources_of(owners: &[usize], j: usize, pieces: &[GrownObstacle], g: &[usize]) -> Vec<String> {
+    g.iter()
+        .zip(owners)
+        .filter(|(_, &o)| o == j)
+        .flat_map(|(&k, _)| pieces[k].sources.iter().cloned())
+        .collect()
 }
