@@ -219,51 +219,7 @@ pub(super) fn corridors(seed: u64, rng: &mut Rng8) -> Option<Scenario> {
         let last = pts[pts.len() - 1];
         pts.push(last + compass(dirs[i]) * len);
     }
-    let rects: Vec<Rect> = pts
-        .windows(2)
-        .map(|p| {
-            let r = Rect::from_corners(p[0], p[1]);
-            Rect::from_corners(r.min - Vec2::new(half, half), r.max + Vec2::new(half, half))
-        })
-        .collect();
-    // The corridor touches itself only at its bends.
-    for i in 0..legs {
-        for j in i + 2..legs {
-            if rect_gap(&rects[i], &rects[j]) < 0.6 {
-                return None;
-            }
-        }
-    }
-    let bb = rects.iter().skip(1).fold(rects[0], |a, r| {
-        Rect::from_corners(
-            Vec2::new(a.min.x.min(r.min.x), a.min.y.min(r.min.y)),
-            Vec2::new(a.max.x.max(r.max.x), a.max.y.max(r.max.y)),
-        )
-    });
-    // The configuration space keeps no holes: solid all round the corridor
-    // would merge into one grown obstacle with the corridor inside it. So
-    // one end of the corridor (the start's, else the goal's) must run into
-    // the arena wall, which then closes it; the other sides keep 0.3 m of
-    // solid between the corridor and the walls.
-    let end_side = |p: Vec2, d: Vec2| {
-        // Which side of the box the corridor's end beyond `p`, looking
-        // along `d`, lies on, if it lies on one: 0 west, 1 east, 2 south, 3 north.
-        let e = p + d * half;
-        let on = |a: f64, b: f64| (a - b).abs() < 1e-9;
-        match (d.x, d.y) {
-            (x, _) if x < 0.0 && on(e.x, bb.min.x) => Some(0),
-            (x, _) if x > 0.0 && on(e.x, bb.max.x) => Some(1),
-            (_, y) if y < 0.0 && on(e.y, bb.min.y) => Some(2),
-            (_, y) if y > 0.0 && on(e.y, bb.max.y) => Some(3),
-            _ => None,
-        }
-    };
-    let open_side = end_side(pts[0], compass(first) * -1.0)
-        .or_else(|| end_side(pts[legs], compass(dirs[legs - 1])))?;
-    let mut pad = [0.3; 4];
-    pad[open_side] = 0.0;
-    let shift = Vec2::new(pad[0], pad[2]) - bb.min;
-    let size = [bb.width() + pad[0] + pad[1], bb.height() + pad[2] + pad[3]];
+    let (rects, shift, size) = corridor_arena(&pts, &dirs, half)?;
     let mut spec = Spec::new("corridors", seed, size);
     spec.margin = 0.05;
     spec.merge_gap = Some(0.05);
@@ -299,6 +255,59 @@ pub(super) fn corridors(seed: u64, rng: &mut Rng8) -> Option<Scenario> {
         }
     }
     finish(&spec).map(|(s, _)| s)
+}
+
+/// The walls of a corridor of legs `pts` (headed `dirs`, half width
+/// `half`) and where it sits in its arena: the legs' rectangles, the
+/// shift that puts them in the arena and the arena's size. `None` when the
+/// corridor touches itself away from its bends or neither end runs into a
+/// side of its bounding box. The configuration space keeps no holes:
+/// solid all round the corridor would merge into one grown obstacle with
+/// the corridor inside it. So one end of the corridor (the start's, else
+/// the goal's) must run into the arena wall, which then closes it; the
+/// other sides keep 0.3 m of solid between the corridor and the walls.
+pub(super) fn corridor_arena(
+    pts: &[Vec2],
+    dirs: &[u8],
+    half: f64,
+) -> Option<(Vec<Rect>, Vec2, [f64; 2])> {
+    let legs = pts.len() - 1;
+    let rects: Vec<Rect> = pts
+        .windows(2)
+        .map(|p| {
+            let r = Rect::from_corners(p[0], p[1]);
+            Rect::from_corners(r.min - Vec2::new(half, half), r.max + Vec2::new(half, half))
+        })
+        .collect();
+    // The corridor touches itself only at its bends.
+    for i in 0..legs {
+        for j in i + 2..legs {
+            if rect_gap(&rects[i], &rects[j]) < 0.6 {
+                return None;
+            }
+        }
+    }
+    let bb = rects.iter().skip(1).fold(rects[0], |a, r| a.union(r));
+    let end_side = |p: Vec2, d: Vec2| {
+        // Which side of the box the corridor's end beyond `p`, looking
+        // along `d`, lies on, if it lies on one: 0 west, 1 east, 2 south, 3 north.
+        let e = p + d * half;
+        let on = |a: f64, b: f64| (a - b).abs() < 1e-9;
+        match (d.x, d.y) {
+            (x, _) if x < 0.0 && on(e.x, bb.min.x) => Some(0),
+            (x, _) if x > 0.0 && on(e.x, bb.max.x) => Some(1),
+            (_, y) if y < 0.0 && on(e.y, bb.min.y) => Some(2),
+            (_, y) if y > 0.0 && on(e.y, bb.max.y) => Some(3),
+            _ => None,
+        }
+    };
+    let open_side = end_side(pts[0], compass(dirs[0]) * -1.0)
+        .or_else(|| end_side(pts[legs], compass(dirs[legs - 1])))?;
+    let mut pad = [0.3; 4];
+    pad[open_side] = 0.0;
+    let shift = Vec2::new(pad[0], pad[2]) - bb.min;
+    let size = [bb.width() + pad[0] + pad[1], bb.height() + pad[2] + pad[3]];
+    Some((rects, shift, size))
 }
 
 /// Everything of the arena `[0, w] × [0, h]` outside the `open` rectangles,

@@ -22,7 +22,7 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
 use super::build::Spec;
-use super::gen::{compass, finish, placed, rect_gap, snap, solid_fill};
+use super::gen::{compass, corridor_arena, finish, placed, snap, solid_fill};
 use super::scene::random_piece;
 use crate::path_length;
 
@@ -72,41 +72,7 @@ pub(super) fn long(seed: u64, rng: &mut ChaCha8Rng) -> Option<Scenario> {
         total += len;
     }
     let legs = pts.len() - 1;
-    let rects: Vec<Rect> = pts
-        .windows(2)
-        .map(|p| {
-            let r = Rect::from_corners(p[0], p[1]);
-            Rect::from_corners(r.min - Vec2::new(half, half), r.max + Vec2::new(half, half))
-        })
-        .collect();
-    // The corridor touches itself only at its bends.
-    for i in 0..legs {
-        for j in i + 2..legs {
-            if rect_gap(&rects[i], &rects[j]) < 0.6 {
-                return None;
-            }
-        }
-    }
-    let bb = rects.iter().skip(1).fold(rects[0], |a, r| a.union(r));
-    // One end must run into the arena wall (see `corridors`: the
-    // configuration space keeps no holes).
-    let end_side = |p: Vec2, d: Vec2| {
-        let e = p + d * half;
-        let on = |a: f64, b: f64| (a - b).abs() < 1e-9;
-        match (d.x, d.y) {
-            (x, _) if x < 0.0 && on(e.x, bb.min.x) => Some(0),
-            (x, _) if x > 0.0 && on(e.x, bb.max.x) => Some(1),
-            (_, y) if y < 0.0 && on(e.y, bb.min.y) => Some(2),
-            (_, y) if y > 0.0 && on(e.y, bb.max.y) => Some(3),
-            _ => None,
-        }
-    };
-    let open_side = end_side(pts[0], compass(first) * -1.0)
-        .or_else(|| end_side(pts[legs], compass(dirs[legs - 1])))?;
-    let mut pad = [0.3; 4];
-    pad[open_side] = 0.0;
-    let shift = Vec2::new(pad[0], pad[2]) - bb.min;
-    let size = [bb.width() + pad[0] + pad[1], bb.height() + pad[2] + pad[3]];
+    let (rects, shift, size) = corridor_arena(&pts, &dirs, half)?;
     let mut spec = Spec::new("long", seed, size);
     spec.margin = 0.2;
     spec.slip = Some([LONG_SLIP, LONG_SLIP_NOISE, LONG_SPEED_NOISE]);
